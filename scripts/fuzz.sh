@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, clang with ASan and UBSan, in build/fuzz) and runs each
 # for SECONDS seconds in one process, then prints the executions per target.
-# Usage: scripts/fuzz.sh SECONDS [TARGET...]   (targets: scenario_yaml cadac_table table_file)
+# Usage: scripts/fuzz.sh SECONDS [TARGET...]   (targets: scenario_yaml cadac_deck cadac_table table_file)
 #   JOBS=N         build parallelism (default 1)
 #   FUZZ_BUILD=DIR build directory (default build/fuzz)
 #   RUNS=N         stop each target after N executions instead (SECONDS still caps the time)
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}"
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scenario_yaml cadac_table table_file)
+[ ${#targets[@]} -eq 0 ] && targets=(scenario_yaml cadac_deck cadac_table table_file)
 build="${FUZZ_BUILD:-build/fuzz}"
 shared="${ROCKET6_SHARED_DIR:-../shared}/reference/rocket6g"
 
@@ -33,7 +33,7 @@ seeds_of() {  # the seed directories of a target
   case "$1" in
     scenario_yaml) echo scenarios ;;
     table_file) echo data/slv ;;
-    cadac_table) [ -d "$shared" ] && echo "$shared" ;;
+    cadac_deck | cadac_table) [ -d "$shared" ] && echo "$shared" ;;
   esac
   return 0
 }

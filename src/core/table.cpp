@@ -16,9 +16,6 @@ bool AllFinite(const std::vector<double>& v) {
 
 bool ValidAxis(const std::vector<double>& x) { return !FindBreakpointProblem(x).has_value(); }
 
-// v[lo] + frac (v[hi] - v[lo]): exactly v[lo] at a breakpoint (frac == 0).
-double Lerp(double a, double b, double frac) { return a + frac * (b - a); }
-
 }  // namespace
 
 std::optional<BreakpointProblem> FindBreakpointProblem(std::span<const double> x) {
@@ -62,10 +59,7 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y)
   ROCKET6_CHECK(ValidAxis(x_) && AllFinite(y_));
 }
 
-double Table1D::Eval(double x) const {
-  const AxisCell c = LocateOnAxis(x_, x);
-  return Lerp(y_[c.lo], y_[c.hi], c.frac);
-}
+double Table1D::Eval(double x) const { return EvalAt(LocateOnAxis(x_, x)); }
 
 Table2D::Table2D(std::vector<double> x1, std::vector<double> x2, std::vector<double> values)
     : x1_(std::move(x1)), x2_(std::move(x2)), v_(std::move(values)) {
@@ -74,12 +68,7 @@ Table2D::Table2D(std::vector<double> x1, std::vector<double> x2, std::vector<dou
 }
 
 double Table2D::Eval(double x1, double x2) const {
-  const AxisCell a = LocateOnAxis(x1_, x1);
-  const AxisCell b = LocateOnAxis(x2_, x2);
-  // Along x1 on the two x2 lines of the cell, then along x2 (MODELS.md 9.2).
-  const double lo = Lerp(At(a.lo, b.lo), At(a.hi, b.lo), a.frac);
-  const double hi = Lerp(At(a.lo, b.hi), At(a.hi, b.hi), a.frac);
-  return Lerp(lo, hi, b.frac);
+  return EvalAt(LocateOnAxis(x1_, x1), LocateOnAxis(x2_, x2));
 }
 
 Table3D::Table3D(std::vector<double> x1, std::vector<double> x2, std::vector<double> x3,

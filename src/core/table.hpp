@@ -50,6 +50,10 @@ struct AxisCell {
 /// Locates v on the breakpoints x (valid, non-empty) by binary search; no allocation.
 AxisCell LocateOnAxis(std::span<const double> x, double v);
 
+/// a + frac (b - a): the interpolation between two table values; exactly a at a breakpoint
+/// (frac == 0).
+inline double Lerp(double a, double b, double frac) { return a + frac * (b - a); }
+
 /// Piecewise-linear function y(x), clamped at both ends (see above).
 /// Built once from validated input; Eval does no allocation.
 class Table1D {
@@ -61,6 +65,9 @@ class Table1D {
 
   /// y at x, in the units of y; x in the units of the breakpoints.
   double Eval(double x) const;
+  /// y at a cell already located on these breakpoints (or on an equal axis): what Eval
+  /// gives, without the search, for tables that share an axis.
+  double EvalAt(const AxisCell& c) const { return Lerp(y_[c.lo], y_[c.hi], c.frac); }
   bool empty() const { return x_.empty(); }
   std::size_t size() const { return x_.size(); }
   const std::vector<double>& x() const { return x_; }
@@ -82,6 +89,14 @@ class Table2D {
 
   /// v at (x1, x2), in the units of the values.
   double Eval(double x1, double x2) const;
+  /// v at cells already located on these axes (or on equal ones): what Eval gives, without
+  /// the searches.
+  double EvalAt(const AxisCell& a, const AxisCell& b) const {
+    // Along x1 on the two x2 lines of the cell, then along x2 (MODELS.md 9.2).
+    const double lo = Lerp(At(a.lo, b.lo), At(a.hi, b.lo), a.frac);
+    const double hi = Lerp(At(a.lo, b.hi), At(a.hi, b.hi), a.frac);
+    return Lerp(lo, hi, b.frac);
+  }
   /// The grid value at breakpoint indices (i1, i2).
   double At(std::size_t i1, std::size_t i2) const { return v_[i1 * x2_.size() + i2]; }
   bool empty() const { return v_.empty(); }

@@ -24,7 +24,8 @@ void RigidBodyLoads(const PlantParams& p, PlantEval& e, const ContinuousState& s
   e.mass.mass_kg = p.mass.mass_kg;
   e.aero_loads = vehicle::ConstantAeroLoads(p.aero, e.air_data, e.air.density_kgpm3, s.w_BI_B());
   e.loads = e.aero_loads;
-  e.loads.m_B_Nm += u.m_rcs_B_Nm;
+  e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm;
+  e.loads.m_B_Nm = e.m_without_rcs_B_Nm + u.m_rcs_B_Nm;
 }
 
 // Loads of the SLV: tables of the active configuration, thrust through the nozzle, RCS.
@@ -45,7 +46,8 @@ void SlvLoads(const PlantParams& p, PlantEval& e, const ContinuousState& s, cons
   const vehicle::Loads thrust = vehicle::NozzleLoads(e.thrust_n, s.eta_rad(), s.zeta_rad(),
                                                      slv.nozzle_station_m, e.mass.xcg_m);
   e.loads.f_B_N = e.aero_loads.f_B_N + thrust.f_B_N;
-  e.loads.m_B_Nm = e.aero_loads.m_B_Nm + thrust.m_B_Nm + u.m_rcs_B_Nm;
+  e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + thrust.m_B_Nm;
+  e.loads.m_B_Nm = e.m_without_rcs_B_Nm + u.m_rcs_B_Nm;
 }
 
 }  // namespace
@@ -89,9 +91,17 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   return e;
 }
 
+void SetRcsMoment(PlantEval& e, const Eigen::Vector3d& m_rcs_B_Nm) {
+  e.loads.m_B_Nm = e.m_without_rcs_B_Nm + m_rcs_B_Nm;
+}
+
 StateVector Derivatives(double t_s, const ContinuousState& s, const PlantParams& p,
                         const PlantInputs& u) {
-  const PlantEval e = Evaluate(t_s, s, p, u, EvalPurpose::kDerivatives);
+  return DerivativesFrom(Evaluate(t_s, s, p, u, EvalPurpose::kDerivatives), s, p, u);
+}
+
+StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const PlantParams& p,
+                            const PlantInputs& u) {
   StateVector dx = StateVector::Zero();
   dx.segment<3>(ContinuousState::kR) = s.v_BI_I();
   const Eigen::Vector3d f_sp_I = e.T_BI.transpose() * e.f_sp_B;
@@ -130,10 +140,11 @@ StateVector Derivatives(double t_s, const ContinuousState& s, const PlantParams&
   return dx;
 }
 
-void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
-             ContinuousState& s) {
+void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
+             const PlantEval* at_start) {
   ContinuousState k;
-  const StateVector k1 = Derivatives(t_s, s, p, u);
+  const StateVector k1 =
+      at_start != nullptr ? DerivativesFrom(*at_start, s, p, u) : Derivatives(t_s, s, p, u);
   k.x = s.x + 0.5 * h_s * k1;
   const StateVector k2 = Derivatives(t_s + 0.5 * h_s, k, p, u);
   k.x = s.x + 0.5 * h_s * k2;

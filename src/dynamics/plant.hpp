@@ -57,6 +57,7 @@ struct PlantEval {
   vehicle::SlvAeroCoefficients slv_aero;  ///< SLV only
   vehicle::Loads aero_loads;              ///< aerodynamic force and moment, body axes
   vehicle::Loads loads;                   ///< all external non-gravitational loads, body axes
+  Eigen::Vector3d m_without_rcs_B_Nm;     ///< loads.m_B_Nm before the RCS moment is added
   Eigen::Vector3d f_sp_B;                 ///< specific force (non-gravitational acceleration), body
   Eigen::Vector3d g_I;                    ///< gravitational acceleration, inertial axes, m/s^2
 };
@@ -72,16 +73,25 @@ enum class EvalPurpose { kFull, kDerivatives };
 PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, const PlantInputs& u,
                    EvalPurpose purpose = EvalPurpose::kFull);
 
+/// Makes e what Evaluate gives under inputs with this RCS moment (the only input that
+/// changes between the discrete tasks' evaluation and the integration step's first stage).
+void SetRcsMoment(PlantEval& e, const Eigen::Vector3d& m_rcs_B_Nm);
+
 /// Time derivative of the continuous state: Newton's law in the inertial frame, Euler's
 /// equations in body axes (full inertia tensor; no dI/dt or jet-damping term, as the original),
 /// quaternion kinematics q' = 1/2 q (x) (0, w_BI_B), fuel flow, nozzle actuator dynamics.
 /// Pure: no I/O, no randomness, no allocation.
 StateVector Derivatives(double t_s, const ContinuousState& s, const PlantParams& p,
                         const PlantInputs& u);
+/// The same from an evaluation e = Evaluate(t_s, s, p, u) already at hand.
+StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const PlantParams& p,
+                            const PlantInputs& u);
 
 /// One classical fourth-order Runge-Kutta step of size h_s from t_s, inputs held; the
 /// quaternion is renormalised afterwards and the nozzle states projected onto their limits.
-void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
-             ContinuousState& s);
+/// at_start, when given, is Evaluate(t_s, s, p, u): the first stage then reuses it (the
+/// discrete tasks have just evaluated the same instant) instead of evaluating again.
+void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
+             const PlantEval* at_start = nullptr);
 
 }  // namespace rocket6::dynamics

@@ -20,7 +20,7 @@ Euler321 Euler321FromDcm(const Eigen::Matrix3d& t) {
   Euler321 e;
   e.theta_rad = std::asin(std::clamp(-t(0, 2), -1.0, 1.0));
   e.psi_rad = std::atan2(t(0, 1), t(0, 0));
-  e.phi_rad = std::atan2(t(1, 2), t(2, 2));
+  e.phi_rad = RollFromDcm(t);
   return e;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace rocket6::frames {
 
@@ -19,6 +20,10 @@ Eigen::Matrix3d DcmFromEuler321(const Euler321& e);
 /// At theta = +-pi/2 (gimbal lock) psi and phi are not separable; the split returned is the
 /// one atan2 gives from the remaining elements.
 Euler321 Euler321FromDcm(const Eigen::Matrix3d& T_BX);
+/// Its roll angle alone, phi = atan2(t23, t33), for a caller that needs no other.
+inline double RollFromDcm(const Eigen::Matrix3d& T_BX) {
+  return std::atan2(T_BX(1, 2), T_BX(2, 2));
+}
 
 /// Skew-symmetric cross-product matrix: Skew(a) * b == a.cross(b).
 Eigen::Matrix3d Skew(const Eigen::Vector3d& a);

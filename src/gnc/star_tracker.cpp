@@ -94,16 +94,25 @@ StarTracker::StarTracker(const StarTrackerParams& params, uint64_t run_seed)
 std::optional<StarFix> StarTracker::Update(core::SimTime now, double alt_m,
                                            const Eigen::Vector3d& r_I, const Eigen::Matrix3d& T_BI,
                                            const Eigen::Matrix3d& T_BIC) {
-  if (!params_.enabled) return std::nullopt;
+  if (!Due(now, alt_m)) return std::nullopt;
+  return Fix(now, r_I, T_BI, T_BIC);
+}
+
+bool StarTracker::Due(core::SimTime now, double alt_m) {
+  if (!params_.enabled) return false;
   if (!rate_) {
     // Armed at the first step boundary above the tracking altitude; the first fix comes one
     // acquisition time later, then one every update period.
     if (alt_m > params_.min_altitude_m) {
       rate_ = core::Rate{params_.update_period, now + params_.acquisition_time};
     }
-    return std::nullopt;
+    return false;
   }
-  if (!rate_->Due(now)) return std::nullopt;
+  return rate_->Due(now);
+}
+
+std::optional<StarFix> StarTracker::Fix(core::SimTime now, const Eigen::Vector3d& r_I,
+                                        const Eigen::Matrix3d& T_BI, const Eigen::Matrix3d& T_BIC) {
   const auto triad = BestStarTriad(r_I, params_.min_elevation_rad);
   if (!triad) return std::nullopt;
 

@@ -52,9 +52,15 @@ class StarTracker {
   StarTracker(const StarTrackerParams& params, uint64_t run_seed);
 
   /// Called at every step boundary; returns a fix when one is due. alt_m: altitude that
-  /// arms the tracker; T_BI: true attitude; T_BIC: the INS's.
+  /// arms the tracker; T_BI: true attitude; T_BIC: the INS's. The same as Due, then Fix.
   std::optional<StarFix> Update(core::SimTime now, double alt_m, const Eigen::Vector3d& r_I,
                                 const Eigen::Matrix3d& T_BI, const Eigen::Matrix3d& T_BIC);
+  /// The first half of Update, for a caller whose T_BIC costs something to form: arms the
+  /// tracker and says whether a fix is due at this step boundary.
+  bool Due(core::SimTime now, double alt_m);
+  /// The second half: the fix due now (nullopt when no triad of stars is in view).
+  std::optional<StarFix> Fix(core::SimTime now, const Eigen::Vector3d& r_I,
+                             const Eigen::Matrix3d& T_BI, const Eigen::Matrix3d& T_BIC);
   int fixes() const { return fixes_; }
 
  private:

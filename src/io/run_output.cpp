@@ -4,6 +4,8 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <array>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -66,15 +68,16 @@ CsvTrajectoryWriter::~CsvTrajectoryWriter() {
 
 void CsvTrajectoryWriter::Record(const sim::Observation& o) {
   // 12 significant digits: better than a millimetre in position and 1e-9 deg in latitude.
-  fmt::memory_buffer row;
-  bool first = true;
+  // std::to_chars writes what printf's %.12g does, in half the time of a format string.
+  constexpr std::size_t kMaxField = 24;  // "-1.23456789012e-308," and room to spare
+  std::array<char, std::tuple_size_v<decltype(sim::kTrajectoryColumns)> * kMaxField + 1> row;
+  char* out = row.data();
   for (const auto& c : sim::kTrajectoryColumns) {
-    if (!first) row.push_back(',');
-    first = false;
-    fmt::format_to(std::back_inserter(row), "{:.12g}", o.*(c.value));
+    out = std::to_chars(out, out + kMaxField, o.*(c.value), std::chars_format::general, 12).ptr;
+    *out++ = ',';
   }
-  row.push_back('\n');
-  std::fwrite(row.data(), 1, row.size(), f_);
+  out[-1] = '\n';
+  std::fwrite(row.data(), 1, static_cast<std::size_t>(out - row.data()), f_);
 }
 
 void CsvTrajectoryWriter::Close() {

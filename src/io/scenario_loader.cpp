@@ -208,6 +208,7 @@ vehicle::AeroTables ReadAeroConfig(const TableSet& t, const std::string& config)
   a.cn0 = t.Require2D("cn0" + config + "_vs_mach_alpha", mach, alpha, "-");
   a.clm0 = t.Require2D("clm0" + config + "_vs_mach_alpha", mach, alpha, "-");
   a.clmq_per_rad = t.Require1D("clmq" + config + "_vs_mach", mach, "per_rad");
+  vehicle::FindSharedAxes(a);
   return a;
 }
 

@@ -8,6 +8,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 
 #include "core/error.hpp"
 #include "io/text_file.hpp"
@@ -383,7 +386,26 @@ const core::Table3D& TableSet::Require3D(std::string_view name, AxisSpec x1, Axi
 }
 
 TableSet LoadTableFile(const std::string& file) {
-  return ParseTableFile(ReadUserFile(file, "table file", kMaxTableFileBytes), file);
+  std::string text = ReadUserFile(file, "table file", kMaxTableFileBytes);
+  // A campaign loads its scenario once per run, and a scenario may name one file twice (the
+  // weather deck's atmosphere and wind): the tables of the text last read from each file are
+  // kept, and a file whose text is unchanged is not parsed again. It is always read, so an
+  // edited file is seen; one entry per file name bounds the memory.
+  struct Parsed {
+    std::string text;
+    std::shared_ptr<const TableSet> tables;
+  };
+  static std::mutex mutex;
+  static std::map<std::string, Parsed> cache;
+  {
+    const std::lock_guard lock(mutex);
+    const auto it = cache.find(file);
+    if (it != cache.end() && it->second.text == text) return *it->second.tables;
+  }
+  auto tables = std::make_shared<const TableSet>(ParseTableFile(text, file));
+  const std::lock_guard lock(mutex);
+  cache[file] = Parsed{std::move(text), tables};
+  return *tables;
 }
 
 TableSet ParseTableFile(const std::string& text, const std::string& file) {

@@ -106,7 +106,8 @@ class TableSet {
 ///
 /// Strict: every key known, every number finite, breakpoints valid (core/table.hpp), the shape
 /// of the values matching the axes. Every problem throws core::InputError naming
-/// file:line:column, the key and what was expected.
+/// file:line:column, the key and what was expected. The file is read at every call; the
+/// tables of an unchanged text are parsed once per process (thread-safe).
 TableSet LoadTableFile(const std::string& file);
 
 /// As LoadTableFile, from text already in memory; file names the text in messages.

@@ -132,9 +132,8 @@ void VehicleSim::RunNavigation(const dynamics::PlantEval& e) {
       ins_.CorrectPositionVelocity(rep->estimate.head<3>(), rep->estimate.segment<3>(3));
     }
   }
-  if (star_) {
-    const gnc::NavSolution n = ins_.Solution();
-    const auto fix = star_->Update(time_, e.geodetic.alt_m, truth.r_BI_I, truth.T_BI, n.T_BI);
+  if (star_ && star_->Due(time_, e.geodetic.alt_m)) {
+    const auto fix = star_->Fix(time_, truth.r_BI_I, truth.T_BI, ins_.ComputedAttitude(truth.T_BI));
     if (fix) ins_.CorrectTilt(fix->tilt_estimate_rad);
   }
   nav_ = ins_.Solution();
@@ -306,7 +305,12 @@ void VehicleSim::Cutoff(double t_s) {
 void VehicleSim::RunTasks() {
   const auto& plant = scenario_.plant;
   const double t = time_.Seconds();
-  const dynamics::PlantEval e = dynamics::Evaluate(t, state_, plant, Inputs());
+  task_inputs_ = Inputs();
+  // What the tasks read of the evaluation is what the derivatives read, but for the air-data
+  // angles of the gust models, which are added when a gust is due.
+  task_eval_ =
+      dynamics::Evaluate(t, state_, plant, task_inputs_, dynamics::EvalPurpose::kDerivatives);
+  dynamics::PlantEval& e = task_eval_;
   RunNavigation(e);
   RunGuidance();
   const bool turbulence_due = (dryden_ && scenario_.turbulence.dryden.rate.Due(time_)) ||
@@ -315,6 +319,7 @@ void VehicleSim::RunTasks() {
   if (!turbulence_due && !control_due) return;
 
   if (turbulence_due) {
+    vehicle::AddAirDataAngles(e.air_data);
     // The gust task sees the air data without its own previous gust (the mean flow).
     const double v = e.air_data.airspeed_mps;
     if (dryden_ && dryden_->Update(time_, v)) {
@@ -361,8 +366,7 @@ void VehicleSim::RunTasks() {
   if (mode_.control == FlightControl::kRcsAttitude) {
     err = AttitudeError(frames::DcmFromEuler321(mode_.attitude_cmd), T_BD) - lead * w;
   } else if (mode_.control == FlightControl::kTvcAcceleration) {
-    const frames::Euler321 now = frames::Euler321FromDcm(T_BD);
-    err.x() = WrapAngle(mode_.attitude_cmd.phi_rad - now.phi_rad) - lead * w.x();
+    err.x() = WrapAngle(mode_.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)) - lead * w.x();
   } else if (mode_.control == FlightControl::kRcsThrustDirection) {
     if (steering_) {
       // Pitch and yaw: the rotation that turns body x onto the commanded thrust direction,
@@ -375,8 +379,8 @@ void VehicleSim::RunTasks() {
       const double angle = std::atan2(axis.norm(), u_B.x());
       const Eigen::Vector3d rot =
           axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized() * angle) : Eigen::Vector3d::Zero();
-      const frames::Euler321 now = frames::Euler321FromDcm(T_BD);
-      err = Eigen::Vector3d(WrapAngle(mode_.attitude_cmd.phi_rad - now.phi_rad), rot.y(), rot.z()) -
+      err = Eigen::Vector3d(WrapAngle(mode_.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)),
+                            rot.y(), rot.z()) -
             lead * w;
     } else {
       // Until guidance has converged: hold the commanded attitude.
@@ -395,9 +399,21 @@ void VehicleSim::Integrate() {
   const auto& plant = scenario_.plant;
   const double t_end = time_.Seconds() + scenario_.run.step.Seconds();
   double t = time_.Seconds();
+  // The tasks' evaluation serves as the first stage of the first (sub-)step when the inputs
+  // differ from those it was made under only by the RCS moment (which SetRcsMoment replaces).
+  const dynamics::PlantEval* at_start = nullptr;
+  {
+    const dynamics::PlantInputs u = Inputs();
+    if (u.stage == task_inputs_.stage && u.burning == task_inputs_.burning &&
+        u.v_gust_B_mps == task_inputs_.v_gust_B_mps) {
+      dynamics::SetRcsMoment(task_eval_, u.m_rcs_B_Nm);
+      at_start = &task_eval_;
+    }
+  }
   // Discontinuities inside the step (burn-out, cut-off) split it at their exact instants, so
   // burn and cut-off times are not rounded to the step.
-  while (true) {
+  for (bool first = true;; first = false) {
+    if (!first) at_start = nullptr;
     dynamics::PlantInputs u = Inputs();
     double t_burnout = t_end + 1.0;
     if (plant.vehicle == dynamics::VehicleModel::kSlv && u.burning) {
@@ -407,10 +423,10 @@ void VehicleSim::Integrate() {
     const double t_cut = u.burning && cutoff_time_s_ ? *cutoff_time_s_ : t_end + 1.0;
     const double t_next = std::min(t_burnout, t_cut);
     if (t_next >= t_end) {
-      dynamics::Rk4Step(t, t_end - t, plant, u, state_);
+      dynamics::Rk4Step(t, t_end - t, plant, u, state_, at_start);
       return;
     }
-    if (t_next > t) dynamics::Rk4Step(t, t_next - t, plant, u, state_);
+    if (t_next > t) dynamics::Rk4Step(t, t_next - t, plant, u, state_, at_start);
     t = std::max(t, t_next);
     if (t_cut <= t_burnout) {
       Cutoff(t);

@@ -133,6 +133,10 @@ class VehicleSim {
   std::optional<env::DrydenGust> dryden_;
   std::optional<env::MilDryden> mil_dryden_;
   Eigen::Vector3d v_gust_B_mps_ = Eigen::Vector3d::Zero();
+  // The discrete tasks' evaluation of this step's start and the inputs it was made under; the
+  // integration step's first stage reuses it unless the gust task has changed the air.
+  dynamics::PlantEval task_eval_;
+  dynamics::PlantInputs task_inputs_;
   core::Rate guidance_rate_;
   core::SimTime guidance_start_;
   gnc::LtgState ltg_state_;

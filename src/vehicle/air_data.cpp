@@ -5,6 +5,12 @@
 #include <limits>
 
 namespace rocket6::vehicle {
+namespace {
+
+// The cross flow's speed, sqrt(v^2 + w^2): the load plane is defined where it is > 0.
+double CrossFlow(const Eigen::Vector3d& v) { return std::sqrt(v.y() * v.y() + v.z() * v.z()); }
+
+}  // namespace
 
 AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
                        double speed_of_sound_mps, bool with_angles) {
@@ -12,24 +18,32 @@ AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
   a.v_BA_B = v_BA_B;
   a.airspeed_mps = v_BA_B.norm();
   if (a.airspeed_mps > 0.0) {
-    if (with_angles) {
-      a.alpha_rad = std::atan2(v_BA_B.z(), v_BA_B.x());
-      a.beta_rad = std::asin(std::clamp(v_BA_B.y() / a.airspeed_mps, -1.0, 1.0));
-    } else {
-      a.alpha_rad = a.beta_rad = std::numeric_limits<double>::quiet_NaN();
-    }
     a.alpha_total_rad = std::acos(std::clamp(v_BA_B.x() / a.airspeed_mps, -1.0, 1.0));
-    const double cross = std::sqrt(v_BA_B.y() * v_BA_B.y() + v_BA_B.z() * v_BA_B.z());
+    const double cross = CrossFlow(v_BA_B);
     if (cross > 0.0) {
-      a.phi_aero_rad = with_angles ? std::atan2(v_BA_B.y(), v_BA_B.z())
-                                   : std::numeric_limits<double>::quiet_NaN();
       a.sin_phi_aero = v_BA_B.y() / cross;
       a.cos_phi_aero = v_BA_B.z() / cross;
     }
   }
+  if (with_angles) {
+    AddAirDataAngles(a);
+  } else if (a.airspeed_mps > 0.0) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    a.alpha_rad = a.beta_rad = kNaN;
+    if (CrossFlow(a.v_BA_B) > 0.0) a.phi_aero_rad = kNaN;
+  }
   a.mach = speed_of_sound_mps > 0.0 ? a.airspeed_mps / speed_of_sound_mps : 0.0;
   a.qbar_pa = 0.5 * density_kgpm3 * a.airspeed_mps * a.airspeed_mps;
   return a;
+}
+
+void AddAirDataAngles(AirData& a) {
+  const Eigen::Vector3d& v = a.v_BA_B;
+  a.alpha_rad = a.beta_rad = a.phi_aero_rad = 0.0;
+  if (a.airspeed_mps <= 0.0) return;
+  a.alpha_rad = std::atan2(v.z(), v.x());
+  a.beta_rad = std::asin(std::clamp(v.y() / a.airspeed_mps, -1.0, 1.0));
+  if (CrossFlow(v) > 0.0) a.phi_aero_rad = std::atan2(v.y(), v.z());
 }
 
 }  // namespace rocket6::vehicle

@@ -28,4 +28,8 @@ struct AirData {
 AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
                        double speed_of_sound_mps, bool with_angles = true);
 
+/// Fills in alpha, beta and phi' of air data computed without them: the same values as
+/// ComputeAirData with with_angles = true.
+void AddAirDataAngles(AirData& a);
+
 }  // namespace rocket6::vehicle

@@ -19,7 +19,14 @@ struct AeroTables {
   core::Table2D cn0;           ///< normal force vs (Mach, total alpha deg)
   core::Table2D clm0;          ///< pitching moment about xcg_ref vs (Mach, total alpha deg)
   core::Table1D clmq_per_rad;  ///< pitch damping per rad of q d/(2V) vs Mach
+  /// Every table has the same Mach breakpoints and cn0, clm0 the same alpha breakpoints (the
+  /// SLV deck's case): SlvAero then locates Mach and alpha once instead of once per table.
+  /// Set by FindSharedAxes; false falls back to a search per table, with the same result.
+  bool shared_axes = false;
 };
+
+/// Sets t.shared_axes from the tables' breakpoints; call once the tables are filled.
+void FindSharedAxes(AeroTables& t);
 
 /// One stage of the vehicle, with everything above it. Mass properties vary linearly with the
 /// fuel expended, from "full" at ignition to "empty" at burn-out (the original's model).

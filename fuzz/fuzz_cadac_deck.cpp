@@ -1,0 +1,71 @@
+// libFuzzer target: the CADAC input-deck reader (io/cadac_deck) on arbitrary bytes, the way
+// `rocket6 run DECK.asc` reads a deck: translate it, then load each vehicle's translation with
+// the strict scenario loader. Every input must either load or be refused with
+// core::InputError; anything else (a crash, a sanitizer report, another exception, a hang) is
+// a bug. A deck the strict reader refuses is read again with --lenient, so that the warning
+// paths are reached too.
+//
+// The deck's AERO_DECK and WEATHER_DECK files map to ROCKET6_FUZZ_DATA_DIR (fuzz/data), whose
+// small tables stand in for data/, so that each input loads quickly.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include "core/error.hpp"
+#include "io/cadac_deck.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string g_deck;  // WORK/input.asc
+
+void WriteFile(const std::string& file, std::string_view text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!out) {
+    std::fprintf(stderr, "cannot write %s\n", file.c_str());
+    std::abort();
+  }
+}
+
+// Imports the deck and loads (at most four of) its vehicles; false when refused.
+bool ImportAndLoad(bool lenient) {
+  rocket6::io::CadacImportOptions options;
+  options.lenient = lenient;
+  options.data_dir = ROCKET6_FUZZ_DATA_DIR;
+  try {
+    const rocket6::io::CadacDeck deck = rocket6::io::ImportCadacDeck(g_deck, options);
+    for (std::size_t v = 0; v < deck.vehicles.size() && v < 4; ++v) {
+      rocket6::io::LoadCadacScenario(deck, v, {});
+    }
+  } catch (const rocket6::core::InputError&) {
+    return false;  // a refusal with a message: what bad input must get
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  std::string work = (fs::temp_directory_path() / "rocket6_fuzz_deck_XXXXXX").string();
+  if (::mkdtemp(work.data()) == nullptr) {
+    std::perror("mkdtemp");
+    std::abort();
+  }
+  g_deck = (fs::path(work) / "input.asc").string();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  WriteFile(g_deck, std::string_view(reinterpret_cast<const char*>(data), size));
+  if (!ImportAndLoad(false)) ImportAndLoad(true);
+  return 0;
+}

@@ -1,0 +1,140 @@
+// The shortcuts taken for speed (issue 8) against the long way round, to the last bit: one
+// search on an axis that several tables share, the discrete tasks' evaluation reused as the
+// first Runge-Kutta stage, air-data angles added on demand, the nozzle on its axis without
+// trigonometry, and the table files parsed once per text.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/error.hpp"
+#include "dynamics/plant.hpp"
+#include "io/scenario_loader.hpp"
+#include "io/table_files.hpp"
+#include "sim/vehicle_sim.hpp"
+#include "vehicle/air_data.hpp"
+#include "vehicle/slv.hpp"
+
+namespace rocket6 {
+namespace {
+
+const char* kFull = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml";
+
+// Bitwise equality of doubles (NaN equal to NaN of the same bits), with the difference shown.
+#define EXPECT_SAME(a, b)                                   \
+  EXPECT_TRUE(std::memcmp(&(a), &(b), sizeof(double)) == 0) \
+      << #a " = " << (a) << ", " #b " = " << (b) << " (difference " << (a) - (b) << ")"
+
+TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
+  const io::LoadedScenario l = io::LoadScenario(kFull, {});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const auto& stage : l.scenario.plant.slv.stages) {
+    ASSERT_TRUE(stage.aero.shared_axes) << "the SLV deck's tables share their axes";
+    vehicle::AeroTables separate = stage.aero;
+    separate.shared_axes = false;
+    for (int i = 0; i < 2000; ++i) {
+      // Mach 0 to 30 and alpha 0 to 25 deg: inside, on and beyond the breakpoints.
+      const double mach = 15.0 + 15.0 * u(rng);
+      const Eigen::Vector3d v_B(std::cos(0.22 * (1 + u(rng))), 0.3 * u(rng), 0.3 * u(rng));
+      vehicle::AirData air = vehicle::ComputeAirData(300.0 * mach * v_B.normalized(), 0.1, 300.0);
+      if (i % 50 == 0) air.mach = std::round(mach);  // exactly on a breakpoint, often
+      const Eigen::Vector3d w(0.01 * u(rng), 0.02 * u(rng), 0.02 * u(rng));
+      const auto a = vehicle::SlvAero(stage.aero, air, w, 7.0, stage.xcg_ref_m, 2.032, i % 2);
+      const auto b = vehicle::SlvAero(separate, air, w, 7.0, stage.xcg_ref_m, 2.032, i % 2);
+      EXPECT_SAME(a.cx, b.cx);
+      EXPECT_SAME(a.cy, b.cy);
+      EXPECT_SAME(a.cz, b.cz);
+      EXPECT_SAME(a.cm, b.cm);
+      EXPECT_SAME(a.cn_yaw, b.cn_yaw);
+    }
+  }
+}
+
+TEST(Shortcuts, AnglesOnDemandAreThoseOfTheFullAirData) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    Eigen::Vector3d v(300 * u(rng), 30 * u(rng), 30 * u(rng));
+    if (i % 100 == 0) v.y() = v.z() = 0.0;  // no cross flow
+    if (i == 500) v.setZero();              // no airspeed
+    const vehicle::AirData full = vehicle::ComputeAirData(v, 1.2, 340.0, true);
+    vehicle::AirData later = vehicle::ComputeAirData(v, 1.2, 340.0, false);
+    vehicle::AddAirDataAngles(later);
+    EXPECT_SAME(full.alpha_rad, later.alpha_rad);
+    EXPECT_SAME(full.beta_rad, later.beta_rad);
+    EXPECT_SAME(full.phi_aero_rad, later.phi_aero_rad);
+    EXPECT_SAME(full.alpha_total_rad, later.alpha_total_rad);
+  }
+}
+
+TEST(Shortcuts, NozzleOnItsAxisWithoutTrigonometry) {
+  for (const double eta : {0.0, -0.0, 0.01}) {
+    for (const double zeta : {0.0, -0.0, -0.02}) {
+      const vehicle::Loads l = vehicle::NozzleLoads(5e5, eta, zeta, 16.84, 7.0);
+      // The formula with every sine and cosine taken.
+      const Eigen::Vector3d f =
+          5e5 * Eigen::Vector3d(std::cos(eta) * std::cos(zeta), std::cos(eta) * std::sin(zeta),
+                                -std::sin(eta));
+      const Eigen::Vector3d m(0.0, (16.84 - 7.0) * f.z(), -(16.84 - 7.0) * f.y());
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_SAME(l.f_B_N[k], f[k]);
+        EXPECT_SAME(l.m_B_Nm[k], m[k]);
+      }
+    }
+  }
+}
+
+TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
+  // A state of the full-error ascent in the pitch program (nozzle deflected, wind, gust).
+  const io::LoadedScenario l = io::LoadScenario(kFull, {"simulation.end_time_s=20"});
+  sim::VehicleSim sim(l.scenario, nullptr);
+  sim.RunToEnd();
+  const dynamics::PlantParams& p = l.scenario.plant;
+  dynamics::PlantInputs u;
+  u.stage = 0;
+  u.burning = true;
+  u.eta_cmd_rad = 0.01;
+  u.zeta_cmd_rad = -0.004;
+  u.v_gust_B_mps = Eigen::Vector3d(0.1, -0.3, 0.2);
+  const double t = sim.time().Seconds();
+  // Evaluated under an old RCS moment, then given the new one, as the tasks and the step do.
+  dynamics::PlantInputs old = u;
+  old.m_rcs_B_Nm = Eigen::Vector3d(100.0, 0.0, -2e5);
+  u.m_rcs_B_Nm = Eigen::Vector3d(-100.0, 2e5, 0.0);
+  dynamics::PlantEval e = dynamics::Evaluate(t, sim.state(), p, old);
+  dynamics::SetRcsMoment(e, u.m_rcs_B_Nm);
+  dynamics::ContinuousState a = sim.state(), b = sim.state();
+  dynamics::Rk4Step(t, 0.005, p, u, a, &e);
+  dynamics::Rk4Step(t, 0.005, p, u, b);
+  for (int i = 0; i < a.x.size(); ++i) EXPECT_SAME(a.x[i], b.x[i]) << "state element " << i;
+  EXPECT_GT((a.x - sim.state().x).norm(), 0.0);
+}
+
+TEST(Shortcuts, TableFileParsedOncePerTextAndEditsAreSeen) {
+  const auto dir = std::filesystem::temp_directory_path() / "rocket6_test_table_cache";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "tables.yaml").string();
+  const auto write = [&](double v) {
+    std::ofstream(file) << "format: rocket6-tables-v1\nheader: {source_file: test}\ntables:\n"
+                           "  - name: t\n    value_unit: m\n"
+                           "    axes: [{name: alt_m, unit: m, breakpoints: [0, 1]}]\n"
+                           "    values: [0, "
+                        << v << "]\n";
+  };
+  write(2.0);
+  EXPECT_EQ(io::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 1.0);
+  EXPECT_EQ(io::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 1.0);
+  write(4.0);
+  EXPECT_EQ(io::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 2.0);
+  // A bad text after a good one is refused, not answered from the cache.
+  std::ofstream(file) << "format: rocket6-tables-v1\n";
+  EXPECT_THROW(io::LoadTableFile(file), core::InputError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rocket6
