@@ -70,10 +70,11 @@ add_library(rocket6_io src/io/yaml_reader.cpp src/io/text_file.cpp src/io/csv.cp
                       src/io/run_output.cpp
                       src/io/cadac_tables.cpp src/io/table_files.cpp src/io/deck_convert.cpp
                       src/io/cadac_deck.cpp)
-target_link_libraries(rocket6_io PUBLIC rocket6_sim yaml-cpp nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(rocket6_io PUBLIC rocket6_sim yaml-cpp nlohmann_json::nlohmann_json
+                                        Threads::Threads)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
-find_package(Threads REQUIRED)
 add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistics.cpp
                       src/mc/progress.cpp)
 target_link_libraries(rocket6_mc PUBLIC rocket6_io Threads::Threads)

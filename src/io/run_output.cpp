@@ -54,38 +54,82 @@ void OutputDirectory::Commit() {
   if (had_old) fs::remove_all(old_dir, ec);
 }
 
-CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& file) : file_(file) {
+CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& file)
+    : file_(file), queue_(kQueueSize) {
   f_ = std::fopen(file.c_str(), "w");
   if (f_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", file));
   std::vector<const char*> names;
   for (const auto& c : sim::kTrajectoryColumns) names.push_back(c.name);
   fmt::print(f_, "{}\n", fmt::join(names, ","));
+  writer_ = std::thread([this] { WriteRows(); });
 }
 
 CsvTrajectoryWriter::~CsvTrajectoryWriter() {
+  Stop();
   if (f_ != nullptr) std::fclose(f_);
 }
 
 void CsvTrajectoryWriter::Record(const sim::Observation& o) {
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return count_ < kQueueSize; });
+    queue_[(head_ + count_) % kQueueSize] = o;
+    ++count_;
+  }
+  changed_.notify_all();
+}
+
+void CsvTrajectoryWriter::WriteRows() {
   // 12 significant digits: better than a millimetre in position and 1e-9 deg in latitude.
   // std::to_chars writes what printf's %.12g does, in half the time of a format string.
   constexpr std::size_t kMaxField = 24;  // "-1.23456789012e-308," and room to spare
   std::array<char, std::tuple_size_v<decltype(sim::kTrajectoryColumns)> * kMaxField + 1> row;
-  char* out = row.data();
-  for (const auto& c : sim::kTrajectoryColumns) {
-    out = std::to_chars(out, out + kMaxField, o.*(c.value), std::chars_format::general, 12).ptr;
-    *out++ = ',';
+  while (true) {
+    std::size_t first, n;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return count_ > 0 || closing_; });
+      if (count_ == 0) return;  // closing, and everything written
+      first = head_;
+      n = count_;
+    }
+    // The n samples from `first` are this thread's until it hands them back below.
+    for (std::size_t k = 0; k < n; ++k) {
+      const sim::Observation& o = queue_[(first + k) % kQueueSize];
+      char* out = row.data();
+      for (const auto& c : sim::kTrajectoryColumns) {
+        out = std::to_chars(out, out + kMaxField, o.*(c.value), std::chars_format::general, 12).ptr;
+        *out++ = ',';
+      }
+      out[-1] = '\n';
+      const auto size = static_cast<std::size_t>(out - row.data());
+      if (std::fwrite(row.data(), 1, size, f_) != size) write_failed_ = true;
+    }
+    {
+      const std::lock_guard lock(mutex_);
+      head_ = (head_ + n) % kQueueSize;
+      count_ -= n;
+    }
+    changed_.notify_all();
   }
-  out[-1] = '\n';
-  std::fwrite(row.data(), 1, static_cast<std::size_t>(out - row.data()), f_);
+}
+
+void CsvTrajectoryWriter::Stop() {
+  if (!writer_.joinable()) return;
+  {
+    const std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  writer_.join();
 }
 
 void CsvTrajectoryWriter::Close() {
-  if (f_ != nullptr && std::fclose(f_) != 0) {
-    f_ = nullptr;
-    throw std::runtime_error(fmt::format("error writing {}", file_));
-  }
+  Stop();
+  if (f_ == nullptr) return;
+  const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
+  if (write_failed_ || !closed) throw std::runtime_error(fmt::format("error writing {}", file_));
 }
 
 nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim& sim,

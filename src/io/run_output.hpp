@@ -1,8 +1,12 @@
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "sim/vehicle_sim.hpp"
 
@@ -29,16 +33,33 @@ class OutputDirectory {
 };
 
 /// Writes trajectory.csv: the header of sim::kTrajectoryColumns, then one row per sample.
+/// The rows are formatted and written by a thread of the writer's own, so that a run's
+/// simulation does not wait for its text output: Record copies the sample into a bounded
+/// queue (allocated once; it waits only when the queue is full) and returns.
 class CsvTrajectoryWriter : public sim::Recorder {
  public:
   explicit CsvTrajectoryWriter(const std::string& file);
   ~CsvTrajectoryWriter() override;
+  CsvTrajectoryWriter(const CsvTrajectoryWriter&) = delete;
+  CsvTrajectoryWriter& operator=(const CsvTrajectoryWriter&) = delete;
   void Record(const sim::Observation& o) override;
+  /// Writes what is queued and closes the file; throws when anything could not be written.
   void Close();
 
  private:
+  void WriteRows();  // the writer thread
+  void Stop();       // lets the writer thread finish the queue and joins it
+
+  static constexpr std::size_t kQueueSize = 512;
   std::FILE* f_ = nullptr;
   std::string file_;
+  std::vector<sim::Observation> queue_;  ///< a ring of kQueueSize samples
+  std::size_t head_ = 0, count_ = 0;     ///< guarded by mutex_
+  bool closing_ = false;                 ///< guarded by mutex_
+  bool write_failed_ = false;            ///< set by the writer thread
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::thread writer_;
 };
 
 /// summary.json content: status, events, final state, wall time.

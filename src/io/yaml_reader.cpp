@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <sstream>
 
@@ -579,6 +580,14 @@ class YamlChecker : public YAML::EventHandler {
 
 YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   CheckText(text, file);
+  // The check and the node tree are two passes of yaml-cpp's parser over the same text. On a
+  // large text (the aero deck) the tree is built on a second thread while this one checks;
+  // the check's verdict still comes first, as when the passes run one after the other.
+  constexpr std::size_t kParallelBytes = 16u << 10;
+  std::future<YAML::Node> tree;
+  if (text.size() >= kParallelBytes) {
+    tree = std::async(std::launch::async, [&text] { return YAML::Load(text); });
+  }
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
@@ -599,7 +608,7 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
                              "a second YAML document (or text after the end of the first): "
                              "the file must hold exactly one");
     }
-    return YAML::Load(text);
+    return tree.valid() ? tree.get() : YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file".
     throw core::InputError({file, e.mark.line + 1, e.mark.column + 1, ""},
