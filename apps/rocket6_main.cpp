@@ -342,6 +342,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set,-s", run.sets,
                       "Override a scenario value, e.g. --set simulation.step_s=0.002 "
                       "(repeatable; value parsed as YAML, validated like the file)");
+  std::optional<double> run_step, mc_step;
+  constexpr const char* kStepHelp =
+      "Integration step and control period, both S seconds, as the original's int_step: the "
+      "same as --set simulation.step_s=S --set control.period_s=S. 0.005 keeps the insertion "
+      "within the guidance goal at a fifth of the time of the scenarios' 0.001 "
+      "(docs/performance.md)";
+  run_cmd->add_option("--step", run_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
   run_cmd->add_option("--mc-run", run.mc_run,
                       "Replay run K of a Monte Carlo campaign ('rocket6 mc'): the same draws and "
@@ -389,6 +396,7 @@ int main(int argc, char** argv) {
       ->add_option("--traces", mc.traces,
                    "Keep the trajectories of the first N runs in traces/ (default 5)")
       ->check(CLI::Range(0, 100000));
+  mc_cmd->add_option("--step", mc_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
   mc_cmd->add_flag("--quiet,-q", mc.quiet, "No progress and no summary");
 
   ConvertOptions aero, weather;
@@ -424,6 +432,14 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitInputError;
   }
+  // --step comes first, so that an explicit --set of either key has the last word.
+  const auto with_step = [](std::vector<std::string>& sets, const std::optional<double>& step) {
+    if (!step) return;
+    const std::string s = fmt::format("{}", *step);
+    sets.insert(sets.begin(), {"simulation.step_s=" + s, "control.period_s=" + s});
+  };
+  with_step(run.sets, run_step);
+  with_step(mc.sets, mc_step);
 
   try {
     if (*run_cmd) return Run(run);

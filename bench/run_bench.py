@@ -129,14 +129,21 @@ def table(rec):
         for r in w["step_study"]:
             ins = r["insertion"]
             lines.append(
-                f"{r['step_s'] * 1e3:26.0f} {fmt_ms(r['wall_s']['median'])} "
+                f"{r['step_s'] * 1e3:26g} {fmt_ms(r['wall_s']['median'])} "
                 f"{fmt_ms(r['wall_s']['min'])} {fmt_ms(r['wall_s']['max'])} {ins['steps']:8d}"
                 f"  {ins['radius_error_m']:.4f} m, {ins['speed_error_mps']:.4f} m/s, "
                 f"{ins['flight_path_angle_error_deg']:.5f} deg, {ins['beco_time_s']:.4f} s")
+            for q in r.get("perturbed", []):
+                i = q["insertion"]
+                lines.append(
+                    f"{'  launch alt ' + str(q['alt_m']) + ' m':26} {'':35}  "
+                    f"{i['radius_error_m']:.4f} m, {i['speed_error_mps']:.4f} m/s, "
+                    f"{i['flight_path_angle_error_deg']:.5f} deg, {i['beco_time_s']:.4f} s")
     if "mc" in w:
         mc = w["mc"]
         lines.append("")
-        lines.append(f"Monte Carlo, {mc['runs']} runs of {mc['scenario']}:")
+        lines.append(f"Monte Carlo, {mc['runs']} runs of {mc['scenario']} "
+                     f"{' '.join(mc.get('sets', []))}:")
         for t in (1, 2):
             x = mc[f"threads_{t}"]
             lines.append(f"  {t} thread(s): wall {x['wall_s']['median']:.3f} s "

@@ -5,13 +5,17 @@ Each figure comes from running `rocket6` as a whole process, as a user does, wit
 outputs (trajectory.csv, summary.json, scenario_effective.yaml; for campaigns runs.csv,
 statistics.json and the traces):
 
-  runs        the ideal and the full-error insertion, N times each: wall and user CPU time
-              (median, min, max), simulated seconds per wall second, peak RSS, and the
-              insertion errors from summary.json (identical in every repeat: checked);
-  step_study  the ideal insertion at integration and control steps of 1, 2 and 5 ms (guidance
-              stays at 10 ms and recording at 0.1 s, whole multiples of each): errors and time;
-  mc          campaigns of the full-error insertion on 1 and 2 threads: runs per second and
-              parallel efficiency (t1 / t2) / 2;
+  runs        the ideal and the full-error insertion, N times each, at the scenarios' 1 ms
+              and at the fast step (--step 0.005: integration step and control period 5 ms):
+              wall and user CPU time (median, min, max), simulated seconds per wall second,
+              peak RSS, and the insertion errors from summary.json (identical in every repeat:
+              checked);
+  step_study  the ideal insertion at integration and control steps of 1, 2, 2.5, 5 and 10 ms
+              (guidance stays at 10 ms and recording at 0.1 s, whole multiples of each), each
+              also from a launch altitude 0.5 m lower and higher (how robust the errors are to
+              a small change of the path): errors and time;
+  mc          campaigns of the full-error insertion at the fast step on 1 and 2 threads: runs
+              per second and parallel efficiency (t1 / t2) / 2;
   memory      peak RSS of campaigns of two sizes (short runs), to show that it does not grow
               with the number of runs.
 
@@ -34,6 +38,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IDEAL = "scenarios/slv_insertion_ideal.yaml"
 FULL = "scenarios/slv_insertion.yaml"
+FAST = ("simulation.step_s=0.005", "control.period_s=0.005")  # what --step 0.005 sets
 
 
 def spread(values):
@@ -134,10 +139,10 @@ def campaign(rocket6, scratch, runs, threads, sets=()):
 
 
 def mc_throughput(rocket6, scratch, runs, repeats):
-    out = {"scenario": FULL, "runs": runs, "load_avg_start": load()}
+    out = {"scenario": FULL, "sets": list(FAST), "runs": runs, "load_avg_start": load()}
     walls = {}
     for threads in (1, 2):
-        samples = [campaign(rocket6, scratch, runs, threads) for _ in range(repeats)]
+        samples = [campaign(rocket6, scratch, runs, threads, FAST) for _ in range(repeats)]
         w = [s["wall_s"] for s in samples]
         walls[threads] = statistics.median(w)
         out[f"threads_{threads}"] = {
@@ -168,7 +173,8 @@ def main():
     ap.add_argument("--rocket6", default=os.path.join(ROOT, "build/bench/rocket6"))
     ap.add_argument("--repeats", type=int, default=7, help="whole runs per scenario")
     ap.add_argument("--step-repeats", type=int, default=3, help="runs per step size")
-    ap.add_argument("--steps", default="0.001,0.002,0.005", help="step sizes of the study, s")
+    ap.add_argument("--steps", default="0.001,0.002,0.0025,0.005,0.01",
+                    help="step sizes of the study, s")
     ap.add_argument("--mc-runs", type=int, default=20, help="runs per throughput campaign")
     ap.add_argument("--mc-repeats", type=int, default=3, help="campaigns per thread count")
     ap.add_argument("--rss-runs", default="20,200", help="campaign sizes of the memory figure")
@@ -185,7 +191,9 @@ def main():
         if "runs" in sections:
             results["runs"] = {
                 "ideal": repeat_runs(rocket6, IDEAL, scratch, args.repeats),
+                "ideal_fast_step": repeat_runs(rocket6, IDEAL, scratch, args.repeats, FAST),
                 "full_errors": repeat_runs(rocket6, FULL, scratch, args.repeats),
+                "full_errors_fast_step": repeat_runs(rocket6, FULL, scratch, args.repeats, FAST),
             }
         if "step_study" in sections:
             study = []
@@ -193,6 +201,12 @@ def main():
                 sets = [f"simulation.step_s={h}", f"control.period_s={h}"]
                 r = repeat_runs(rocket6, IDEAL, scratch, args.step_repeats, sets)
                 r["step_s"] = float(h)
+                # The same step from a launch altitude 0.5 m off (once each): the spread of
+                # the errors under a small change of the path.
+                r["perturbed"] = []
+                for alt in (99.5, 100.5):
+                    p = repeat_runs(rocket6, IDEAL, scratch, 1, sets + [f"initial.alt_m={alt}"])
+                    r["perturbed"].append({"alt_m": alt, "insertion": p["insertion"]})
                 study.append(r)
             results["step_study"] = study
         if "mc" in sections:

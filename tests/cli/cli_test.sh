@@ -86,5 +86,17 @@ for opt in --out --set --quiet; do check "run --help mentions $opt" grep -q -- "
 "$bin" 2>/dev/null
 check "no subcommand is a usage error" test $? -eq 2
 
+# --step sets the integration step and the control period together; an explicit --set wins.
+"$bin" run "$scenario" --out "$work/step" --quiet --step 0.005 --set simulation.end_time_s=2
+check "--step run exits 0" test $? -eq 0
+check "--step shows as the step" grep -qE '^  step_s: 0\.0050*1?$' "$work/step/scenario_effective.yaml"
+check "--step shows as the control period" \
+  grep -qE '^  period_s: 0\.0050*1?$' "$work/step/scenario_effective.yaml"
+"$bin" run "$scenario" --out "$work/step2" --quiet --step 0.005 --set simulation.step_s=0.0025 \
+  --set simulation.end_time_s=2
+check "--set after --step wins" grep -qE '^  step_s: 0\.00250*1?$' "$work/step2/scenario_effective.yaml"
+"$bin" run "$scenario" --out "$work/step3" --quiet --step 0 2>/dev/null
+check "--step 0 is a usage error" test $? -eq 2
+
 echo "$passes passed, $failures failed"
 test $failures -eq 0
