@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, clang with ASan and UBSan, in build/fuzz) and runs each
 # for SECONDS seconds in one process, then prints the executions per target.
-# Usage: scripts/fuzz.sh SECONDS [TARGET...]   (targets: scenario_yaml cadac_deck cadac_table table_file)
+# Usage: scripts/fuzz.sh SECONDS [TARGET...]
+#   (targets: scenario_yaml cadac_deck cadac_table table_file; default all four)
 #   JOBS=N         build parallelism (default 1)
 #   FUZZ_BUILD=DIR build directory (default build/fuzz)
 #   RUNS=N         stop each target after N executions instead (SECONDS still caps the time)
+#   MAX_LEN=N      largest input in bytes (default 65536; smaller is faster for the deck readers)
 # Seeds: fuzz/corpus/<target>/ and the shipped files (scenarios/, data/slv/, and the original's
 # decks in ../shared/reference/rocket6g when present); what the fuzzer adds goes to
 # FUZZ_BUILD/corpus/<target>/, crashes to FUZZ_BUILD/artifacts/<target>/. Exit status 1 when a
@@ -50,7 +52,8 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for $seconds s (log $log)"
   status=0
   start=$SECONDS
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -runs="${RUNS:--1}" -max_len=65536 \
+  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -runs="${RUNS:--1}" \
+    -max_len="${MAX_LEN:-65536}" \
     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -dict="fuzz/$t.dict" \
     -artifact_prefix="$artifacts" "$corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
   elapsed=$((SECONDS - start))
