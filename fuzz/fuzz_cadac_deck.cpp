@@ -7,18 +7,16 @@
 //
 // The deck's AERO_DECK and WEATHER_DECK files map to ROCKET6_FUZZ_DATA_DIR (fuzz/data), whose
 // small tables stand in for data/, so that each input loads quickly.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
 
 #include "core/error.hpp"
+#include "fuzz_files.hpp"
 #include "io/cadac_deck.hpp"
 
 namespace {
@@ -26,15 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string g_deck;  // WORK/input.asc
-
-void WriteFile(const std::string& file, std::string_view text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) {
-    std::fprintf(stderr, "cannot write %s\n", file.c_str());
-    std::abort();
-  }
-}
 
 // Imports the deck and loads (at most four of) its vehicles; false when refused.
 bool ImportAndLoad(bool lenient) {
@@ -55,17 +44,13 @@ bool ImportAndLoad(bool lenient) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
-  std::string work = (fs::temp_directory_path() / "rocket6_fuzz_deck_XXXXXX").string();
-  if (::mkdtemp(work.data()) == nullptr) {
-    std::perror("mkdtemp");
-    std::abort();
-  }
-  g_deck = (fs::path(work) / "input.asc").string();
+  const fs::path work = rocket6::fuzz::MakeWorkDir("rocket6_fuzz_deck_");
+  g_deck = (work / "input.asc").string();
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  WriteFile(g_deck, std::string_view(reinterpret_cast<const char*>(data), size));
+  rocket6::fuzz::WriteFile(g_deck, std::string_view(reinterpret_cast<const char*>(data), size));
   if (!ImportAndLoad(false)) ImportAndLoad(true);
   return 0;
 }

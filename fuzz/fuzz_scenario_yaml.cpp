@@ -8,19 +8,17 @@
 // fuzzer reaches ApplyOverrides too. The scenario file lies in WORK/scenarios/ with WORK/data
 // linking to fuzz/data (ROCKET6_FUZZ_DATA_DIR), whose small tables stand in for data/ so
 // that the seeds' "../data/slv/..." paths resolve and each input loads quickly.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/error.hpp"
+#include "fuzz_files.hpp"
 #include "io/scenario_loader.hpp"
 
 namespace {
@@ -29,15 +27,6 @@ namespace fs = std::filesystem;
 
 std::string g_scenario;   // WORK/scenarios/input.yaml
 std::string g_effective;  // WORK/scenarios/effective.yaml
-
-void WriteFile(const std::string& file, std::string_view text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) {
-    std::fprintf(stderr, "cannot write %s\n", file.c_str());
-    std::abort();
-  }
-}
 
 // The "#set: path=value" lines at the start of text, as --set overrides.
 std::vector<std::string> Overrides(std::string_view text) {
@@ -57,21 +46,17 @@ std::vector<std::string> Overrides(std::string_view text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
-  std::string work = (fs::temp_directory_path() / "rocket6_fuzz_scenario_XXXXXX").string();
-  if (::mkdtemp(work.data()) == nullptr) {
-    std::perror("mkdtemp");
-    std::abort();
-  }
-  fs::create_directory(fs::path(work) / "scenarios");
-  fs::create_directory_symlink(ROCKET6_FUZZ_DATA_DIR, fs::path(work) / "data");
-  g_scenario = (fs::path(work) / "scenarios" / "input.yaml").string();
-  g_effective = (fs::path(work) / "scenarios" / "effective.yaml").string();
+  const fs::path work = rocket6::fuzz::MakeWorkDir("rocket6_fuzz_scenario_");
+  fs::create_directory(work / "scenarios");
+  fs::create_directory_symlink(ROCKET6_FUZZ_DATA_DIR, work / "data");
+  g_scenario = (work / "scenarios" / "input.yaml").string();
+  g_effective = (work / "scenarios" / "effective.yaml").string();
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  WriteFile(g_scenario, text);
+  rocket6::fuzz::WriteFile(g_scenario, text);
   std::string effective;
   try {
     const rocket6::io::LoadedScenario loaded =
@@ -80,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const rocket6::core::InputError&) {
     return 0;  // a refusal with a message: what bad input must get
   }
-  WriteFile(g_effective, effective);
+  rocket6::fuzz::WriteFile(g_effective, effective);
   try {
     rocket6::io::LoadScenario(g_effective, {});
   } catch (const rocket6::core::InputError& e) {
