@@ -12,6 +12,8 @@
 #include <fstream>
 #include <future>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "io/dispersion.hpp"
@@ -583,12 +585,23 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   // The check and the node tree are two passes of yaml-cpp's parser over the same text. On a
   // large text (the aero deck) the tree is built on a second thread while this one checks;
   // the check's verdict still comes first, as when the passes run one after the other.
+  // A campaign reads its scenario once per run: the check of a text that has passed it is
+  // not repeated (it depends on the text alone). One text per file name is remembered.
+  static std::mutex checked_mutex;
+  static std::map<std::string, std::string> checked;  // file -> text that passed
+  bool known_good = false;
+  {
+    const std::lock_guard lock(checked_mutex);
+    const auto it = checked.find(file);
+    known_good = it != checked.end() && it->second == text;
+  }
   constexpr std::size_t kParallelBytes = 16u << 10;
   std::future<YAML::Node> tree;
-  if (text.size() >= kParallelBytes) {
+  if (!known_good && text.size() >= kParallelBytes) {
     tree = std::async(std::launch::async, [&text] { return YAML::Load(text); });
   }
   try {
+    if (known_good) return YAML::Load(text);
     std::istringstream in(text);
     YAML::Parser parser(in);
     YamlChecker checker(text, file);
@@ -608,7 +621,10 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
                              "a second YAML document (or text after the end of the first): "
                              "the file must hold exactly one");
     }
-    return tree.valid() ? tree.get() : YAML::Load(text);
+    YAML::Node root = tree.valid() ? tree.get() : YAML::Load(text);
+    const std::lock_guard lock(checked_mutex);
+    checked[file] = text;
+    return root;
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file".
     throw core::InputError({file, e.mark.line + 1, e.mark.column + 1, ""},
