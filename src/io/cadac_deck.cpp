@@ -485,7 +485,12 @@ class State {
     return x ? x->line : 0;
   }
   int Int(const std::string& n, int def) const {
-    return static_cast<int>(Get(n, def));  // the original truncates int variables
+    const double v = Get(n, def);
+    // A mode flag or a count: small, or it would not fit an int (found by fuzzing: 1e308).
+    if (!(std::abs(v) < 1e6)) {
+      p_.Fail(Line(n), n, fmt::format("expected a mode number or a count, got {}", Num(v)));
+    }
+    return static_cast<int>(v);  // the original truncates int variables
   }
   // The value's YAML: its distribution or its number.
   std::string Yaml(const std::string& n, double def) const {
