@@ -70,13 +70,17 @@ CsvTrajectoryWriter::~CsvTrajectoryWriter() {
 }
 
 void CsvTrajectoryWriter::Record(const sim::Observation& o) {
+  bool wake;
   {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [this] { return count_ < kQueueSize; });
     queue_[(head_ + count_) % kQueueSize] = o;
     ++count_;
+    // The writer is woken for batches, not for every row: a wake-up per row costs more than
+    // the row (thousands of context switches a run).
+    wake = count_ == kBatch;
   }
-  changed_.notify_all();
+  if (wake) changed_.notify_all();
 }
 
 void CsvTrajectoryWriter::WriteRows() {
@@ -88,7 +92,7 @@ void CsvTrajectoryWriter::WriteRows() {
     std::size_t first, n;
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return count_ > 0 || closing_; });
+      changed_.wait(lock, [this] { return count_ >= kBatch || closing_; });
       if (count_ == 0) return;  // closing, and everything written
       first = head_;
       n = count_;

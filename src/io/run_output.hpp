@@ -51,6 +51,7 @@ class CsvTrajectoryWriter : public sim::Recorder {
   void Stop();       // lets the writer thread finish the queue and joins it
 
   static constexpr std::size_t kQueueSize = 512;
+  static constexpr std::size_t kBatch = 128;  ///< rows the writer thread waits for
   std::FILE* f_ = nullptr;
   std::string file_;
   std::vector<sim::Observation> queue_;  ///< a ring of kQueueSize samples
