@@ -231,6 +231,14 @@ double MapReader::ToNumber(const YAML::Node& n, const std::string& key, const Ra
   return v;
 }
 
+namespace {
+
+// A number as the effective configuration shows it: the shortest text that reads back as the
+// same double (yaml-cpp's own conversion writes 17 digits: 0.0050000000000000001).
+YAML::Node NumberNode(double v) { return YAML::Node(fmt::format("{}", v)); }
+
+}  // namespace
+
 double MapReader::Number(const std::string& key, double default_value, const Range& range) {
   Ask(key);
   double v = default_value;
@@ -238,7 +246,7 @@ double MapReader::Number(const std::string& key, double default_value, const Ran
     e->used = true;
     v = ToNumber(e->value, key, range);
   }
-  effective_[key] = v;
+  effective_[key] = NumberNode(v);
   return v;
 }
 
@@ -332,7 +340,7 @@ Eigen::Vector3d MapReader::Vector3(const std::string& key, const Eigen::Vector3d
     }
   }
   YAML::Node seq(YAML::NodeType::Sequence);
-  for (int i = 0; i < 3; ++i) seq.push_back(v[i]);
+  for (int i = 0; i < 3; ++i) seq.push_back(NumberNode(v[i]));
   seq.SetStyle(YAML::EmitterStyle::Flow);
   effective_[key] = seq;
   return v;
