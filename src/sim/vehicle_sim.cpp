@@ -399,8 +399,10 @@ void VehicleSim::Integrate() {
   const auto& plant = scenario_.plant;
   const double t_end = time_.Seconds() + scenario_.run.step.Seconds();
   double t = time_.Seconds();
-  // The tasks' evaluation serves as the first stage of the first (sub-)step when the inputs
-  // differ from those it was made under only by the RCS moment (which SetRcsMoment replaces).
+  // The tasks' evaluation serves as the first stage of the first (sub-)step. Of the inputs,
+  // an evaluation reads the stage, the burning flag, the gust and the RCS moment (the nozzle
+  // commands only enter the derivatives): the first three must be those it was made under,
+  // the RCS moment the tasks have just chosen is put in by SetRcsMoment.
   const dynamics::PlantEval* at_start = nullptr;
   {
     const dynamics::PlantInputs u = Inputs();
