@@ -390,7 +390,7 @@ TableSet LoadTableFile(const std::string& file) {
   // A campaign loads its scenario once per run, and a scenario may name one file twice (the
   // weather deck's atmosphere and wind): the tables of the text last read from each file are
   // kept, and a file whose text is unchanged is not parsed again. It is always read, so an
-  // edited file is seen; one entry per file name bounds the memory.
+  // edited file is seen; one entry per file name, and at most 16 names, bound the memory.
   struct Parsed {
     std::string text;
     std::shared_ptr<const TableSet> tables;
@@ -404,6 +404,8 @@ TableSet LoadTableFile(const std::string& file) {
   }
   auto tables = std::make_shared<const TableSet>(ParseTableFile(text, file));
   const std::lock_guard lock(mutex);
+  if (cache.size() >= 16 && cache.find(file) == cache.end())
+    cache.clear();  // a bound, not a policy
   cache[file] = Parsed{std::move(text), tables};
   return *tables;
 }

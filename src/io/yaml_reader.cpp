@@ -8,11 +8,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <limits>
-#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -594,14 +594,15 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   // large text (the aero deck) the tree is built on a second thread while this one checks;
   // the check's verdict still comes first, as when the passes run one after the other.
   // A campaign reads its scenario once per run: the check of a text that has passed it is
-  // not repeated (it depends on the text alone). One text per file name is remembered.
+  // not repeated (the verdict depends on the text alone, not on the file's name, which for a
+  // translated deck is new at every load). The last few texts are remembered, no more.
+  constexpr std::size_t kRemembered = 4;
   static std::mutex checked_mutex;
-  static std::map<std::string, std::string> checked;  // file -> text that passed
+  static std::deque<std::string> checked;  // texts that passed, newest last
   bool known_good = false;
   {
     const std::lock_guard lock(checked_mutex);
-    const auto it = checked.find(file);
-    known_good = it != checked.end() && it->second == text;
+    known_good = std::find(checked.begin(), checked.end(), text) != checked.end();
   }
   constexpr std::size_t kParallelBytes = 16u << 10;
   std::future<YAML::Node> tree;
@@ -631,7 +632,8 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
     }
     YAML::Node root = tree.valid() ? tree.get() : YAML::Load(text);
     const std::lock_guard lock(checked_mutex);
-    checked[file] = text;
+    if (checked.size() == kRemembered) checked.pop_front();
+    checked.push_back(text);
     return root;
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file".
