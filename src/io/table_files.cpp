@@ -404,8 +404,9 @@ TableSet LoadTableFile(const std::string& file) {
   }
   auto tables = std::make_shared<const TableSet>(ParseTableFile(text, file));
   const std::lock_guard lock(mutex);
-  if (cache.size() >= 16 && cache.find(file) == cache.end())
+  if (cache.size() >= 16 && cache.find(file) == cache.end()) {
     cache.clear();  // a bound, not a policy
+  }
   cache[file] = Parsed{std::move(text), tables};
   return *tables;
 }

@@ -414,8 +414,7 @@ void VehicleSim::Integrate() {
   }
   // Discontinuities inside the step (burn-out, cut-off) split it at their exact instants, so
   // burn and cut-off times are not rounded to the step.
-  for (bool first = true;; first = false) {
-    if (!first) at_start = nullptr;
+  while (true) {
     dynamics::PlantInputs u = Inputs();
     double t_burnout = t_end + 1.0;
     if (plant.vehicle == dynamics::VehicleModel::kSlv && u.burning) {
@@ -429,6 +428,7 @@ void VehicleSim::Integrate() {
       return;
     }
     if (t_next > t) dynamics::Rk4Step(t, t_next - t, plant, u, state_, at_start);
+    at_start = nullptr;  // the inputs change at the split: the next sub-step evaluates afresh
     t = std::max(t, t_next);
     if (t_cut <= t_burnout) {
       Cutoff(t);

@@ -24,14 +24,13 @@ AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
       a.sin_phi_aero = v_BA_B.y() / cross;
       a.cos_phi_aero = v_BA_B.z() / cross;
     }
+    if (!with_angles) {
+      constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+      a.alpha_rad = a.beta_rad = kNaN;
+      if (cross > 0.0) a.phi_aero_rad = kNaN;
+    }
   }
-  if (with_angles) {
-    AddAirDataAngles(a);
-  } else if (a.airspeed_mps > 0.0) {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    a.alpha_rad = a.beta_rad = kNaN;
-    if (CrossFlow(a.v_BA_B) > 0.0) a.phi_aero_rad = kNaN;
-  }
+  if (with_angles) AddAirDataAngles(a);
   a.mach = speed_of_sound_mps > 0.0 ? a.airspeed_mps / speed_of_sound_mps : 0.0;
   a.qbar_pa = 0.5 * density_kgpm3 * a.airspeed_mps * a.airspeed_mps;
   return a;
