@@ -343,12 +343,19 @@ int main(int argc, char** argv) {
                       "Override a scenario value, e.g. --set simulation.step_s=0.002 "
                       "(repeatable; value parsed as YAML, validated like the file)");
   std::optional<double> run_step, mc_step;
+  std::optional<std::string> run_integrator, mc_integrator;
   constexpr const char* kStepHelp =
       "Integration step and control period, both S seconds, as the original's int_step: the "
       "same as --set simulation.step_s=S --set control.period_s=S. 0.005 keeps the insertion "
       "within the guidance goal at a fifth of the time of the scenarios' 0.001 "
       "(docs/performance.md)";
   run_cmd->add_option("--step", run_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
+  constexpr const char* kIntegratorHelp =
+      "The plant's integration method: rk4 (classical Runge-Kutta, the default) or heun "
+      "(second order, half the evaluations); the same as --set simulation.integrator=M. "
+      "--step 0.005 --integrator heun is the fast setting of docs/performance.md";
+  run_cmd->add_option("--integrator", run_integrator, kIntegratorHelp)
+      ->check(CLI::IsMember({"rk4", "heun"}));
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
   run_cmd->add_option("--mc-run", run.mc_run,
                       "Replay run K of a Monte Carlo campaign ('rocket6 mc'): the same draws and "
@@ -397,6 +404,8 @@ int main(int argc, char** argv) {
                    "Keep the trajectories of the first N runs in traces/ (default 5)")
       ->check(CLI::Range(0, 100000));
   mc_cmd->add_option("--step", mc_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
+  mc_cmd->add_option("--integrator", mc_integrator, kIntegratorHelp)
+      ->check(CLI::IsMember({"rk4", "heun"}));
   mc_cmd->add_flag("--quiet,-q", mc.quiet, "No progress and no summary");
 
   ConvertOptions aero, weather;
@@ -432,14 +441,17 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitInputError;
   }
-  // --step comes first, so that an explicit --set of either key has the last word.
-  const auto with_step = [](std::vector<std::string>& sets, const std::optional<double>& step) {
+  // --step and --integrator come first, so that an explicit --set of their keys has the last
+  // word.
+  const auto with_step = [](std::vector<std::string>& sets, const std::optional<double>& step,
+                            const std::optional<std::string>& integrator) {
+    if (integrator) sets.insert(sets.begin(), "simulation.integrator=" + *integrator);
     if (!step) return;
     const std::string s = fmt::format("{}", *step);
     sets.insert(sets.begin(), {"simulation.step_s=" + s, "control.period_s=" + s});
   };
-  with_step(run.sets, run_step);
-  with_step(mc.sets, mc_step);
+  with_step(run.sets, run_step, run_integrator);
+  with_step(mc.sets, mc_step, mc_integrator);
 
   try {
     if (*run_cmd) return Run(run);

@@ -140,18 +140,10 @@ StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const 
   return dx;
 }
 
-void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
-             const PlantEval* at_start) {
-  ContinuousState k;
-  const StateVector k1 =
-      at_start != nullptr ? DerivativesFrom(*at_start, s, p, u) : Derivatives(t_s, s, p, u);
-  k.x = s.x + 0.5 * h_s * k1;
-  const StateVector k2 = Derivatives(t_s + 0.5 * h_s, k, p, u);
-  k.x = s.x + 0.5 * h_s * k2;
-  const StateVector k3 = Derivatives(t_s + 0.5 * h_s, k, p, u);
-  k.x = s.x + h_s * k3;
-  const StateVector k4 = Derivatives(t_s + h_s, k, p, u);
-  s.x += (h_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+namespace {
+
+// After a step: the quaternion back to unit norm, the nozzle states onto their limits.
+void FinishStep(const PlantParams& p, ContinuousState& s) {
   s.x.segment<4>(ContinuousState::kQ).normalize();
   if (p.vehicle == VehicleModel::kSlv) {
     for (int i = ContinuousState::kTvc; i < ContinuousState::kTvc + 4; i += 2) {
@@ -159,6 +151,49 @@ void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
       s.x[i] = a.position_rad;
       s.x[i + 1] = a.rate_radps;
     }
+  }
+}
+
+StateVector FirstStage(double t_s, const PlantParams& p, const PlantInputs& u,
+                       const ContinuousState& s, const PlantEval* at_start) {
+  return at_start != nullptr ? DerivativesFrom(*at_start, s, p, u) : Derivatives(t_s, s, p, u);
+}
+
+}  // namespace
+
+void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
+             const PlantEval* at_start) {
+  ContinuousState k;
+  const StateVector k1 = FirstStage(t_s, p, u, s, at_start);
+  k.x = s.x + 0.5 * h_s * k1;
+  const StateVector k2 = Derivatives(t_s + 0.5 * h_s, k, p, u);
+  k.x = s.x + 0.5 * h_s * k2;
+  const StateVector k3 = Derivatives(t_s + 0.5 * h_s, k, p, u);
+  k.x = s.x + h_s * k3;
+  const StateVector k4 = Derivatives(t_s + h_s, k, p, u);
+  s.x += (h_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  FinishStep(p, s);
+}
+
+void HeunStep(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
+              ContinuousState& s, const PlantEval* at_start) {
+  ContinuousState k;
+  const StateVector k1 = FirstStage(t_s, p, u, s, at_start);
+  k.x = s.x + h_s * k1;
+  const StateVector k2 = Derivatives(t_s + h_s, k, p, u);
+  s.x += (0.5 * h_s) * (k1 + k2);
+  FinishStep(p, s);
+}
+
+void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParams& p,
+                     const PlantInputs& u, ContinuousState& s, const PlantEval* at_start) {
+  switch (method) {
+    case Integrator::kRk4:
+      Rk4Step(t_s, h_s, p, u, s, at_start);
+      return;
+    case Integrator::kHeun:
+      HeunStep(t_s, h_s, p, u, s, at_start);
+      return;
   }
 }
 

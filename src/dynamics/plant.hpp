@@ -94,4 +94,18 @@ StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const 
 void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
              const PlantEval* at_start = nullptr);
 
+/// One step of Heun's second-order method (the explicit trapezoid: an Euler predictor to
+/// t + h, then the mean of the two slopes), inputs held; renormalised and projected as Rk4Step,
+/// at_start likewise. Two evaluations a step instead of four: with the first reused from the
+/// discrete tasks, one evaluation of its own.
+void HeunStep(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
+              ContinuousState& s, const PlantEval* at_start = nullptr);
+
+/// The plant's integration methods (simulation.integrator).
+enum class Integrator { kRk4, kHeun };
+
+/// One step of the chosen method.
+void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParams& p,
+                     const PlantInputs& u, ContinuousState& s, const PlantEval* at_start = nullptr);
+
 }  // namespace rocket6::dynamics

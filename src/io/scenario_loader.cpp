@@ -162,6 +162,9 @@ void ReadTurbulence(MapReader r, sim::TurbulenceParams& t, const sim::RunParams&
 
 void ReadRun(MapReader r, sim::RunParams& run) {
   run.step = ReadDuration(r, "step_s", 0.001, Range{0.0, 1.0, true, false, "s"}, false);
+  run.integrator = r.Choice("integrator", "rk4", {"rk4", "heun"}) == "heun"
+                       ? dynamics::Integrator::kHeun
+                       : dynamics::Integrator::kRk4;
   run.record_period =
       ReadDuration(r, "record_period_s", 0.1, Range{0.0, 1e6, true, false, "s"}, false);
   if (run.record_period.us % run.step.us != 0) {

@@ -22,6 +22,7 @@ namespace rocket6::sim {
 /// Integration and recording settings. All periods are whole multiples of the step.
 struct RunParams {
   core::SimTime step = core::SimTime::FromMicroseconds(1000);
+  dynamics::Integrator integrator = dynamics::Integrator::kRk4;
   core::SimTime record_period = core::SimTime::FromMicroseconds(100000);
   core::SimTime end_time = core::SimTime::FromMicroseconds(0);
   bool stop_at_ground = true;  ///< end the run when the altitude first falls below zero

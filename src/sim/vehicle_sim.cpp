@@ -424,10 +424,13 @@ void VehicleSim::Integrate() {
     const double t_cut = u.burning && cutoff_time_s_ ? *cutoff_time_s_ : t_end + 1.0;
     const double t_next = std::min(t_burnout, t_cut);
     if (t_next >= t_end) {
-      dynamics::Rk4Step(t, t_end - t, plant, u, state_, at_start);
+      dynamics::IntegrationStep(scenario_.run.integrator, t, t_end - t, plant, u, state_, at_start);
       return;
     }
-    if (t_next > t) dynamics::Rk4Step(t, t_next - t, plant, u, state_, at_start);
+    if (t_next > t) {
+      dynamics::IntegrationStep(scenario_.run.integrator, t, t_next - t, plant, u, state_,
+                                at_start);
+    }
     at_start = nullptr;  // the inputs change at the split: the next sub-step evaluates afresh
     t = std::max(t, t_next);
     if (t_cut <= t_burnout) {

@@ -4,6 +4,8 @@
 
 #include "dynamics/plant.hpp"
 #include "frames/rotations.hpp"
+#include "io/scenario_loader.hpp"
+#include "sim/vehicle_sim.hpp"
 
 namespace rocket6::dynamics {
 namespace {
@@ -25,12 +27,12 @@ ContinuousState CircularOrbit(const PlantParams& p, double radius_m) {
   return s;
 }
 
-double OrbitPositionError(double h_s, double duration_s) {
+double OrbitPositionError(double h_s, double duration_s, Integrator method = Integrator::kRk4) {
   const PlantParams p = VacuumPlant();
   const double r0 = 6.9e6;
   ContinuousState s = CircularOrbit(p, r0);
   const int n = static_cast<int>(std::lround(duration_s / h_s));
-  for (int i = 0; i < n; ++i) Rk4Step(i * h_s, h_s, p, PlantInputs{}, s);
+  for (int i = 0; i < n; ++i) IntegrationStep(method, i * h_s, h_s, p, PlantInputs{}, s);
   // Analytic circular motion: angle n t with mean motion sqrt(GM / r^3).
   const double w = std::sqrt(p.earth.gm_m3ps2 / (r0 * r0 * r0));
   const double ang = w * n * h_s;
@@ -46,6 +48,54 @@ TEST(Rk4, GlobalErrorFallsSixteenfoldPerHalvedStep) {
   const double e3 = OrbitPositionError(10.0, 1000.0);
   EXPECT_NEAR(e1 / e2, 16.0, 1.6);  // fourth order: 2^4 within 10 %
   EXPECT_NEAR(e2 / e3, 16.0, 1.6);
+}
+
+TEST(Heun, GlobalErrorFallsFourfoldPerHalvedStep) {
+  // The same orbit, Heun's method at shorter steps (second order: its error is larger).
+  const double e1 = OrbitPositionError(4.0, 1000.0, Integrator::kHeun);
+  const double e2 = OrbitPositionError(2.0, 1000.0, Integrator::kHeun);
+  const double e3 = OrbitPositionError(1.0, 1000.0, Integrator::kHeun);
+  EXPECT_NEAR(e1 / e2, 4.0, 0.4);  // second order: 2^2 within 10 %
+  EXPECT_NEAR(e2 / e3, 4.0, 0.4);
+  // And not the fourth order method by mistake: at the same step RK4 is far closer.
+  EXPECT_GT(e3, 100.0 * OrbitPositionError(1.0, 1000.0, Integrator::kRk4));
+}
+
+// The stiffest state of the SLV, its nozzle (second order, 100 rad/s, damping 0.7), at the
+// 5 ms step of --step 0.005 (w h = 0.5), against the analytic step response from rest
+// (test_actuator.cpp gives it): through the plant's own steps, a 1 deg pitch command.
+double NozzleStepResponseError(Integrator method, double h_s) {
+  const io::LoadedScenario l =
+      io::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {});
+  const sim::VehicleSim sim(l.scenario, nullptr);
+  ContinuousState s = sim.state();
+  PlantInputs u;
+  const double xc = 1.0 * M_PI / 180.0, wn = 100.0, z = 0.7, wd = wn * std::sqrt(1 - z * z);
+  u.eta_cmd_rad = xc;
+  double worst = 0.0;
+  const int n = static_cast<int>(std::lround(0.2 / h_s));
+  for (int k = 1; k <= n; ++k) {
+    IntegrationStep(method, (k - 1) * h_s, h_s, l.scenario.plant, u, s);
+    const double t = k * h_s, e = std::exp(-z * wn * t);
+    const double x =
+        xc * (1 - e * (std::cos(wd * t) + z / std::sqrt(1 - z * z) * std::sin(wd * t)));
+    worst = std::max(worst, std::abs(s.eta_rad() - x));
+  }
+  return worst / xc;
+}
+
+TEST(Heun, NozzleResponseAtTheFastStep) {
+  const double heun = NozzleStepResponseError(Integrator::kHeun, 0.005);
+  const double rk4 = NozzleStepResponseError(Integrator::kRk4, 0.005);
+  const double heun_1ms = NozzleStepResponseError(Integrator::kHeun, 0.001);
+  // Measured: Heun 3.4 % of the command at 5 ms, 0.10 % at 1 ms (second order: about 25x
+  // for 5x the step; 34x here), RK4 0.04 % at 5 ms. What --integrator heun gives up, for half
+  // the evaluations.
+  EXPECT_LT(heun, 0.04);
+  EXPECT_GT(heun, 0.02);
+  EXPECT_GT(heun / heun_1ms, 15.0);
+  EXPECT_LT(heun / heun_1ms, 45.0);
+  EXPECT_LT(rk4, 1e-3);
 }
 
 TEST(Dynamics, PointMassOrbitConservesEnergyAndAngularMomentumOverOnePeriod) {

@@ -107,11 +107,13 @@ TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
   u.m_rcs_B_Nm = Eigen::Vector3d(-100.0, 2e5, 0.0);
   dynamics::PlantEval e = dynamics::Evaluate(t, sim.state(), p, old);
   dynamics::SetRcsMoment(e, u.m_rcs_B_Nm);
-  dynamics::ContinuousState a = sim.state(), b = sim.state();
-  dynamics::Rk4Step(t, 0.005, p, u, a, &e);
-  dynamics::Rk4Step(t, 0.005, p, u, b);
-  for (int i = 0; i < a.x.size(); ++i) EXPECT_SAME(a.x[i], b.x[i]) << "state element " << i;
-  EXPECT_GT((a.x - sim.state().x).norm(), 0.0);
+  for (const auto method : {dynamics::Integrator::kRk4, dynamics::Integrator::kHeun}) {
+    dynamics::ContinuousState a = sim.state(), b = sim.state();
+    dynamics::IntegrationStep(method, t, 0.005, p, u, a, &e);
+    dynamics::IntegrationStep(method, t, 0.005, p, u, b);
+    for (int i = 0; i < a.x.size(); ++i) EXPECT_SAME(a.x[i], b.x[i]) << "state element " << i;
+    EXPECT_GT((a.x - sim.state().x).norm(), 0.0);
+  }
 }
 
 TEST(Shortcuts, TableFileParsedOncePerTextAndEditsAreSeen) {
