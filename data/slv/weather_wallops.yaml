@@ -12,37 +12,37 @@ tables:
     axes:
       - name: alt_m
         unit: "m"
-        breakpoints: [0, 2000, 5000, 10000, 20000, 30000, 40000, 50000]
-    values: [1.1, 0.9, 0.7, 0.4, 0.08, 0.018, 0.004, 0]
+        breakpoints: 0 2000 5000 10000 20000 30000 40000 50000
+    values: 1.1 0.9 0.7 0.4 0.08 0.018 0.004 0
   - name: pressure
     description: "air pressure"
     value_unit: "Pa"
     axes:
       - name: alt_m
         unit: "m"
-        breakpoints: [0, 2000, 5000, 10000, 20000, 30000, 40000, 50000]
-    values: [102000, 79000, 55000, 27000, 5500, 1086, 200, 0]
+        breakpoints: 0 2000 5000 10000 20000 30000 40000 50000
+    values: 102000 79000 55000 27000 5500 1086 200 0
   - name: temperature
     description: "air temperature"
     value_unit: "degC"
     axes:
       - name: alt_m
         unit: "m"
-        breakpoints: [0, 2000, 5000, 10000, 20000, 30000, 30000, 40000, 50000, 60000, 70000, 80000, 100000]
-    values: [18, 5, -15, -48, -58, -46.5, -46.5, -25, -5, -28, -55, -75, -90]
+        breakpoints: 0 2000 5000 10000 20000 30000 30000 40000 50000 60000 70000 80000 100000
+    values: 18 5 -15 -48 -58 -46.5 -46.5 -25 -5 -28 -55 -75 -90
   - name: speed
     description: "mean wind speed"
     value_unit: "m/s"
     axes:
       - name: alt_m
         unit: "m"
-        breakpoints: [0, 2000, 5000, 10000, 20000, 30000, 40000, 50000, 60000, 70000, 80000]
-    values: [0, 10, 20, 32, 14, 20, 20, 50, 70, 10, 0]
+        breakpoints: 0 2000 5000 10000 20000 30000 40000 50000 60000 70000 80000
+    values: 0 10 20 32 14 20 20 50 70 10 0
   - name: direction
     description: "mean wind direction: where the wind comes FROM, clockwise from north (-90 = from the west)"
     value_unit: "deg"
     axes:
       - name: alt_m
         unit: "m"
-        breakpoints: [0, 2000, 5000, 10000, 20000, 30000, 80000]
-    values: [0, -70, -80, -90, -90, -90, -90]
+        breakpoints: 0 2000 5000 10000 20000 30000 80000
+    values: 0 -70 -80 -90 -90 -90 -90

@@ -11,6 +11,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string_view>
+#include <variant>
 
 #include "core/error.hpp"
 #include "io/text_file.hpp"
@@ -47,11 +49,47 @@ bool IsKnownUnit(std::string_view u) {
   return std::find(std::begin(kTableUnits), std::end(kTableUnits), u) != std::end(kTableUnits);
 }
 
-// Errors located at YAML nodes of one file.
+// Errors located at YAML nodes of one file, and inside the text of a scalar.
 class Locator {
  public:
-  explicit Locator(const std::string& file) : file_(file) {}
+  Locator(const std::string& file, const std::string& text) : file_(file), text_(text) {}
   const std::string& file() const { return file_; }
+
+  // Where character `offset` of `content_line`, line `line_index` of scalar n's value, is in
+  // the file. Exact for a literal block (|: the value's lines are the file's lines after the
+  // indicator, less their indentation) and for a value on one line; elsewhere (a folded or
+  // a plain multi-line value) the node's own place.
+  core::InputLocation InScalar(const YAML::Node& n, std::size_t line_index,
+                               std::string_view content_line, std::size_t offset,
+                               const std::string& key) const {
+    core::InputLocation loc = At(n, key);
+    const YAML::Mark m = n.Mark();
+    if (m.pos < 0 || static_cast<std::size_t>(m.pos) >= text_.size()) return loc;
+    const char first = text_[m.pos];
+    if (first == '|') {
+      // The start of file line m.line + 1 + line_index.
+      std::size_t at = static_cast<std::size_t>(m.pos);
+      for (std::size_t k = 0; k <= line_index; ++k) {
+        at = text_.find('\n', at);
+        if (at == std::string::npos) return loc;
+        ++at;
+      }
+      std::size_t end = text_.find('\n', at);
+      if (end == std::string::npos) end = text_.size();
+      std::string_view file_line(text_.data() + at, end - at);
+      if (!file_line.empty() && file_line.back() == '\r') file_line.remove_suffix(1);
+      if (file_line.size() < content_line.size() ||
+          file_line.substr(file_line.size() - content_line.size()) != content_line) {
+        return loc;
+      }
+      loc.line = m.line + 2 + static_cast<int>(line_index);
+      loc.column = static_cast<int>(file_line.size() - content_line.size() + offset) + 1;
+    } else if (first != '>' && line_index == 0 && n.Scalar().find('\n') == std::string::npos) {
+      const int quote = first == '"' || first == '\'' ? 1 : 0;
+      loc.column = m.column + 1 + quote + static_cast<int>(offset);
+    }
+    return loc;
+  }
 
   core::InputLocation At(const YAML::Node& node, const std::string& key) const {
     core::InputLocation loc{file_, 0, 0, key};
@@ -68,6 +106,7 @@ class Locator {
 
  private:
   const std::string& file_;
+  const std::string& text_;
 };
 
 // The keys of one YAML mapping, checked against the keys it may have.
@@ -141,23 +180,80 @@ class Fields {
   std::vector<std::pair<std::string, YAML::Node>> entries_;
 };
 
-double Number(const Locator& loc, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) {
-    loc.Fail(n, key, fmt::format("expected a number, got {}", KindName(n)));
-  }
-  std::string_view s = n.Scalar();
+// A number of a table, or a message saying why the text is none.
+std::variant<double, std::string> ParseTableNumber(std::string_view text) {
+  std::string_view s = text;
   if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
   double v = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || s.empty() || !std::isfinite(v)) {
-    loc.Fail(n, key, fmt::format("expected a finite number, got {}", QuoteForMessage(n.Scalar())));
+    return fmt::format("expected a finite number, got {}", QuoteForMessage(std::string(text)));
   }
   if (std::abs(v) > kMaxTableMagnitude) {
-    loc.Fail(n, key,
-             fmt::format("{} is too large for a table: at most {:g} in magnitude",
-                         ShortenForMessage(n.Scalar()), kMaxTableMagnitude));
+    return fmt::format("{} is too large for a table: at most {:g} in magnitude",
+                       ShortenForMessage(std::string(text)), kMaxTableMagnitude);
   }
   return v;
+}
+
+double Number(const Locator& loc, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) {
+    loc.Fail(n, key, fmt::format("expected a number, got {}", KindName(n)));
+  }
+  auto v = ParseTableNumber(n.Scalar());
+  if (const auto* message = std::get_if<std::string>(&v)) loc.Fail(n, key, *message);
+  return std::get<double>(v);
+}
+
+// Numbers written as text: separated by white space, one row per line, '#' to the end of a
+// line a comment. Each number keeps its place in the file for messages.
+struct TextRow {
+  std::vector<double> values;
+  std::vector<core::InputLocation> at;  ///< of each value
+};
+
+std::vector<TextRow> TextRows(const Locator& loc, const YAML::Node& n, const std::string& key) {
+  std::vector<TextRow> rows;
+  const std::string& text = n.Scalar();
+  std::size_t line_start = 0;
+  for (std::size_t line_index = 0; line_start <= text.size(); ++line_index) {
+    std::size_t line_end = text.find('\n', line_start);
+    if (line_end == std::string::npos) line_end = text.size();
+    const std::string_view line(text.data() + line_start, line_end - line_start);
+    const std::string_view numbers = line.substr(0, line.find('#'));
+    TextRow row;
+    std::size_t i = 0;
+    while (true) {
+      while (i < numbers.size() && std::isspace(static_cast<unsigned char>(numbers[i]))) ++i;
+      if (i == numbers.size()) break;
+      std::size_t j = i;
+      while (j < numbers.size() && !std::isspace(static_cast<unsigned char>(numbers[j]))) ++j;
+      const core::InputLocation at = loc.InScalar(n, line_index, line, i, key);
+      auto v = ParseTableNumber(numbers.substr(i, j - i));
+      if (const auto* message = std::get_if<std::string>(&v)) {
+        throw core::InputError(at, *message);
+      }
+      if (row.values.size() == kMaxTableFileValues) {
+        throw core::InputError(at, fmt::format("more than {} numbers", kMaxTableFileValues));
+      }
+      row.values.push_back(std::get<double>(v));
+      row.at.push_back(at);
+      i = j;
+    }
+    if (!row.values.empty()) rows.push_back(std::move(row));
+    line_start = line_end + 1;
+  }
+  return rows;
+}
+
+// The rows of a text run together.
+TextRow Joined(std::vector<TextRow> rows) {
+  TextRow all;
+  for (auto& r : rows) {
+    all.values.insert(all.values.end(), r.values.begin(), r.values.end());
+    all.at.insert(all.at.end(), r.at.begin(), r.at.end());
+  }
+  return all;
 }
 
 std::string Unit(const Locator& loc, const Fields& f, const std::string& key) {
@@ -169,23 +265,38 @@ std::string Unit(const Locator& loc, const Fields& f, const std::string& key) {
   return u;
 }
 
-// A list of exactly n numbers (n == 0: any length from 1 to kMaxTableFileBreakpoints).
-std::vector<double> Numbers(const Locator& loc, const YAML::Node& n, const std::string& key,
-                            std::size_t expected, const std::string& why) {
-  if (!n.IsSequence()) {
-    loc.Fail(n, key, fmt::format("expected a list of numbers{}, got {}", why, KindName(n)));
-  }
-  if (expected == 0 && (n.size() == 0 || n.size() > kMaxTableFileBreakpoints)) {
+// Exactly `expected` numbers (0: any count from 1 to kMaxTableFileBreakpoints), as a list or
+// as text; with the place of each, for messages about one of them.
+struct NumberList {
+  std::vector<double> values;
+  std::vector<core::InputLocation> at;
+};
+
+NumberList Numbers(const Locator& loc, const YAML::Node& n, const std::string& key,
+                   std::size_t expected, const std::string& why) {
+  NumberList out;
+  if (n.IsScalar()) {
+    TextRow all = Joined(TextRows(loc, n, key));
+    out.values = std::move(all.values);
+    out.at = std::move(all.at);
+  } else if (n.IsSequence()) {
+    out.values.reserve(n.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string item = fmt::format("{}[{}]", key, i);
+      out.values.push_back(Number(loc, n[i], item));
+      out.at.push_back(loc.At(n[i], item));
+    }
+  } else {
     loc.Fail(n, key,
-             fmt::format("expected 1 to {} numbers, got {}", kMaxTableFileBreakpoints, n.size()));
+             fmt::format("expected a list of numbers{} (or the numbers as text), got {}", why,
+                         KindName(n)));
   }
-  if (expected != 0 && n.size() != expected) {
-    loc.Fail(n, key, fmt::format("expected {} numbers{}, got {}", expected, why, n.size()));
+  const std::size_t got = out.values.size();
+  if (expected == 0 && (got == 0 || got > kMaxTableFileBreakpoints)) {
+    loc.Fail(n, key, fmt::format("expected 1 to {} numbers, got {}", kMaxTableFileBreakpoints, got));
   }
-  std::vector<double> out;
-  out.reserve(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    out.push_back(Number(loc, n[i], fmt::format("{}[{}]", key, i)));
+  if (expected != 0 && got != expected) {
+    loc.Fail(n, key, fmt::format("expected {} numbers{}, got {}", expected, why, got));
   }
   return out;
 }
@@ -198,8 +309,8 @@ void ReadValues(const Locator& loc, const YAML::Node& n, const std::string& key,
   const std::size_t count = bp[level].size();
   const std::string why = fmt::format(", one per {} breakpoint", axes[level].name);
   if (level + 1 == axes.size()) {
-    const std::vector<double> row = Numbers(loc, n, key, count, why);
-    out.insert(out.end(), row.begin(), row.end());
+    const NumberList row = Numbers(loc, n, key, count, why);
+    out.insert(out.end(), row.values.begin(), row.values.end());
     return;
   }
   if (!n.IsSequence() || n.size() != count) {
@@ -210,6 +321,40 @@ void ReadValues(const Locator& loc, const YAML::Node& n, const std::string& key,
   for (std::size_t i = 0; i < count; ++i) {
     ReadValues(loc, n[i], fmt::format("{}[{}]", key, i), axes, bp, level + 1, out);
   }
+}
+
+// Values of a 2-D or 3-D table written as text: one row (a value per breakpoint of the last
+// axis) per line, the rows in row-major order of the other axes.
+void ReadValueRows(const Locator& loc, const YAML::Node& n, const std::string& key,
+                   const std::vector<TableRecord::Axis>& axes,
+                   const std::vector<std::vector<double>>& bp, std::vector<double>& out) {
+  const std::vector<TextRow> rows = TextRows(loc, n, key);
+  const std::size_t per_row = bp.back().size();
+  std::size_t row_count = 1;
+  std::vector<std::string> per;
+  for (std::size_t a = 0; a + 1 < bp.size(); ++a) {
+    row_count *= bp[a].size();
+    per.push_back(axes[a].name);
+  }
+  // YAML runs the lines of a plain or folded (>) scalar together: one line where several are
+  // due is most likely that.
+  const char* hint =
+      rows.size() == 1 && row_count > 1 ? " (lines of values need a literal block: values: |)" : "";
+  for (const TextRow& r : rows) {
+    if (r.values.size() != per_row) {
+      throw core::InputError(
+          r.at.front(), fmt::format("expected {} numbers in each line, one per {} breakpoint, "
+                                    "got {}{}",
+                                    per_row, axes.back().name, r.values.size(), hint));
+    }
+  }
+  if (rows.size() != row_count) {
+    loc.Fail(n, key,
+             fmt::format("expected {} lines of values, one per {} breakpoint{}, got {}{}",
+                         row_count, fmt::join(per, " and "), per.size() > 1 ? " pair" : "",
+                         rows.size(), hint));
+  }
+  for (const TextRow& r : rows) out.insert(out.end(), r.values.begin(), r.values.end());
 }
 
 TableRecord ReadTable(const Locator& loc, const YAML::Node& node, std::size_t index,
@@ -255,11 +400,11 @@ TableRecord ReadTable(const Locator& loc, const YAML::Node& node, std::size_t in
     }
     axis.unit = Unit(loc, af, "unit");
     const YAML::Node bn = af.Required("breakpoints", "a list of ascending numbers");
-    bp.push_back(Numbers(loc, bn, af.Child("breakpoints"), 0, ""));
-    if (const auto problem = core::FindBreakpointProblem(bp.back())) {
-      loc.Fail(bn[problem->index], fmt::format("{}[{}]", af.Child("breakpoints"), problem->index),
-               problem->message);
+    NumberList list = Numbers(loc, bn, af.Child("breakpoints"), 0, "");
+    if (const auto problem = core::FindBreakpointProblem(list.values)) {
+      throw core::InputError(list.at[problem->index], problem->message);
     }
+    bp.push_back(std::move(list.values));
     t.axes.push_back(std::move(axis));
   }
 
@@ -273,7 +418,11 @@ TableRecord ReadTable(const Locator& loc, const YAML::Node& node, std::size_t in
   const YAML::Node vn = g.Required("values", "the table's values");
   std::vector<double> values;
   values.reserve(total);
-  ReadValues(loc, vn, g.Child("values"), t.axes, bp, 0, values);
+  if (vn.IsScalar() && bp.size() > 1) {
+    ReadValueRows(loc, vn, g.Child("values"), t.axes, bp, values);
+  } else {
+    ReadValues(loc, vn, g.Child("values"), t.axes, bp, 0, values);
+  }
 
   switch (bp.size()) {
     case 1:
@@ -413,7 +562,7 @@ TableSet LoadTableFile(const std::string& file) {
 
 TableSet ParseTableFile(const std::string& text, const std::string& file) {
   const YAML::Node root = ParseTableYaml(text, file);
-  const Locator loc(file);
+  const Locator loc(file, text);
   const Fields top(loc, root, "", {"format", "header", "tables"});
   const std::string format = top.Text("format", true);
   if (format != kTableFileFormat) {

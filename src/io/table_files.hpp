@@ -104,6 +104,18 @@ class TableSet {
 ///         values:                        # 1-D: a list; 2-D: one row per x1 breakpoint of
 ///           - [0, 0.0715, ...]           # n2 values; 3-D: rows of n2 lists of n3 values
 ///
+/// Breakpoints and values may also be written as text: numbers separated by white space
+/// (`breakpoints: 0.05 0.3 0.6`, `values: 0.2295 0.208 ...`), and a 2-D or 3-D table's values
+/// as a literal block with one line per row of the last axis, rows in the order of the lists
+/// (blank lines and '#' comments to the end of a line allowed):
+///
+///         values: |                      # one line per mach breakpoint
+///           0      0.0715 0.1546 ...     # mach 0.05
+///           0      0.0716 0.1549 ...     # mach 0.3
+///
+/// The same numbers either way; the text is read several times faster (a YAML node per
+/// number costs yaml-cpp more than the number), which is why the converted decks use it.
+///
 /// Strict: every key known, every number finite, breakpoints valid (core/table.hpp), the shape
 /// of the values matching the axes. Every problem throws core::InputError naming
 /// file:line:column, the key and what was expected. The file is read at every call; the

@@ -667,7 +667,52 @@ tables:
     values: [0, 1, 5, 7]
 )";
 
+// kGoodTableFile with its numbers written as text (io/table_files.hpp): a literal block
+// of rows for the 3-D table, one-line text for the 1-D table and all breakpoints.
+const char* kGoodTableFileAsText = R"(format: rocket6-tables-v1
+header:
+  source_file: hand.asc
+tables:
+  - name: cube
+    value_unit: "-"
+    axes:
+      - {name: x_m, unit: m, breakpoints: 0 1}
+      - {name: y_m, unit: m, breakpoints: "0 1"}
+      - {name: z_m, unit: m, breakpoints: [0, 1]}
+    values: |   # one line per (x, y)
+      0 4       # x 0, y 0
+      2 6
+
+      1   5     # x 1, y 0
+      3 7
+  - name: line
+    description: a line
+    value_unit: m/s
+    axes:
+      - name: alt_m
+        unit: m
+        breakpoints: 0 10 10 20
+    values: 0 1 5 7   # a comment
+)";
+
 using TableFile = TempDir;
+
+TEST_F(TableFile, NumbersAsTextAreTheNumbersOfLists) {
+  const io::TableSet a = io::LoadTableFile(Write("lists.yaml", kGoodTableFile));
+  const io::TableSet b = io::LoadTableFile(Write("text.yaml", kGoodTableFileAsText));
+  const io::AxisSpec x{"x_m", "m"}, y{"y_m", "m"}, z{"z_m", "m"};
+  const Table3D& ca = a.Require3D("cube", x, y, z, "-");
+  const Table3D& cb = b.Require3D("cube", x, y, z, "-");
+  EXPECT_EQ(ca.x1(), cb.x1());
+  EXPECT_EQ(ca.x2(), cb.x2());
+  EXPECT_EQ(ca.x3(), cb.x3());
+  EXPECT_EQ(ca.values(), cb.values());
+  EXPECT_EQ(cb.values(), (std::vector<double>{0, 4, 2, 6, 1, 5, 3, 7}));
+  const Table1D& la = a.Require1D("line", {"alt_m", "m"}, "m/s");
+  const Table1D& lb = b.Require1D("line", {"alt_m", "m"}, "m/s");
+  EXPECT_EQ(la.x(), lb.x());
+  EXPECT_EQ(la.y(), lb.y());
+}
 
 TEST_F(TableFile, LoadsOneTwoAndThreeDimensionalTables) {
   const io::TableSet set = io::LoadTableFile(Write("t.yaml", kGoodTableFile));
@@ -767,7 +812,37 @@ INSTANTIATE_TEST_SUITE_P(
         BadTableFile{"infinite value", "[0, 1, 5, 7]", "[0, 1, .inf, 7]",
                      "21:20: tables.line.values[2]: expected a finite number, got '.inf'"},
         BadTableFile{"YAML syntax", "[0, 1, 5, 7]", "[0, 1, 5, 7",
-                     "22:1: YAML syntax error: end of sequence flow not found"}),
+                     "22:1: YAML syntax error: end of sequence flow not found"},
+        // Numbers as text: each number located in the file.
+        BadTableFile{"not a number in text", "breakpoints: [0, 10, 10, 20]",
+                     "breakpoints: 0 10 1O 20",
+                     "20:27: tables.line.axes[0].breakpoints: expected a finite number, got "
+                     "'1O'"},
+        BadTableFile{"descending breakpoints in text", "breakpoints: [0, 10, 10, 20]",
+                     "breakpoints: 0 10 5 20",
+                     "20:27: tables.line.axes[0].breakpoints: breakpoints must be ascending, "
+                     "but 5 follows 10"},
+        BadTableFile{"wrong count in text", "values: [0, 1, 5, 7]", "values: 0 1 5",
+                     "21:13: tables.line.values: expected 4 numbers, one per alt_m breakpoint, "
+                     "got 3"},
+        BadTableFile{"bad number in a block", "    values:\n      - [[0, 4], [2, 6]]\n",
+                     "    values: |\n      0 4\n      2 6x\n",
+                     "13:9: tables.cube.values: expected a finite number, got '6x'"},
+        BadTableFile{"short line in a block",
+                     "    values:\n      - [[0, 4], [2, 6]]\n      - [[1, 5], [3, 7]]\n",
+                     "    values: |\n      0 4\n      2\n      1 5\n      3 7\n",
+                     "13:7: tables.cube.values: expected 2 numbers in each line, one per z_m "
+                     "breakpoint, got 1"},
+        BadTableFile{"missing lines in a block",
+                     "    values:\n      - [[0, 4], [2, 6]]\n      - [[1, 5], [3, 7]]\n",
+                     "    values: |\n      0 4\n      2 6\n      1 5\n",
+                     "11:13: tables.cube.values: expected 4 lines of values, one per x_m and "
+                     "y_m breakpoint pair, got 3"},
+        BadTableFile{"rows folded onto one line",
+                     "    values:\n      - [[0, 4], [2, 6]]\n      - [[1, 5], [3, 7]]\n",
+                     "    values: >\n      0 4\n      2 6\n      1 5\n      3 7\n",
+                     "11:13: tables.cube.values: expected 2 numbers in each line, one per z_m "
+                     "breakpoint, got 8 (lines of values need a literal block: values: |)"}),
     [](const ::testing::TestParamInfo<BadTableFile>& info) {
       std::string name = info.param.what;
       for (char& c : name) {
