@@ -1,5 +1,7 @@
 #include "dynamics/plant.hpp"
 
+#include <cmath>
+
 #include "env/gravity.hpp"
 
 namespace rocket6::dynamics {
@@ -58,25 +60,30 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   PlantEval e;
   const Eigen::Vector3d r_BI_I = s.r_BI_I();
   const Eigen::Vector3d v_BI_I = s.v_BI_I();
-  e.T_EI = frames::T_EI(t_s, p.earth);
   e.T_BI = s.T_BI();
-  e.r_BI_E = e.T_EI * r_BI_I;
-  const frames::LocalLevel ll = frames::EcefToLocalLevel(e.r_BI_E, p.earth, full);
+  // The Earth turns about the polar axis, which leaves a point's distance from that axis and
+  // its height above the equator as they are: latitude and altitude follow from the inertial
+  // position itself, and the local level frame built on the inertial longitude is T_DI
+  // (= T_DE T_EI) without the Earth-fixed position or a matrix product. Only the Earth-fixed
+  // longitude needs the rotation.
+  const frames::LocalLevel ll = frames::EcefToLocalLevel(r_BI_I, p.earth, full);
   e.geodetic = ll.geodetic;
-  e.T_DE = ll.T_DE;
+  e.T_DI = ll.T_DE;
+  if (full) {
+    const Eigen::Vector3d r_BI_E = frames::T_EI(t_s, p.earth) * r_BI_I;
+    e.geodetic.lon_rad = std::atan2(r_BI_E.y(), r_BI_E.x());
+  }
 
   // Velocity wrt Earth: v_BE = v_BI - w_EI x r (Coriolis theorem), then into NED.
   const Eigen::Vector3d w_EI_I = p.earth.w_EI_I();
   const Eigen::Vector3d v_BE_I = v_BI_I - w_EI_I.cross(r_BI_I);
-  const Eigen::Matrix3d T_DI = e.T_DE * e.T_EI;
-  e.v_BE_D = T_DI * v_BE_I;
+  e.v_BE_D = e.T_DI * v_BE_I;
   e.w_BE_B = s.w_BI_B() - e.T_BI * w_EI_I;
 
   e.air = Atmosphere(p, e.geodetic.alt_m);
   e.v_WE_D_raw = env::WindNed(p.wind, e.geodetic.alt_m);
   e.v_WE_D = p.wind.smoothing_time_s > 0.0 ? Eigen::Vector3d(s.v_WE_D()) : e.v_WE_D_raw;
-  const Eigen::Vector3d v_BA_B =
-      e.T_BI * (T_DI.transpose() * (e.v_BE_D - e.v_WE_D)) - u.v_gust_B_mps;
+  const Eigen::Vector3d v_BA_B = e.T_BI * (v_BE_I - e.T_DI.transpose() * e.v_WE_D) - u.v_gust_B_mps;
   // The constant-coefficient body (NESC cases) needs alpha and beta in its derivatives too.
   e.air_data = vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
                                        full || p.vehicle != VehicleModel::kSlv);

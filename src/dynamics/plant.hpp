@@ -43,9 +43,9 @@ struct PlantInputs {
 /// Quantities derived from the state at one instant: the derivative needs some of them and the
 /// recorder shows them. One function computes them so that both agree by construction.
 struct PlantEval {
-  Eigen::Matrix3d T_EI, T_DE, T_BI;
-  Eigen::Vector3d r_BI_E;  ///< position in Earth-fixed axes, m
-  frames::Geodetic geodetic;
+  Eigen::Matrix3d T_DI;  ///< local level (NED) wrt inertial: T_DE T_EI
+  Eigen::Matrix3d T_BI;
+  frames::Geodetic geodetic;   ///< longitude Earth-fixed
   Eigen::Vector3d v_BE_D;      ///< velocity wrt Earth, NED, m/s
   Eigen::Vector3d w_BE_B;      ///< body rate wrt Earth, rad/s
   Eigen::Vector3d v_WE_D;      ///< mean wind the vehicle sees (smoothed if so chosen), NED, m/s

@@ -99,7 +99,7 @@ const std::array<Column, 83> kTrajectoryColumns = {{
 Observation Observe(double t_s, const dynamics::ContinuousState& s, const dynamics::PlantParams& p,
                     const dynamics::PlantInputs& u, const std::array<int, 3>& rcs) {
   const dynamics::PlantEval e = dynamics::Evaluate(t_s, s, p, u);
-  const Eigen::Matrix3d T_BD = e.T_BI * (e.T_DE * e.T_EI).transpose();
+  const Eigen::Matrix3d T_BD = e.T_BI * e.T_DI.transpose();
   const frames::Euler321 eu = frames::Euler321FromDcm(T_BD);
   Observation o{};
   o.time_s = t_s;

@@ -174,7 +174,7 @@ void VehicleSim::ApplyAction(const EventAction& a) {
     // The attitude the navigation believes it has: that is what the RCS will hold.
     const auto e = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, Inputs());
     mode_.attitude_cmd =
-        frames::Euler321FromDcm(ins_.ComputedAttitude(e.T_BI) * (e.T_DE * e.T_EI).transpose());
+        frames::Euler321FromDcm(ins_.ComputedAttitude(e.T_BI) * e.T_DI.transpose());
   }
   if (a.rcs_roll_moment_max_nm) mode_.rcs_roll_moment_max_nm = *a.rcs_roll_moment_max_nm;
   if (a.rcs_pitch_yaw_moment_max_nm) {
@@ -362,7 +362,7 @@ void VehicleSim::RunTasks() {
   // RCS switching errors e = attitude error - lead * rate, per body axis.
   Eigen::Vector3d err = Eigen::Vector3d::Zero();
   const double lead = mode_.rcs_lead_time_s;
-  const Eigen::Matrix3d T_BD = nav_.T_BI * (e.T_DE * e.T_EI).transpose();
+  const Eigen::Matrix3d T_BD = nav_.T_BI * e.T_DI.transpose();
   if (mode_.control == FlightControl::kRcsAttitude) {
     err = AttitudeError(frames::DcmFromEuler321(mode_.attitude_cmd), T_BD) - lead * w;
   } else if (mode_.control == FlightControl::kTvcAcceleration) {
