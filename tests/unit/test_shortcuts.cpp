@@ -1,7 +1,7 @@
 // The shortcuts taken for speed (issue 8) against the long way round, to the last bit: one
-// search on an axis that several tables share, the discrete tasks' evaluation reused as the
-// first Runge-Kutta stage, air-data angles added on demand, the nozzle on its axis without
-// trigonometry, and the table files parsed once per text.
+// search on an axis that several tables share (aerodynamics and the autopilot's derivatives), the
+// discrete tasks' evaluation reused as the first Runge-Kutta stage, air-data angles added on
+// demand, the nozzle on its axis without trigonometry, and the table files parsed once per text.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "dynamics/plant.hpp"
+#include "gnc/autopilot.hpp"
 #include "io/scenario_loader.hpp"
 #include "io/table_files.hpp"
 #include "sim/vehicle_sim.hpp"
@@ -50,6 +51,34 @@ TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
       EXPECT_SAME(a.cz, b.cz);
       EXPECT_SAME(a.cm, b.cm);
       EXPECT_SAME(a.cn_yaw, b.cn_yaw);
+    }
+  }
+}
+
+TEST(Shortcuts, AirframeDerivativesWithSharedAxesAreThoseOfASearchPerTable) {
+  const io::LoadedScenario l = io::LoadScenario(kFull, {});
+  const auto& slv = l.scenario.plant.slv;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const auto& stage : slv.stages) {
+    vehicle::StageParams separate = stage;
+    separate.aero.shared_axes = false;
+    const vehicle::MassProperties mass =
+        vehicle::StageMassProperties(stage, 0.3 * stage.fuel_mass_kg);
+    for (int i = 0; i < 500; ++i) {
+      const double mach = 30.0 * u(rng);
+      vehicle::AirData air = vehicle::ComputeAirData(
+          300.0 * mach * Eigen::Vector3d(1.0, 0.1 * u(rng), 0.1 * u(rng)).normalized(), 0.2, 300.0);
+      if (i % 50 == 0) air.mach = std::round(mach);
+      const double alpha_deg = i % 7 == 0 ? 0.0 : 25.0 * u(rng);  // beyond the limit too
+      const auto a = gnc::ComputeAirframeDerivatives(slv, stage, mass, air, 4e5, alpha_deg);
+      const auto b = gnc::ComputeAirframeDerivatives(slv, separate, mass, air, 4e5, alpha_deg);
+      for (const auto field :
+           {&gnc::AirframeDerivatives::cla_per_deg, &gnc::AirframeDerivatives::cma_per_deg,
+            &gnc::AirframeDerivatives::dla, &gnc::AirframeDerivatives::dma,
+            &gnc::AirframeDerivatives::dmq, &gnc::AirframeDerivatives::load_limit_mps2}) {
+        EXPECT_SAME(a.*field, b.*field);
+      }
     }
   }
 }
