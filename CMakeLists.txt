@@ -13,6 +13,8 @@ option(ROCKET6_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(ROCKET6_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 option(ROCKET6_BUILD_TESTS "Build the test suite" ON)
 option(ROCKET6_BUILD_BENCH "Build the benchmarks" ON)
+option(ROCKET6_STATIC "Link the rocket6 executable statically (it starts about 4 ms sooner: no \
+shared libraries to map and relocate); not with sanitizers or fuzzing" ON)
 set(ROCKET6_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "The shared reference material (NESC check cases, original decks)")
 
@@ -38,11 +40,39 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# A static rocket6 needs yaml-cpp's static library (Debian's libyaml-cpp-dev has it) and fmt
+# compiled into the code (Debian ships fmt shared only: its header-only mode, for this build's
+# libraries). The libraries and tests link as usual; only the executable is static.
+set(ROCKET6_STATIC_EXE OFF)
+if(ROCKET6_STATIC AND NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
+  find_library(ROCKET6_YAML_CPP_STATIC NAMES libyaml-cpp.a)
+  if(ROCKET6_YAML_CPP_STATIC)
+    set(ROCKET6_STATIC_EXE ON)
+  else()
+    message(STATUS "rocket6: no static yaml-cpp library; the executable links dynamically")
+  endif()
+endif()
+if(ROCKET6_STATIC_EXE)
+  set(ROCKET6_FMT fmt::fmt-header-only)
+else()
+  set(ROCKET6_FMT fmt::fmt)
+endif()
+# yaml-cpp as the linking target wants it: static for a target with ROCKET6_STATIC_LINK set.
+add_library(rocket6_yaml_cpp INTERFACE)
+target_include_directories(rocket6_yaml_cpp INTERFACE
+  $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+if(ROCKET6_STATIC_EXE)
+  target_link_libraries(rocket6_yaml_cpp INTERFACE
+    "$<IF:$<BOOL:$<TARGET_PROPERTY:ROCKET6_STATIC_LINK>>,${ROCKET6_YAML_CPP_STATIC},yaml-cpp>")
+else()
+  target_link_libraries(rocket6_yaml_cpp INTERFACE yaml-cpp)
+endif()
+
 # Layers, each linking only those below (STYLE.md):
 # core <- frames <- env, vehicle <- dynamics <- sim; io serves sim's users; mc; apps on top.
 add_library(rocket6_core src/core/error.cpp src/core/table.cpp src/core/random.cpp)
 target_include_directories(rocket6_core PUBLIC src)
-target_link_libraries(rocket6_core PUBLIC Eigen3::Eigen fmt::fmt)
+target_link_libraries(rocket6_core PUBLIC Eigen3::Eigen ${ROCKET6_FMT})
 
 add_library(rocket6_frames src/frames/geodetic.cpp src/frames/rotations.cpp)
 target_link_libraries(rocket6_frames PUBLIC rocket6_core)
@@ -71,7 +101,7 @@ add_library(rocket6_io src/io/yaml_reader.cpp src/io/text_file.cpp src/io/csv.cp
                       src/io/cadac_tables.cpp src/io/table_files.cpp src/io/deck_convert.cpp
                       src/io/cadac_deck.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(rocket6_io PUBLIC rocket6_sim yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(rocket6_io PUBLIC rocket6_sim rocket6_yaml_cpp nlohmann_json::nlohmann_json
                                         Threads::Threads)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
@@ -81,6 +111,10 @@ target_link_libraries(rocket6_mc PUBLIC rocket6_io Threads::Threads)
 
 add_executable(rocket6 apps/rocket6_main.cpp)
 target_link_libraries(rocket6 PRIVATE rocket6_mc CLI11::CLI11)
+if(ROCKET6_STATIC_EXE)
+  set_target_properties(rocket6 PROPERTIES ROCKET6_STATIC_LINK ON)
+  target_link_options(rocket6 PRIVATE -static)
+endif()
 target_compile_definitions(rocket6 PRIVATE
   ROCKET6_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_plot.py"
   ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -137,6 +138,10 @@ int FlyAndWrite(const RunOptions& opt, const rocket6::io::LoadedScenario& loaded
     rocket6::io::WriteTextFile(dir.File("imported_scenario.yaml"), imported);
   }
   rocket6::io::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
+  // The effective scenario's text is made while the vehicle flies, on the other core (the
+  // flight does not touch loaded.effective).
+  std::future<std::string> effective = std::async(
+      std::launch::async, [&loaded] { return rocket6::io::EmitYaml(loaded.effective); });
   const auto t0 = std::chrono::steady_clock::now();
   rocket6::sim::VehicleSim sim(scenario, &writer);
   sim.RunToEnd();
@@ -146,8 +151,7 @@ int FlyAndWrite(const RunOptions& opt, const rocket6::io::LoadedScenario& loaded
   nlohmann::json summary = rocket6::io::MakeSummary(scenario, sim, wall_s);
   AddDispersionSummary(opt, loaded, summary);
   rocket6::io::WriteTextFile(dir.File("summary.json"), summary.dump(2) + "\n");
-  rocket6::io::WriteTextFile(dir.File("scenario_effective.yaml"),
-                             rocket6::io::EmitYaml(loaded.effective));
+  rocket6::io::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
   dir.Commit();
   if (!opt.quiet) PrintSummary(scenario, sim, wall_s, dir.final_dir());
   if (sim.status() == rocket6::sim::RunStatus::kFailed) {

@@ -591,7 +591,8 @@ class YamlChecker : public YAML::EventHandler {
 YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   CheckText(text, file);
   // The check and the node tree are two passes of yaml-cpp's parser over the same text. On a
-  // large text (the aero deck) the tree is built on a second thread while this one checks;
+  // text of more than a few lines (a scenario, the aero deck) the tree is built on a second
+  // thread while this one checks;
   // the check's verdict still comes first, as when the passes run one after the other.
   // A campaign reads its scenario once per run: the check of a text that has passed it is
   // not repeated (the verdict depends on the text alone, not on the file's name, which for a
@@ -604,7 +605,8 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
     const std::lock_guard lock(checked_mutex);
     known_good = std::find(checked.begin(), checked.end(), text) != checked.end();
   }
-  constexpr std::size_t kParallelBytes = 16u << 10;
+  // yaml-cpp takes about 1 ms per 2 KiB, a thread well under a tenth of that.
+  constexpr std::size_t kParallelBytes = 2u << 10;
   std::future<YAML::Node> tree;
   if (!known_good && text.size() >= kParallelBytes) {
     tree = std::async(std::launch::async, [&text] { return YAML::Load(text); });
