@@ -18,16 +18,20 @@ void StageMoments(double vex, double tau, double tb, double m[4]) {
   const double x = tb / tau;
   double tail[4];
   if (x < 0.5) {
-    double xj = x;  // x^j
-    double sums[4] = {0.0, 0.0, 0.0, 0.0};
-    for (int j = 1; j < 200; ++j, xj *= x) {
+    // T_3 summed until a term is below 1e-17 of it (its own precision, not x's); the lower
+    // tails add their first terms back: T_{k-1} = T_k + x^k / k.
+    const double x2 = x * x, x3 = x2 * x;
+    double xj = x3 * x;  // x^j
+    double t3 = 0.0;
+    for (int j = 4; j < 200; ++j, xj *= x) {
       const double term = xj / j;
-      for (int k = 0; k < 4; ++k) {
-        if (j > k) sums[k] += term;
-      }
-      if (term < 1e-18 * sums[0]) break;
+      t3 += term;
+      if (term < 1e-17 * t3) break;
     }
-    for (int k = 0; k < 4; ++k) tail[k] = sums[k];
+    tail[3] = t3;
+    tail[2] = t3 + x3 / 3.0;
+    tail[1] = tail[2] + x2 / 2.0;
+    tail[0] = tail[1] + x;
   } else {
     tail[0] = -std::log1p(-x);
     double xj = 1.0;

@@ -50,8 +50,8 @@ class CsvTrajectoryWriter : public sim::Recorder {
   void WriteRows();  // the writer thread
   void Stop();       // lets the writer thread finish the queue and joins it
 
-  static constexpr std::size_t kQueueSize = 256;
-  static constexpr std::size_t kBatch = 128;  ///< rows the writer thread waits for
+  static constexpr std::size_t kQueueSize = 160;
+  static constexpr std::size_t kBatch = 64;  ///< rows the writer thread waits for
   std::FILE* f_ = nullptr;
   std::string file_;
   std::vector<sim::Observation> queue_;  ///< a ring of kQueueSize samples
