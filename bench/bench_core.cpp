@@ -111,8 +111,11 @@ void BM_SlvDerivatives(benchmark::State& state) {
 }
 BENCHMARK(BM_SlvDerivatives)->ArgName("full_errors")->Arg(0)->Arg(1);
 
-void BM_SlvRk4Step(benchmark::State& state) {
+// One step of the SLV plant with the scenario's step; state.range(1): 0 RK4, 1 Heun.
+void BM_SlvStep(benchmark::State& state) {
   const Scenario& s = state.range(0) == 0 ? SlvIdeal() : SlvFull();
+  const auto method = state.range(1) == 0 ? rocket6::dynamics::Integrator::kRk4
+                                          : rocket6::dynamics::Integrator::kHeun;
   const PlantSnapshot& snap = SlvStage1(static_cast<int>(state.range(0)));
   const double h = s.run.step.Seconds();
   ContinuousState x = snap.x;
@@ -126,12 +129,12 @@ void BM_SlvRk4Step(benchmark::State& state) {
       t = snap.t_s;
       k = 0;
     }
-    rocket6::dynamics::Rk4Step(t, h, s.plant, snap.u, x);
+    rocket6::dynamics::IntegrationStep(method, t, h, s.plant, snap.u, x);
     t += h;
     benchmark::DoNotOptimize(x.x);
   }
 }
-BENCHMARK(BM_SlvRk4Step)->ArgName("full_errors")->Arg(0)->Arg(1);
+BENCHMARK(BM_SlvStep)->ArgNames({"full_errors", "heun"})->ArgsProduct({{0, 1}, {0, 1}});
 
 // Arguments spread over a table's range by a fixed pseudo-random sequence, so that the binary
 // search is not always the same path (in the run consecutive arguments are close: this is the

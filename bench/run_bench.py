@@ -128,8 +128,9 @@ def table(rec):
                      f"  errors r/v/fpa, BECO")
         for r in w["step_study"]:
             ins = r["insertion"]
+            name = f"{r.get('integrator', 'rk4')} {r['step_s'] * 1e3:g}"
             lines.append(
-                f"{r['step_s'] * 1e3:26g} {fmt_ms(r['wall_s']['median'])} "
+                f"{name:26} {fmt_ms(r['wall_s']['median'])} "
                 f"{fmt_ms(r['wall_s']['min'])} {fmt_ms(r['wall_s']['max'])} {ins['steps']:8d}"
                 f"  {ins['radius_error_m']:.4f} m, {ins['speed_error_mps']:.4f} m/s, "
                 f"{ins['flight_path_angle_error_deg']:.5f} deg, {ins['beco_time_s']:.4f} s")

@@ -6,16 +6,17 @@ outputs (trajectory.csv, summary.json, scenario_effective.yaml; for campaigns ru
 statistics.json and the traces):
 
   runs        the ideal and the full-error insertion, N times each, at the scenarios' 1 ms
-              and at the fast step (--step 0.005: integration step and control period 5 ms):
-              wall and user CPU time (median, min, max), simulated seconds per wall second,
-              peak RSS, and the insertion errors from summary.json (identical in every repeat:
-              checked);
-  step_study  the ideal insertion at integration and control steps of 1, 2, 2.5, 5 and 10 ms
-              (guidance stays at 10 ms and recording at 0.1 s, whole multiples of each), each
-              also from a launch altitude 0.5 m lower and higher (how robust the errors are to
-              a small change of the path): errors and time;
-  mc          campaigns of the full-error insertion at the fast step on 1 and 2 threads: runs
-              per second and parallel efficiency (t1 / t2) / 2;
+              (RK4), at a 5 ms step with RK4 (--step 0.005: integration step and control
+              period 5 ms) and at the fast setting (--step 0.005 --integrator heun): wall and
+              user CPU time (median, min, max), simulated seconds per wall second, peak RSS,
+              and the insertion errors from summary.json (identical in every repeat: checked);
+  step_study  the ideal insertion with each integrator (rk4, heun) at integration and
+              control steps of 1, 2, 2.5, 5 and 10 ms (guidance stays at 10 ms and recording at
+              0.1 s, whole multiples of each), each also from a launch altitude 0.5 m lower
+              and higher (how robust the errors are to a small change of the path): errors
+              and time;
+  mc          campaigns of the full-error insertion at the fast setting on 1 and 2 threads:
+              runs per second and parallel efficiency (t1 / t2) / 2;
   memory      peak RSS of campaigns of two sizes (short runs), to show that it does not grow
               with the number of runs.
 
@@ -38,7 +39,9 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IDEAL = "scenarios/slv_insertion_ideal.yaml"
 FULL = "scenarios/slv_insertion.yaml"
-FAST = ("simulation.step_s=0.005", "control.period_s=0.005")  # what --step 0.005 sets
+STEP_5MS = ("simulation.step_s=0.005", "control.period_s=0.005")  # what --step 0.005 sets
+# The fast setting, --step 0.005 --integrator heun (docs/performance.md).
+FAST = STEP_5MS + ("simulation.integrator=heun",)
 
 
 def spread(values):
@@ -191,23 +194,30 @@ def main():
         if "runs" in sections:
             results["runs"] = {
                 "ideal": repeat_runs(rocket6, IDEAL, scratch, args.repeats),
-                "ideal_fast_step": repeat_runs(rocket6, IDEAL, scratch, args.repeats, FAST),
+                "ideal_5ms_rk4": repeat_runs(rocket6, IDEAL, scratch, args.repeats, STEP_5MS),
+                "ideal_fast": repeat_runs(rocket6, IDEAL, scratch, args.repeats, FAST),
                 "full_errors": repeat_runs(rocket6, FULL, scratch, args.repeats),
-                "full_errors_fast_step": repeat_runs(rocket6, FULL, scratch, args.repeats, FAST),
+                "full_errors_5ms_rk4": repeat_runs(rocket6, FULL, scratch, args.repeats,
+                                                   STEP_5MS),
+                "full_errors_fast": repeat_runs(rocket6, FULL, scratch, args.repeats, FAST),
             }
         if "step_study" in sections:
             study = []
-            for h in args.steps.split(","):
-                sets = [f"simulation.step_s={h}", f"control.period_s={h}"]
-                r = repeat_runs(rocket6, IDEAL, scratch, args.step_repeats, sets)
-                r["step_s"] = float(h)
-                # The same step from a launch altitude 0.5 m off (once each): the spread of
-                # the errors under a small change of the path.
-                r["perturbed"] = []
-                for alt in (99.5, 100.5):
-                    p = repeat_runs(rocket6, IDEAL, scratch, 1, sets + [f"initial.alt_m={alt}"])
-                    r["perturbed"].append({"alt_m": alt, "insertion": p["insertion"]})
-                study.append(r)
+            for method in ("rk4", "heun"):
+                for h in args.steps.split(","):
+                    sets = [f"simulation.step_s={h}", f"control.period_s={h}",
+                            f"simulation.integrator={method}"]
+                    r = repeat_runs(rocket6, IDEAL, scratch, args.step_repeats, sets)
+                    r["step_s"] = float(h)
+                    r["integrator"] = method
+                    # The same step from a launch altitude 0.5 m off (once each): the spread
+                    # of the errors under a small change of the path.
+                    r["perturbed"] = []
+                    for alt in (99.5, 100.5):
+                        p = repeat_runs(rocket6, IDEAL, scratch, 1,
+                                        sets + [f"initial.alt_m={alt}"])
+                        r["perturbed"].append({"alt_m": alt, "insertion": p["insertion"]})
+                    study.append(r)
             results["step_study"] = study
         if "mc" in sections:
             results["mc"] = mc_throughput(rocket6, scratch, args.mc_runs, args.mc_repeats)
