@@ -20,8 +20,10 @@ statistics.json and the traces):
   memory      peak RSS of campaigns of two sizes (short runs), to show that it does not grow
               with the number of runs.
 
-Times and peak RSS are the child's own, from os.wait4 (rusage of that one process). A first
-run of each scenario, not counted, warms the file cache.
+Times are the child's own, from os.wait4 (rusage of that one process); peak RSS is the one
+rocket6 reports of itself (VmHWM, in summary.json and campaign.json: wait4's figure would count
+this Python's pages at the fork too). A first run of each scenario, not counted, warms the
+file cache.
 
     bench/whole_runs.py --rocket6 build/bench/rocket6 [--repeats 7] [--mc-runs 20] [--out F]
 """
@@ -95,6 +97,7 @@ def insertion_of(out_dir):
         "speed_error_mps": ins.get("speed_error_mps"),
         "flight_path_angle_error_deg": ins.get("flight_path_angle_error_deg"),
         "internal_wall_time_s": summary.get("wall_time_s"),
+        "peak_rss_kib": summary.get("peak_rss_kib"),
     }
 
 
@@ -109,6 +112,9 @@ def repeat_runs(rocket6, scenario, scratch, repeats, sets=()):
         samples.append(fly(rocket6, scenario, out_dir, sets))
         this = insertion_of(out_dir)
         this.pop("internal_wall_time_s")
+        # The process's own peak (VmHWM): wait4's ru_maxrss would count this Python's pages
+        # at the fork as well.
+        samples[-1]["rss_kib"] = this.pop("peak_rss_kib")
         if ins is not None and this != ins:
             sys.exit(f"whole_runs: {scenario} gave different results between repeats")
         ins = this
@@ -136,7 +142,9 @@ def campaign(rocket6, scratch, runs, threads, sets=()):
         argv += ["--set", s]
     r = run_process(argv)
     with open(os.path.join(out_dir, "campaign.json")) as f:
-        r["internal_wall_time_s"] = json.load(f).get("wall_time_s")
+        cj = json.load(f)
+    r["internal_wall_time_s"] = cj.get("wall_time_s")
+    r["rss_kib"] = cj.get("peak_rss_kib")  # the process's own peak (see repeat_runs)
     shutil.rmtree(out_dir, ignore_errors=True)
     return r
 

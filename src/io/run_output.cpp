@@ -136,6 +136,18 @@ void CsvTrajectoryWriter::Close() {
   if (write_failed_ || !closed) throw std::runtime_error(fmt::format("error writing {}", file_));
 }
 
+long PeakResidentKib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return -1;
+  long kib = -1;
+  char line[256];
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    if (std::sscanf(line, "VmHWM: %ld kB", &kib) == 1) break;
+  }
+  std::fclose(f);
+  return kib;
+}
+
 nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim& sim,
                            double wall_time_s) {
   nlohmann::json j;
@@ -153,6 +165,7 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
       break;
   }
   j["wall_time_s"] = wall_time_s;
+  j["peak_rss_kib"] = PeakResidentKib();
   j["steps"] = sim.steps();
   j["step_s"] = scenario.run.step.Seconds();
   j["events"] = nlohmann::json::array();

@@ -69,4 +69,9 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
 
 void WriteTextFile(const std::string& file, const std::string& text);
 
+/// This process's peak resident set so far, KiB (VmHWM of /proc/self/status), or -1 where the
+/// system does not say. Unlike a parent's rusage of the child, it does not count what the
+/// parent had resident when it forked.
+long PeakResidentKib();
+
 }  // namespace rocket6::io

@@ -414,6 +414,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   WriteFileAtomically(dir / "statistics.json", result.statistics.dump(2) + "\n");
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cj["wall_time_s"] = result.wall_time_s;
+  cj["peak_rss_kib"] = io::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
