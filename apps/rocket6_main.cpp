@@ -140,8 +140,8 @@ int FlyAndWrite(const RunOptions& opt, const rocket6::io::LoadedScenario& loaded
   rocket6::io::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
   // The effective scenario's text is made while the vehicle flies, on the other core (the
   // flight does not touch loaded.effective).
-  std::future<std::string> effective = std::async(
-      std::launch::async, [&loaded] { return rocket6::io::EmitYaml(loaded.effective); });
+  std::future<std::string> effective =
+      std::async(std::launch::async, [&loaded] { return rocket6::io::EmitYaml(loaded.effective); });
   const auto t0 = std::chrono::steady_clock::now();
   rocket6::sim::VehicleSim sim(scenario, &writer);
   sim.RunToEnd();

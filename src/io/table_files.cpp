@@ -293,7 +293,8 @@ NumberList Numbers(const Locator& loc, const YAML::Node& n, const std::string& k
   }
   const std::size_t got = out.values.size();
   if (expected == 0 && (got == 0 || got > kMaxTableFileBreakpoints)) {
-    loc.Fail(n, key, fmt::format("expected 1 to {} numbers, got {}", kMaxTableFileBreakpoints, got));
+    loc.Fail(n, key,
+             fmt::format("expected 1 to {} numbers, got {}", kMaxTableFileBreakpoints, got));
   }
   if (expected != 0 && got != expected) {
     loc.Fail(n, key, fmt::format("expected {} numbers{}, got {}", expected, why, got));
@@ -342,17 +343,17 @@ void ReadValueRows(const Locator& loc, const YAML::Node& n, const std::string& k
       rows.size() == 1 && row_count > 1 ? " (lines of values need a literal block: values: |)" : "";
   for (const TextRow& r : rows) {
     if (r.values.size() != per_row) {
-      throw core::InputError(
-          r.at.front(), fmt::format("expected {} numbers in each line, one per {} breakpoint, "
-                                    "got {}{}",
-                                    per_row, axes.back().name, r.values.size(), hint));
+      throw core::InputError(r.at.front(),
+                             fmt::format("expected {} numbers in each line, one per {} breakpoint, "
+                                         "got {}{}",
+                                         per_row, axes.back().name, r.values.size(), hint));
     }
   }
   if (rows.size() != row_count) {
-    loc.Fail(n, key,
-             fmt::format("expected {} lines of values, one per {} breakpoint{}, got {}{}",
-                         row_count, fmt::join(per, " and "), per.size() > 1 ? " pair" : "",
-                         rows.size(), hint));
+    loc.Fail(
+        n, key,
+        fmt::format("expected {} lines of values, one per {} breakpoint{}, got {}{}", row_count,
+                    fmt::join(per, " and "), per.size() > 1 ? " pair" : "", rows.size(), hint));
   }
   for (const TextRow& r : rows) out.insert(out.end(), r.values.begin(), r.values.end());
 }
