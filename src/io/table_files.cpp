@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -206,17 +207,40 @@ double Number(const Locator& loc, const YAML::Node& n, const std::string& key) {
 }
 
 // Numbers written as text: separated by white space, one row per line, '#' to the end of a
-// line a comment. Each number keeps its place in the file for messages.
+// line a comment. Each number keeps its place in the scalar's value (line, offset), from which
+// a message finds it in the file.
+struct TextPos {
+  std::uint32_t line = 0, offset = 0;
+};
 struct TextRow {
   std::vector<double> values;
-  std::vector<core::InputLocation> at;  ///< of each value
+  std::vector<TextPos> at;  ///< of each value
 };
+
+// Line `index` of a scalar's value.
+std::string_view LineOf(const std::string& text, std::size_t index) {
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < index && start <= text.size(); ++k) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) return {};
+    start = end + 1;
+  }
+  if (start > text.size()) return {};
+  const std::size_t end = std::min(text.find('\n', start), text.size());
+  return std::string_view(text).substr(start, end - start);
+}
+
+core::InputLocation Where(const Locator& loc, const YAML::Node& n, const std::string& key,
+                          TextPos p) {
+  return loc.InScalar(n, p.line, LineOf(n.Scalar(), p.line), p.offset, key);
+}
 
 std::vector<TextRow> TextRows(const Locator& loc, const YAML::Node& n, const std::string& key) {
   std::vector<TextRow> rows;
   const std::string& text = n.Scalar();
+  std::size_t total = 0;
   std::size_t line_start = 0;
-  for (std::size_t line_index = 0; line_start <= text.size(); ++line_index) {
+  for (std::uint32_t line_index = 0; line_start <= text.size(); ++line_index) {
     std::size_t line_end = text.find('\n', line_start);
     if (line_end == std::string::npos) line_end = text.size();
     const std::string_view line(text.data() + line_start, line_end - line_start);
@@ -228,13 +252,14 @@ std::vector<TextRow> TextRows(const Locator& loc, const YAML::Node& n, const std
       if (i == numbers.size()) break;
       std::size_t j = i;
       while (j < numbers.size() && !std::isspace(static_cast<unsigned char>(numbers[j]))) ++j;
-      const core::InputLocation at = loc.InScalar(n, line_index, line, i, key);
+      const TextPos at{line_index, static_cast<std::uint32_t>(i)};
       auto v = ParseTableNumber(numbers.substr(i, j - i));
       if (const auto* message = std::get_if<std::string>(&v)) {
-        throw core::InputError(at, *message);
+        throw core::InputError(loc.InScalar(n, line_index, line, i, key), *message);
       }
-      if (row.values.size() == kMaxTableFileValues) {
-        throw core::InputError(at, fmt::format("more than {} numbers", kMaxTableFileValues));
+      if (++total > kMaxTableFileValues) {
+        throw core::InputError(loc.InScalar(n, line_index, line, i, key),
+                               fmt::format("more than {} numbers", kMaxTableFileValues));
       }
       row.values.push_back(std::get<double>(v));
       row.at.push_back(at);
@@ -266,11 +291,18 @@ std::string Unit(const Locator& loc, const Fields& f, const std::string& key) {
 }
 
 // Exactly `expected` numbers (0: any count from 1 to kMaxTableFileBreakpoints), as a list or
-// as text; with the place of each, for messages about one of them.
+// as text; for text, with the place of each (a list's items have their own nodes).
 struct NumberList {
   std::vector<double> values;
-  std::vector<core::InputLocation> at;
+  std::vector<TextPos> at;
 };
+
+// Where number i of a list or text n is, for a message about it.
+core::InputLocation WhereNumber(const Locator& loc, const YAML::Node& n, const std::string& key,
+                                const NumberList& list, std::size_t i) {
+  if (n.IsScalar()) return Where(loc, n, key, list.at[i]);
+  return loc.At(n[i], fmt::format("{}[{}]", key, i));
+}
 
 NumberList Numbers(const Locator& loc, const YAML::Node& n, const std::string& key,
                    std::size_t expected, const std::string& why) {
@@ -282,9 +314,7 @@ NumberList Numbers(const Locator& loc, const YAML::Node& n, const std::string& k
   } else if (n.IsSequence()) {
     out.values.reserve(n.size());
     for (std::size_t i = 0; i < n.size(); ++i) {
-      const std::string item = fmt::format("{}[{}]", key, i);
-      out.values.push_back(Number(loc, n[i], item));
-      out.at.push_back(loc.At(n[i], item));
+      out.values.push_back(Number(loc, n[i], fmt::format("{}[{}]", key, i)));
     }
   } else {
     loc.Fail(n, key,
@@ -343,7 +373,7 @@ void ReadValueRows(const Locator& loc, const YAML::Node& n, const std::string& k
       rows.size() == 1 && row_count > 1 ? " (lines of values need a literal block: values: |)" : "";
   for (const TextRow& r : rows) {
     if (r.values.size() != per_row) {
-      throw core::InputError(r.at.front(),
+      throw core::InputError(Where(loc, n, key, r.at.front()),
                              fmt::format("expected {} numbers in each line, one per {} breakpoint, "
                                          "got {}{}",
                                          per_row, axes.back().name, r.values.size(), hint));
@@ -403,7 +433,8 @@ TableRecord ReadTable(const Locator& loc, const YAML::Node& node, std::size_t in
     const YAML::Node bn = af.Required("breakpoints", "a list of ascending numbers");
     NumberList list = Numbers(loc, bn, af.Child("breakpoints"), 0, "");
     if (const auto problem = core::FindBreakpointProblem(list.values)) {
-      throw core::InputError(list.at[problem->index], problem->message);
+      throw core::InputError(WhereNumber(loc, bn, af.Child("breakpoints"), list, problem->index),
+                             problem->message);
     }
     bp.push_back(std::move(list.values));
     t.axes.push_back(std::move(axis));
