@@ -464,7 +464,12 @@ int main(int argc, char** argv) {
       // thread's own arena starts on fresh pages, and here a fresh page costs about 10 us
       // (64 fewer page faults a run). A campaign keeps an arena per thread.
       mallopt(M_ARENA_MAX, 1);
-      return Run(run);
+      const int status = Run(run);
+      // Everything is written and closed: leave without freeing what the run loaded (YAML
+      // trees, table caches) piece by piece, which the system takes back at once anyway
+      // (about 1.5 ms of a 50 ms run).
+      std::fflush(nullptr);
+      std::_Exit(status);
     }
     if (*mc_cmd) return MonteCarlo(mc);
     if (*import_cmd) return ImportCadac(import);
