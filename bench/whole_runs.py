@@ -152,8 +152,14 @@ def campaign(rocket6, scratch, runs, threads, sets=()):
 def mc_throughput(rocket6, scratch, runs, repeats):
     out = {"scenario": FULL, "sets": list(FAST), "runs": runs, "load_avg_start": load()}
     walls = {}
+    # One thread and two in turn, so that a change of the machine's load during the
+    # measurement falls on both alike.
+    by_threads = {1: [], 2: []}
+    for _ in range(repeats):
+        for threads in (1, 2):
+            by_threads[threads].append(campaign(rocket6, scratch, runs, threads, FAST))
     for threads in (1, 2):
-        samples = [campaign(rocket6, scratch, runs, threads, FAST) for _ in range(repeats)]
+        samples = by_threads[threads]
         w = [s["wall_s"] for s in samples]
         walls[threads] = statistics.median(w)
         out[f"threads_{threads}"] = {
