@@ -592,8 +592,8 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   CheckText(text, file);
   // The check and the node tree are two passes of yaml-cpp's parser over the same text. On a
   // text of more than a few lines (a scenario, the aero deck) the tree is built on a second
-  // thread while this one checks;
-  // the check's verdict still comes first, as when the passes run one after the other.
+  // thread while this one checks; the check's verdict still comes first, as when the passes
+  // run one after the other.
   // A campaign reads its scenario once per run: the check of a text that has passed it is
   // not repeated (the verdict depends on the text alone, not on the file's name, which for a
   // translated deck is new at every load). The last few texts are remembered, no more.
@@ -605,7 +605,7 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
     const std::lock_guard lock(checked_mutex);
     known_good = std::find(checked.begin(), checked.end(), text) != checked.end();
   }
-  // yaml-cpp takes about 1 ms per 2 KiB, a thread well under a tenth of that.
+  // yaml-cpp takes a few hundred microseconds per 2 KiB of scenario, a thread tens.
   constexpr std::size_t kParallelBytes = 2u << 10;
   std::future<YAML::Node> tree;
   if (!known_good && text.size() >= kParallelBytes) {
