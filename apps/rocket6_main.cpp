@@ -352,8 +352,8 @@ int main(int argc, char** argv) {
   constexpr const char* kStepHelp =
       "Integration step and control period, both S seconds, as the original's int_step: the "
       "same as --set simulation.step_s=S --set control.period_s=S. 0.005 keeps the insertion "
-      "within the guidance goal at a fifth of the time of the scenarios' 0.001 "
-      "(docs/performance.md)";
+      "within the guidance goal at about a quarter of the time of the scenarios' 0.001 (a "
+      "fifth with --integrator heun; docs/performance.md)";
   run_cmd->add_option("--step", run_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
   constexpr const char* kIntegratorHelp =
       "The plant's integration method: rk4 (classical Runge-Kutta, the default) or heun "
