@@ -96,3 +96,13 @@ endif()
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
+
+# Behaviour identity against stored digests (tests/identity/check_identity.sh). Floating-point
+# results are those of the Release build's compiler and flags: not in the sanitizer build.
+if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
+  add_test(NAME behaviour_identity
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identity/check_identity.sh
+                   $<TARGET_FILE:rocket6> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(behaviour_identity PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+endif()
