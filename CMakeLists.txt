@@ -95,19 +95,29 @@ target_link_libraries(rocket6_gnc PUBLIC rocket6_dynamics)
 add_library(rocket6_sim src/sim/scenario.cpp src/sim/observation.cpp src/sim/vehicle_sim.cpp)
 target_link_libraries(rocket6_sim PUBLIC rocket6_dynamics rocket6_gnc)
 
-add_library(rocket6_io src/io/yaml_reader.cpp src/io/text_file.cpp src/io/csv.cpp
-                      src/io/scenario_loader.cpp src/io/dispersion.cpp
-                      src/io/run_output.cpp
-                      src/io/cadac_tables.cpp src/io/table_files.cpp src/io/deck_convert.cpp
-                      src/io/cadac_deck.cpp)
+# Reading and writing files, split by concern: generic strict readers (text, YAML, CSV); the
+# native scenario and table formats; the original's CADAC decks translated; run outputs.
 find_package(Threads REQUIRED)
-target_link_libraries(rocket6_io PUBLIC rocket6_sim rocket6_yaml_cpp nlohmann_json::nlohmann_json
-                                        Threads::Threads)
+add_library(rocket6_config src/config/yaml_reader.cpp src/config/text_file.cpp src/config/csv.cpp)
+target_link_libraries(rocket6_config PUBLIC rocket6_core rocket6_yaml_cpp)
+
+add_library(rocket6_scenario src/scenario/scenario_loader.cpp src/scenario/dispersion.cpp
+                             src/scenario/data_files.cpp
+                             src/scenario/table_files.cpp)
+target_link_libraries(rocket6_scenario PUBLIC rocket6_sim rocket6_config Threads::Threads)
+
+add_library(rocket6_cadac src/cadac/cadac_deck.cpp src/cadac/cadac_tables.cpp
+                          src/cadac/deck_convert.cpp)
+target_link_libraries(rocket6_cadac PUBLIC rocket6_scenario)
+
+add_library(rocket6_output src/output/run_output.cpp)
+target_link_libraries(rocket6_output PUBLIC rocket6_scenario nlohmann_json::nlohmann_json
+                                            Threads::Threads)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
 add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistics.cpp
                       src/mc/progress.cpp)
-target_link_libraries(rocket6_mc PUBLIC rocket6_io Threads::Threads)
+target_link_libraries(rocket6_mc PUBLIC rocket6_cadac rocket6_output Threads::Threads)
 
 add_executable(rocket6 apps/rocket6_main.cpp)
 target_link_libraries(rocket6 PRIVATE rocket6_mc CLI11::CLI11)

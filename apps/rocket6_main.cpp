@@ -15,13 +15,13 @@
 #include <string_view>
 #include <vector>
 
+#include "cadac/cadac_deck.hpp"
+#include "cadac/deck_convert.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "io/cadac_deck.hpp"
-#include "io/deck_convert.hpp"
-#include "io/run_output.hpp"
-#include "io/scenario_loader.hpp"
 #include "mc/campaign.hpp"
+#include "output/run_output.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace {
@@ -57,11 +57,11 @@ struct RunOptions {
 };
 
 // A CADAC input deck (docs/cadac_decks.md) translated, its warnings on stderr.
-rocket6::io::CadacDeck ImportDeck(const std::string& file, bool lenient, bool warn = true) {
-  rocket6::io::CadacImportOptions o;
+rocket6::cadac::CadacDeck ImportDeck(const std::string& file, bool lenient, bool warn = true) {
+  rocket6::cadac::CadacImportOptions o;
   o.lenient = lenient;
   o.data_dir = ROCKET6_DATA_DIR;
-  rocket6::io::CadacDeck deck = rocket6::io::ImportCadacDeck(file, o);
+  rocket6::cadac::CadacDeck deck = rocket6::cadac::ImportCadacDeck(file, o);
   if (warn) {
     for (const auto& w : deck.warnings) fmt::print(stderr, "rocket6: {}\n", w);
   }
@@ -72,10 +72,11 @@ rocket6::io::CadacDeck ImportDeck(const std::string& file, bool lenient, bool wa
 // `opt.seed` (default: the scenario's simulation.seed), or none for a run with the means.
 std::optional<uint64_t> ReplaySeed(const RunOptions& opt) {
   if (!opt.mc_run && !opt.seed) return std::nullopt;
-  const uint64_t master = opt.seed ? *opt.seed
-                          : rocket6::io::IsCadacDeck(opt.scenario)
-                              ? ImportDeck(opt.scenario, opt.lenient, false).monte_seed
-                              : rocket6::io::LoadScenario(opt.scenario, opt.sets).scenario.run.seed;
+  const uint64_t master =
+      opt.seed ? *opt.seed
+      : rocket6::cadac::IsCadacDeck(opt.scenario)
+          ? ImportDeck(opt.scenario, opt.lenient, false).monte_seed
+          : rocket6::scenario::LoadScenario(opt.scenario, opt.sets).scenario.run.seed;
   return rocket6::core::MixSeed(master, static_cast<uint64_t>(opt.mc_run.value_or(0)));
 }
 
@@ -116,7 +117,7 @@ void PrintSummary(const rocket6::sim::Scenario& s, const rocket6::sim::VehicleSi
 }
 
 // What summary.json says of the dispersed values and, for a replayed campaign run, which.
-void AddDispersionSummary(const RunOptions& opt, const rocket6::io::LoadedScenario& loaded,
+void AddDispersionSummary(const RunOptions& opt, const rocket6::scenario::LoadedScenario& loaded,
                           nlohmann::json& summary) {
   if (!loaded.dispersed.empty()) {
     nlohmann::json d = nlohmann::json::object();
@@ -131,28 +132,28 @@ void AddDispersionSummary(const RunOptions& opt, const rocket6::io::LoadedScenar
 }
 
 // Flies a loaded scenario into out_dir; `imported` (a deck's translation) is written beside.
-int FlyAndWrite(const RunOptions& opt, const rocket6::io::LoadedScenario& loaded,
+int FlyAndWrite(const RunOptions& opt, const rocket6::scenario::LoadedScenario& loaded,
                 const std::string& out_dir, const std::string& imported) {
   const auto& scenario = loaded.scenario;
-  rocket6::io::OutputDirectory dir(out_dir);
+  rocket6::output::OutputDirectory dir(out_dir);
   if (!imported.empty()) {
-    rocket6::io::WriteTextFile(dir.File("imported_scenario.yaml"), imported);
+    rocket6::output::WriteTextFile(dir.File("imported_scenario.yaml"), imported);
   }
-  rocket6::io::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
+  rocket6::output::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
   // The effective scenario's text is made while the vehicle flies, on the other core (the
   // flight does not touch loaded.effective).
-  std::future<std::string> effective =
-      std::async(std::launch::async, [&loaded] { return rocket6::io::EmitYaml(loaded.effective); });
+  std::future<std::string> effective = std::async(
+      std::launch::async, [&loaded] { return rocket6::scenario::EmitYaml(loaded.effective); });
   const auto t0 = std::chrono::steady_clock::now();
   rocket6::sim::VehicleSim sim(scenario, &writer);
   sim.RunToEnd();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writer.Close();
-  nlohmann::json summary = rocket6::io::MakeSummary(scenario, sim, wall_s);
+  nlohmann::json summary = rocket6::output::MakeSummary(scenario, sim, wall_s);
   AddDispersionSummary(opt, loaded, summary);
-  rocket6::io::WriteTextFile(dir.File("summary.json"), summary.dump(2) + "\n");
-  rocket6::io::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
+  rocket6::output::WriteTextFile(dir.File("summary.json"), summary.dump(2) + "\n");
+  rocket6::output::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
   dir.Commit();
   if (!opt.quiet) PrintSummary(scenario, sim, wall_s, dir.final_dir());
   if (sim.status() == rocket6::sim::RunStatus::kFailed) {
@@ -162,7 +163,7 @@ int FlyAndWrite(const RunOptions& opt, const rocket6::io::LoadedScenario& loaded
   return 0;
 }
 
-int MonteCarloOfDeck(const RunOptions& opt, const rocket6::io::CadacDeck& deck);
+int MonteCarloOfDeck(const RunOptions& opt, const rocket6::cadac::CadacDeck& deck);
 
 int Run(const RunOptions& opt) {
   const std::string out_dir =
@@ -170,18 +171,19 @@ int Run(const RunOptions& opt) {
           ? (std::filesystem::path("out") / std::filesystem::path(opt.scenario).stem()).string()
           : opt.out_dir;
   // Everything is validated before anything is written.
-  rocket6::io::LoadOptions load;
+  rocket6::scenario::LoadOptions load;
   load.run_seed = ReplaySeed(opt);
-  if (!rocket6::io::IsCadacDeck(opt.scenario)) {
-    return FlyAndWrite(opt, rocket6::io::LoadScenario(opt.scenario, opt.sets, load), out_dir, "");
+  if (!rocket6::cadac::IsCadacDeck(opt.scenario)) {
+    return FlyAndWrite(opt, rocket6::scenario::LoadScenario(opt.scenario, opt.sets, load), out_dir,
+                       "");
   }
-  const rocket6::io::CadacDeck deck = ImportDeck(opt.scenario, opt.lenient);
+  const rocket6::cadac::CadacDeck deck = ImportDeck(opt.scenario, opt.lenient);
   if (deck.monte_runs > 1 && !opt.mc_run && !opt.seed) return MonteCarloOfDeck(opt, deck);
   // Every vehicle is loaded before the first flies; several fly one after the other, each
   // into its own directory.
-  std::vector<rocket6::io::LoadedScenario> loaded;
+  std::vector<rocket6::scenario::LoadedScenario> loaded;
   for (std::size_t k = 0; k < deck.vehicles.size(); ++k)
-    loaded.push_back(rocket6::io::LoadCadacScenario(deck, k, opt.sets, load));
+    loaded.push_back(rocket6::cadac::LoadCadacScenario(deck, k, opt.sets, load));
   int status = 0;
   for (std::size_t k = 0; k < loaded.size(); ++k) {
     const std::string dir = loaded.size() == 1
@@ -211,7 +213,8 @@ int MonteCarlo(const McOptions& opt) {
   c.spec.overrides = opt.sets;
   c.spec.runs = opt.runs;
   c.spec.master_seed =
-      opt.seed ? *opt.seed : rocket6::io::LoadScenario(opt.scenario, opt.sets).scenario.run.seed;
+      opt.seed ? *opt.seed
+               : rocket6::scenario::LoadScenario(opt.scenario, opt.sets).scenario.run.seed;
   c.out_dir = opt.out_dir.empty() ? (std::filesystem::path("out") /
                                      (std::filesystem::path(opt.scenario).stem().string() + "_mc"))
                                         .string()
@@ -241,14 +244,14 @@ int MonteCarlo(const McOptions& opt) {
 
 // MONTE N SEED with N > 1: the campaign 'rocket6 mc' flies, of the deck's translation
 // (written into the campaign directory, which a resumed campaign finds again).
-int MonteCarloOfDeck(const RunOptions& opt, const rocket6::io::CadacDeck& deck) {
+int MonteCarloOfDeck(const RunOptions& opt, const rocket6::cadac::CadacDeck& deck) {
   if (deck.vehicles.size() != 1) {
     throw rocket6::core::InputError(
         {deck.file, 0, 0, "MONTE"},
         "a Monte Carlo campaign of a deck with several vehicles: import it ('rocket6 "
         "import-cadac') and run 'rocket6 mc' on each vehicle's scenario");
   }
-  rocket6::io::LoadCadacScenario(deck, 0, opt.sets);  // a bad translation is refused first
+  rocket6::cadac::LoadCadacScenario(deck, 0, opt.sets);  // a bad translation is refused first
   McOptions mc;
   mc.out_dir = opt.out_dir.empty() ? (std::filesystem::path("out") /
                                       (std::filesystem::path(opt.scenario).stem().string() + "_mc"))
@@ -256,7 +259,7 @@ int MonteCarloOfDeck(const RunOptions& opt, const rocket6::io::CadacDeck& deck) 
                                    : opt.out_dir;
   std::filesystem::create_directories(mc.out_dir);
   mc.scenario = (std::filesystem::path(mc.out_dir) / "imported_scenario.yaml").string();
-  rocket6::io::WriteTextFile(mc.scenario, deck.vehicles[0].yaml);
+  rocket6::output::WriteTextFile(mc.scenario, deck.vehicles[0].yaml);
   mc.runs = deck.monte_runs;
   mc.seed = deck.monte_seed;
   mc.sets = opt.sets;
@@ -272,9 +275,9 @@ struct ImportOptions {
 
 // import-cadac: a CADAC input deck to rocket6 scenario files, checked by loading them.
 int ImportCadac(const ImportOptions& opt) {
-  const rocket6::io::CadacDeck deck = ImportDeck(opt.deck, opt.lenient);
+  const rocket6::cadac::CadacDeck deck = ImportDeck(opt.deck, opt.lenient);
   for (std::size_t k = 0; k < deck.vehicles.size(); ++k)
-    rocket6::io::LoadCadacScenario(deck, k, {});
+    rocket6::cadac::LoadCadacScenario(deck, k, {});
   const std::filesystem::path out(opt.out);
   for (std::size_t k = 0; k < deck.vehicles.size(); ++k) {
     std::filesystem::path file = out;
@@ -283,7 +286,7 @@ int ImportCadac(const ImportOptions& opt) {
              fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
     }
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-    rocket6::io::WriteTextFile(file.string(), deck.vehicles[k].yaml);
+    rocket6::output::WriteTextFile(file.string(), deck.vehicles[k].yaml);
     fmt::print("rocket6: wrote {} (vehicle {} of {})\n", file.string(), k + 1, opt.deck);
   }
   if (deck.monte_runs > 1) {
@@ -299,8 +302,8 @@ struct ConvertOptions {
 };
 
 // convert-aero-deck, convert-weather-deck: a CADAC table deck to a rocket6 table file.
-int ConvertDeck(rocket6::io::DeckKind kind, const ConvertOptions& opt) {
-  const std::size_t n = rocket6::io::ConvertDeckFile(kind, opt.deck, opt.out);
+int ConvertDeck(rocket6::cadac::DeckKind kind, const ConvertOptions& opt) {
+  const std::size_t n = rocket6::cadac::ConvertDeckFile(kind, opt.deck, opt.out);
   fmt::print("rocket6: wrote {} ({} tables from {})\n", opt.out, n, opt.deck);
   return 0;
 }
@@ -473,8 +476,8 @@ int main(int argc, char** argv) {
     }
     if (*mc_cmd) return MonteCarlo(mc);
     if (*import_cmd) return ImportCadac(import);
-    if (*aero_cmd) return ConvertDeck(rocket6::io::DeckKind::kSlvAero, aero);
-    if (*weather_cmd) return ConvertDeck(rocket6::io::DeckKind::kWallopsWeather, weather);
+    if (*aero_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kSlvAero, aero);
+    if (*weather_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kWallopsWeather, weather);
     if (*plot_cmd) return Plot(plot_dir);
   } catch (const rocket6::core::InputError& e) {
     fmt::print(stderr, "rocket6: error: {}\n", OneLine(e.what()));

@@ -20,7 +20,7 @@
 #include "gnc/gps.hpp"
 #include "gnc/ins.hpp"
 #include "gnc/ltg.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/scenario.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -33,20 +33,20 @@ using rocket6::sim::Scenario;
 using rocket6::sim::VehicleSim;
 
 const Scenario& Case9() {
-  static const rocket6::io::LoadedScenario loaded = rocket6::io::LoadScenario(
+  static const rocket6::scenario::LoadedScenario loaded = rocket6::scenario::LoadScenario(
       ROCKET6_SOURCE_DIR "/scenarios/nesc/atmos_09_eastward_cannonball.yaml", {});
   return loaded.scenario;
 }
 
 const Scenario& SlvIdeal() {
-  static const rocket6::io::LoadedScenario loaded =
-      rocket6::io::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {});
+  static const rocket6::scenario::LoadedScenario loaded =
+      rocket6::scenario::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {});
   return loaded.scenario;
 }
 
 const Scenario& SlvFull() {
-  static const rocket6::io::LoadedScenario loaded =
-      rocket6::io::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml", {});
+  static const rocket6::scenario::LoadedScenario loaded =
+      rocket6::scenario::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml", {});
   return loaded.scenario;
 }
 

@@ -3,7 +3,7 @@
 # targets link libFuzzer's main.
 foreach(target fuzz_scenario_yaml fuzz_cadac_deck fuzz_cadac_table fuzz_table_file)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE rocket6_io)
+  target_link_libraries(${target} PRIVATE rocket6_cadac rocket6_output)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 foreach(target fuzz_scenario_yaml fuzz_cadac_deck)

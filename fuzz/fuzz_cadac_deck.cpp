@@ -15,9 +15,9 @@
 #include <string>
 #include <string_view>
 
+#include "cadac/cadac_deck.hpp"
 #include "core/error.hpp"
 #include "fuzz_files.hpp"
-#include "io/cadac_deck.hpp"
 
 namespace {
 
@@ -27,13 +27,13 @@ std::string g_deck;  // WORK/input.asc
 
 // Imports the deck and loads (at most four of) its vehicles; false when refused.
 bool ImportAndLoad(bool lenient) {
-  rocket6::io::CadacImportOptions options;
+  rocket6::cadac::CadacImportOptions options;
   options.lenient = lenient;
   options.data_dir = ROCKET6_FUZZ_DATA_DIR;
   try {
-    const rocket6::io::CadacDeck deck = rocket6::io::ImportCadacDeck(g_deck, options);
+    const rocket6::cadac::CadacDeck deck = rocket6::cadac::ImportCadacDeck(g_deck, options);
     for (std::size_t v = 0; v < deck.vehicles.size() && v < 4; ++v) {
-      rocket6::io::LoadCadacScenario(deck, v, {});
+      rocket6::cadac::LoadCadacScenario(deck, v, {});
     }
   } catch (const rocket6::core::InputError&) {
     return false;  // a refusal with a message: what bad input must get

@@ -10,23 +10,23 @@
 #include <string>
 #include <string_view>
 
+#include "cadac/cadac_tables.hpp"
+#include "cadac/deck_convert.hpp"
 #include "core/error.hpp"
-#include "io/cadac_tables.hpp"
-#include "io/deck_convert.hpp"
-#include "io/table_files.hpp"
+#include "scenario/table_files.hpp"
 
 namespace {
 
 // Converts the deck as kind when it has that kind's tables; the result must read back.
-void CheckConversion(const rocket6::io::CadacTableDeck& deck, rocket6::io::DeckKind kind) {
+void CheckConversion(const rocket6::cadac::CadacTableDeck& deck, rocket6::cadac::DeckKind kind) {
   std::string yaml;
   try {
-    yaml = rocket6::io::ConvertDeckToYaml(deck, kind, "fuzz.asc");
+    yaml = rocket6::cadac::ConvertDeckToYaml(deck, kind, "fuzz.asc");
   } catch (const rocket6::core::InputError&) {
     return;  // not this kind of deck
   }
   try {
-    rocket6::io::ParseTableFile(yaml, "converted.yaml");
+    rocket6::scenario::ParseTableFile(yaml, "converted.yaml");
   } catch (const rocket6::core::InputError& e) {
     std::fprintf(stderr, "converted deck does not read back: %s\n", e.what());
     std::abort();
@@ -38,9 +38,10 @@ void CheckConversion(const rocket6::io::CadacTableDeck& deck, rocket6::io::DeckK
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const rocket6::io::CadacTableDeck deck = rocket6::io::ParseCadacTableDeck(text, "fuzz.asc");
-    CheckConversion(deck, rocket6::io::DeckKind::kSlvAero);
-    CheckConversion(deck, rocket6::io::DeckKind::kWallopsWeather);
+    const rocket6::cadac::CadacTableDeck deck =
+        rocket6::cadac::ParseCadacTableDeck(text, "fuzz.asc");
+    CheckConversion(deck, rocket6::cadac::DeckKind::kSlvAero);
+    CheckConversion(deck, rocket6::cadac::DeckKind::kWallopsWeather);
   } catch (const rocket6::core::InputError&) {
     // A refusal with a message: what bad input must get.
   }

@@ -19,7 +19,7 @@
 
 #include "core/error.hpp"
 #include "fuzz_files.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 
 namespace {
 
@@ -59,15 +59,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rocket6::fuzz::WriteFile(g_scenario, text);
   std::string effective;
   try {
-    const rocket6::io::LoadedScenario loaded =
-        rocket6::io::LoadScenario(g_scenario, Overrides(text));
-    effective = rocket6::io::EmitYaml(loaded.effective);
+    const rocket6::scenario::LoadedScenario loaded =
+        rocket6::scenario::LoadScenario(g_scenario, Overrides(text));
+    effective = rocket6::scenario::EmitYaml(loaded.effective);
   } catch (const rocket6::core::InputError&) {
     return 0;  // a refusal with a message: what bad input must get
   }
   rocket6::fuzz::WriteFile(g_effective, effective);
   try {
-    rocket6::io::LoadScenario(g_effective, {});
+    rocket6::scenario::LoadScenario(g_effective, {});
   } catch (const rocket6::core::InputError& e) {
     std::fprintf(stderr, "the effective configuration does not load back: %s\n", e.what());
     std::abort();

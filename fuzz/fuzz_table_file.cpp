@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/table_files.hpp"
+#include "scenario/table_files.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ void ExpectFinite(double v, const std::string& table) {
   }
 }
 
-void Evaluate(const rocket6::io::TableRecord& t) {
+void Evaluate(const rocket6::scenario::TableRecord& t) {
   if (const auto* t1 = std::get_if<rocket6::core::Table1D>(&t.table)) {
     for (double a : Probes(t1->x())) ExpectFinite(t1->Eval(a), t.name);
   } else if (const auto* t2 = std::get_if<rocket6::core::Table2D>(&t.table)) {
@@ -55,7 +55,7 @@ void Evaluate(const rocket6::io::TableRecord& t) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const rocket6::io::TableSet set = rocket6::io::ParseTableFile(text, "fuzz.yaml");
+    const rocket6::scenario::TableSet set = rocket6::scenario::ParseTableFile(text, "fuzz.yaml");
     for (const auto& t : set.tables()) Evaluate(t);
   } catch (const rocket6::core::InputError&) {
     // A refusal with a message: what bad input must get.

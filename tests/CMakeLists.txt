@@ -87,7 +87,7 @@ endif()
 # replace the allocator themselves.
 if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
   add_executable(rocket6_no_alloc_tests unit/test_no_alloc.cpp)
-  target_link_libraries(rocket6_no_alloc_tests PRIVATE rocket6_io GTest::gtest_main)
+  target_link_libraries(rocket6_no_alloc_tests PRIVATE rocket6_cadac rocket6_output GTest::gtest_main)
   target_compile_definitions(rocket6_no_alloc_tests PRIVATE ROCKET6_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(rocket6_no_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
   gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60)

@@ -21,10 +21,10 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "io/run_output.hpp"
-#include "io/scenario_loader.hpp"
 #include "mc/progress.hpp"
 #include "mc/statistics.hpp"
+#include "output/run_output.hpp"
+#include "scenario/scenario_loader.hpp"
 
 namespace rocket6::mc {
 namespace fs = std::filesystem;
@@ -66,7 +66,7 @@ void FillOutcome(RunResult& r, const sim::Scenario& scenario, const sim::Vehicle
 // Writes text to file through a temporary beside it and a rename, so the file is whole or old.
 void WriteFileAtomically(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.string() + fmt::format(".tmp-{}", ::getpid());
-  io::WriteTextFile(tmp.string(), text);
+  output::WriteTextFile(tmp.string(), text);
   fs::rename(tmp, file);
 }
 
@@ -110,8 +110,8 @@ class RowWriter {
 
 // Hash of what a campaign flies (the effective mean configuration and the overrides), kept in
 // campaign.json so that --resume refuses a scenario changed in between.
-std::string ScenarioFingerprint(const io::LoadedScenario& nominal, const CampaignSpec& spec) {
-  std::string text = io::EmitYaml(nominal.effective);
+std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal, const CampaignSpec& spec) {
+  std::string text = scenario::EmitYaml(nominal.effective);
   for (const auto& o : spec.overrides) text += "\n--set " + o;
   return fmt::format("{:016x}", core::Fnv1a64(text));
 }
@@ -217,11 +217,12 @@ RunResult FlyRun(const CampaignSpec& spec, int64_t index, const std::string& tra
   r.index = index;
   r.seed = core::MixSeed(spec.master_seed, static_cast<uint64_t>(index));
   try {
-    io::LoadOptions load;
+    scenario::LoadOptions load;
     load.run_seed = r.seed;
-    const io::LoadedScenario loaded = io::LoadScenario(spec.scenario_file, spec.overrides, load);
+    const scenario::LoadedScenario loaded =
+        scenario::LoadScenario(spec.scenario_file, spec.overrides, load);
     r.dispersed = loaded.dispersed;
-    std::optional<io::CsvTrajectoryWriter> trace;
+    std::optional<output::CsvTrajectoryWriter> trace;
     const std::string partial = trace_file + ".partial";
     if (!trace_file.empty()) trace.emplace(partial);
     sim::VehicleSim sim(loaded.scenario, trace ? &*trace : nullptr);
@@ -317,7 +318,8 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   // The scenario must be valid with its means before any run: a bad file is a load error
   // with file:line:column, not a campaign of failed runs.
-  const io::LoadedScenario nominal = io::LoadScenario(spec.scenario_file, spec.overrides);
+  const scenario::LoadedScenario nominal =
+      scenario::LoadScenario(spec.scenario_file, spec.overrides);
   std::vector<std::string> keys;
   for (const auto& d : nominal.dispersed) keys.push_back(d.key);
   const std::string header = RunTableHeader(keys);
@@ -346,7 +348,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
   nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads);
   WriteFileAtomically(dir / "campaign.json", cj.dump(2) + "\n");
-  WriteFileAtomically(dir / "scenario_effective.yaml", io::EmitYaml(nominal.effective));
+  WriteFileAtomically(dir / "scenario_effective.yaml", scenario::EmitYaml(nominal.effective));
 
   // Workers take run indices in turn; finished rows wait in `ready` until every earlier row
   // is written, so runs.csv is in run order whatever order the runs finish in.
@@ -414,7 +416,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   WriteFileAtomically(dir / "statistics.json", result.statistics.dump(2) + "\n");
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cj["wall_time_s"] = result.wall_time_s;
-  cj["peak_rss_kib"] = io::PeakResidentKib();
+  cj["peak_rss_kib"] = output::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];

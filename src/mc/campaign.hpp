@@ -21,7 +21,7 @@ struct CampaignSpec {
 };
 
 /// Run `index` of the campaign: its scenario loaded with its own draws and its seed
-/// (io::LoadOptions::run_seed), flown to the end. A bad draw or any exception becomes the
+/// (scenario::LoadOptions::run_seed), flown to the end. A bad draw or any exception becomes the
 /// run's outcome; it does not throw for a failed run. trace_file: when not empty, the run's
 /// trajectory.csv is written there (complete, or not at all). Thread-safe.
 RunResult FlyRun(const CampaignSpec& spec, int64_t index, const std::string& trace_file);

@@ -98,7 +98,7 @@ std::string RunTableRow(const RunResult& r, const std::vector<std::string>& disp
   for (const auto& col : ResultColumns()) cells.push_back(Format(col.value(r)));
   for (const auto& key : dispersed_keys) {
     const auto it = std::find_if(r.dispersed.begin(), r.dispersed.end(),
-                                 [&](const io::DispersedValue& v) { return v.key == key; });
+                                 [&](const scenario::DispersedValue& v) { return v.key == key; });
     cells.push_back(it != r.dispersed.end() ? Format(it->value) : std::string());
   }
   return fmt::format("{}", fmt::join(cells, ","));

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/dispersion.hpp"
+#include "scenario/dispersion.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6::mc {
@@ -30,7 +30,7 @@ struct RunResult {
   std::optional<sim::Insertion> insertion;  ///< at BECO
   /// The end state: at BECO when there is one, else at the end of the run (inertial).
   std::optional<double> final_radius_m, final_speed_mps, final_fpa_deg;
-  std::vector<io::DispersedValue> dispersed;
+  std::vector<scenario::DispersedValue> dispersed;
 };
 
 /// The runs.csv columns: run, seed, status, reason, the result columns, then one column per

@@ -7,11 +7,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "cadac/cadac_deck.hpp"
 #include "core/error.hpp"
-#include "io/cadac_deck.hpp"
 #include "sim/vehicle_sim.hpp"
 
-namespace rocket6::io {
+namespace rocket6::cadac {
+using output::WriteTextFile;
+using scenario::LoadedScenario;
+using scenario::LoadScenario;
+using scenario::LoadTableFile;
+using scenario::ParseTableFile;
+using scenario::TableSet;
 namespace {
 
 namespace fs = std::filesystem;
@@ -188,4 +194,4 @@ TEST(CadacInputDeck, DetectsDecksByExtensionOrTitle) {
 }
 
 }  // namespace
-}  // namespace rocket6::io
+}  // namespace rocket6::cadac

@@ -11,10 +11,10 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "io/dispersion.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/dispersion.hpp"
+#include "scenario/scenario_loader.hpp"
 
-namespace rocket6::io {
+namespace rocket6::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -230,4 +230,4 @@ TEST_F(DispersedScenario, SeedsTakeTheWhole64BitRange) {
 }
 
 }  // namespace
-}  // namespace rocket6::io
+}  // namespace rocket6::scenario

@@ -4,7 +4,7 @@
 
 #include "dynamics/plant.hpp"
 #include "frames/rotations.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6::dynamics {
@@ -65,8 +65,8 @@ TEST(Heun, GlobalErrorFallsFourfoldPerHalvedStep) {
 // 5 ms step of --step 0.005 (w h = 0.5), against the analytic step response from rest
 // (test_actuator.cpp gives it): through the plant's own steps, a 1 deg pitch command.
 double NozzleStepResponseError(Integrator method, double h_s) {
-  const io::LoadedScenario l =
-      io::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {});
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {});
   const sim::VehicleSim sim(l.scenario, nullptr);
   ContinuousState s = sim.state();
   PlantInputs u;

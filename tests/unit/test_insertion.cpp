@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6 {
@@ -20,7 +20,7 @@ constexpr double kGoalSpeedMps = 0.05;
 constexpr double kGoalAngleDeg = 0.003;
 
 sim::Insertion Fly(const std::vector<std::string>& sets) {
-  const io::LoadedScenario l = io::LoadScenario(kIdeal, sets);
+  const scenario::LoadedScenario l = scenario::LoadScenario(kIdeal, sets);
   sim::VehicleSim sim(l.scenario, nullptr);
   sim.RunToEnd();
   EXPECT_EQ(sim.status(), sim::RunStatus::kCompleted);

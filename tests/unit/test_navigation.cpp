@@ -13,7 +13,7 @@
 #include "gnc/ins.hpp"
 #include "gnc/kalman.hpp"
 #include "gnc/star_tracker.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6 {
@@ -174,8 +174,9 @@ const char* kFull = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml";
 
 // An INS whose every error is zero is the truth: the whole flight equals the ideal one.
 TEST(Ins, WithAllErrorsZeroEqualsTheTruth) {
-  const io::LoadedScenario ideal = io::LoadScenario(kIdeal, {});
-  const io::LoadedScenario zero = io::LoadScenario(kIdeal, {"navigation.ins.mode=errors"});
+  const scenario::LoadedScenario ideal = scenario::LoadScenario(kIdeal, {});
+  const scenario::LoadedScenario zero =
+      scenario::LoadScenario(kIdeal, {"navigation.ins.mode=errors"});
   ASSERT_FALSE(zero.scenario.navigation.ins.ideal);
   sim::VehicleSim a(ideal.scenario, nullptr), b(zero.scenario, nullptr);
   a.RunToEnd();
@@ -190,7 +191,7 @@ TEST(Ins, WithAllErrorsZeroEqualsTheTruth) {
   EXPECT_NEAR(b.insertion()->radius_error_m, a.insertion()->radius_error_m, 1e-9);
 }
 
-sim::VehicleSim* RunFor(const io::LoadedScenario& l, double t_end_s) {
+sim::VehicleSim* RunFor(const scenario::LoadedScenario& l, double t_end_s) {
   auto* s = new sim::VehicleSim(l.scenario, nullptr);
   while (!s->Done() && s->time().Seconds() < t_end_s - 1e-9) s->Step();
   return s;
@@ -199,8 +200,8 @@ sim::VehicleSim* RunFor(const io::LoadedScenario& l, double t_end_s) {
 // Every noise source has its own stream and clock: halving the integration step leaves the
 // drawn instrument errors and the sampled receiver noise exactly as they were.
 TEST(Navigation, HalvingTheStepKeepsTheNoiseDraws) {
-  const io::LoadedScenario a = io::LoadScenario(kFull, {});
-  const io::LoadedScenario b = io::LoadScenario(kFull, {"simulation.step_s=0.0005"});
+  const scenario::LoadedScenario a = scenario::LoadScenario(kFull, {});
+  const scenario::LoadedScenario b = scenario::LoadScenario(kFull, {"simulation.step_s=0.0005"});
   std::unique_ptr<sim::VehicleSim> sa(RunFor(a, 20.0)), sb(RunFor(b, 20.0));
   const auto& ea = sa->ins().instrument_errors();
   const auto& eb = sb->ins().instrument_errors();
@@ -221,7 +222,7 @@ TEST(Navigation, HalvingTheStepKeepsTheNoiseDraws) {
 // The deck's sensor errors with weather and turbulence, seed 1234: the bounds; the
 // navigation error at insertion is of the order of the GPS filter's one sigma.
 TEST(Navigation, InsertionWithSensorErrorsMeetsTheBounds) {
-  const io::LoadedScenario l = io::LoadScenario(kFull, {});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {});
   sim::VehicleSim s(l.scenario, nullptr);
   s.RunToEnd();
   ASSERT_TRUE(s.insertion());
@@ -240,10 +241,10 @@ TEST(Navigation, InsertionWithSensorErrorsMeetsTheBounds) {
 }
 
 TEST(Navigation, SameSeedSameRunDifferentSeedDifferentRun) {
-  const io::LoadedScenario a = io::LoadScenario(kFull, {"simulation.end_time_s=30"});
-  const io::LoadedScenario b = io::LoadScenario(kFull, {"simulation.end_time_s=30"});
-  const io::LoadedScenario c =
-      io::LoadScenario(kFull, {"simulation.end_time_s=30", "simulation.seed=99"});
+  const scenario::LoadedScenario a = scenario::LoadScenario(kFull, {"simulation.end_time_s=30"});
+  const scenario::LoadedScenario b = scenario::LoadScenario(kFull, {"simulation.end_time_s=30"});
+  const scenario::LoadedScenario c =
+      scenario::LoadScenario(kFull, {"simulation.end_time_s=30", "simulation.seed=99"});
   sim::VehicleSim sa(a.scenario, nullptr), sb(b.scenario, nullptr), sc(c.scenario, nullptr);
   sa.RunToEnd();
   sb.RunToEnd();

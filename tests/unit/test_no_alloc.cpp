@@ -22,7 +22,7 @@
 #include <string>
 
 #include "core/sim_time.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 extern "C" {
@@ -162,7 +162,8 @@ struct CountResult {
 // Steps `scenario_file` through start_s of flight, then counts the allocations of every step
 // to the end of the run.
 CountResult CountAfterStartup(const std::string& scenario_file, double start_s) {
-  const rocket6::io::LoadedScenario loaded = rocket6::io::LoadScenario(scenario_file, {});
+  const rocket6::scenario::LoadedScenario loaded =
+      rocket6::scenario::LoadScenario(scenario_file, {});
   rocket6::sim::VehicleSim sim(loaded.scenario, nullptr);
   while (!sim.Done() && sim.time() < rocket6::core::SimTime::FromSeconds(start_s)) sim.Step();
   // backtrace() loads the unwinder (and allocates) on its first call: do that outside.

@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 
-namespace rocket6::io {
+namespace rocket6::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -185,4 +185,4 @@ TEST(ScenarioDocs, EveryKnownKeyOfTheShippedScenariosIsDocumented) {
 }
 
 }  // namespace
-}  // namespace rocket6::io
+}  // namespace rocket6::scenario

@@ -13,8 +13,8 @@
 #include "core/error.hpp"
 #include "dynamics/plant.hpp"
 #include "gnc/autopilot.hpp"
-#include "io/scenario_loader.hpp"
-#include "io/table_files.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "scenario/table_files.hpp"
 #include "sim/vehicle_sim.hpp"
 #include "vehicle/air_data.hpp"
 #include "vehicle/slv.hpp"
@@ -30,7 +30,7 @@ const char* kFull = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml";
       << #a " = " << (a) << ", " #b " = " << (b) << " (difference " << (a) - (b) << ")"
 
 TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
-  const io::LoadedScenario l = io::LoadScenario(kFull, {});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const auto& stage : l.scenario.plant.slv.stages) {
@@ -56,7 +56,7 @@ TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
 }
 
 TEST(Shortcuts, AirframeDerivativesWithSharedAxesAreThoseOfASearchPerTable) {
-  const io::LoadedScenario l = io::LoadScenario(kFull, {});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {});
   const auto& slv = l.scenario.plant.slv;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -119,7 +119,7 @@ TEST(Shortcuts, NozzleOnItsAxisWithoutTrigonometry) {
 
 TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
   // A state of the full-error ascent in the pitch program (nozzle deflected, wind, gust).
-  const io::LoadedScenario l = io::LoadScenario(kFull, {"simulation.end_time_s=20"});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {"simulation.end_time_s=20"});
   sim::VehicleSim sim(l.scenario, nullptr);
   sim.RunToEnd();
   const dynamics::PlantParams& p = l.scenario.plant;
@@ -157,13 +157,13 @@ TEST(Shortcuts, TableFileParsedOncePerTextAndEditsAreSeen) {
                         << v << "]\n";
   };
   write(2.0);
-  EXPECT_EQ(io::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 1.0);
-  EXPECT_EQ(io::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 1.0);
+  EXPECT_EQ(scenario::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 1.0);
+  EXPECT_EQ(scenario::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 1.0);
   write(4.0);
-  EXPECT_EQ(io::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 2.0);
+  EXPECT_EQ(scenario::LoadTableFile(file).Require1D("t", {"alt_m", "m"}, "m").Eval(0.5), 2.0);
   // A bad text after a good one is refused, not answered from the cache.
   std::ofstream(file) << "format: rocket6-tables-v1\n";
-  EXPECT_THROW(io::LoadTableFile(file), core::InputError);
+  EXPECT_THROW(scenario::LoadTableFile(file), core::InputError);
   std::filesystem::remove_all(dir);
 }
 

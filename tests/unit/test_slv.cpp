@@ -8,7 +8,7 @@
 
 #include "core/constants.hpp"
 #include "gnc/autopilot.hpp"
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6 {
@@ -26,7 +26,7 @@ class Buffer : public sim::Recorder {
 // the speed gained must be Isp g0 ln(m0 / m1) (Tsiolkovsky), and burn-out must come at
 // fuel / flow seconds.
 void RocketEquation(int n) {
-  io::LoadedScenario l = io::LoadScenario(
+  scenario::LoadedScenario l = scenario::LoadScenario(
       kBallistic, {"atmosphere.model=none", "earth.gravity=point_mass", "earth.gm_m3ps2=1e-9",
                    "earth.rotating=false", "initial.alt_m=1e8", "flight.control=none",
                    "flight.ignite_stage=" + std::to_string(n), "sequence=[]",
@@ -55,7 +55,7 @@ TEST(Slv, RocketEquationStage2) { RocketEquation(2); }
 TEST(Slv, RocketEquationStage3) { RocketEquation(3); }
 
 TEST(Slv, BurnTimesFromTheDeck) {
-  const io::LoadedScenario l = io::LoadScenario(kBallistic, {});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
   const auto& s = l.scenario.plant.slv.stages;
   // MODELS.md 10.4: 31175/514.1, 9552/189.1, 3291/44.77 s.
   EXPECT_NEAR(s[0].BurnTime(), 60.64, 0.005);
@@ -72,7 +72,7 @@ TEST(Slv, BurnTimesFromTheDeck) {
 // empty (xcg 6.76 m): cma = 0.0127688, margin -0.263913 (still unstable). The SLV has no fins:
 // its centre of pressure lies ahead of the centre of mass and the autopilot must stabilise it.
 TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
-  const io::LoadedScenario l = io::LoadScenario(kBallistic, {});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
   const auto& slv = l.scenario.plant.slv;
   const auto& stage = slv.stages[0];
   vehicle::AirData air;
@@ -92,7 +92,7 @@ TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
 }
 
 TEST(Slv, MassPropertiesInterpolateInFuelExpended) {
-  const io::LoadedScenario l = io::LoadScenario(kBallistic, {});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
   const auto& st = l.scenario.plant.slv.stages[0];
   const auto half = vehicle::StageMassProperties(st, 0.5 * st.fuel_mass_kg);
   EXPECT_DOUBLE_EQ(half.mass_kg, 48984.0 - 31175.0 / 2);
@@ -105,7 +105,8 @@ TEST(Slv, MassPropertiesInterpolateInFuelExpended) {
 // The pitch program (t = 10 s to stage-1 burn-out) must respect the deck's limits:
 // total alpha below alplimx = 20 deg and the load factor below alimitx = 5 g.
 TEST(Slv, PitchProgramStaysInsideTheDeckLimits) {
-  const io::LoadedScenario l = io::LoadScenario(kBallistic, {"simulation.end_time_s=61"});
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kBallistic, {"simulation.end_time_s=61"});
   Buffer rec;
   sim::VehicleSim sim(l.scenario, &rec);
   sim.RunToEnd();

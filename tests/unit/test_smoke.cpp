@@ -5,7 +5,7 @@
 #include <cfenv>
 #include <filesystem>
 
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6 {
@@ -20,7 +20,7 @@ class FpTraps {
 };
 
 void RunToCompletion(const std::string& file, const std::vector<std::string>& sets) {
-  const io::LoadedScenario l = io::LoadScenario(file, sets);
+  const scenario::LoadedScenario l = scenario::LoadScenario(file, sets);
   FpTraps traps;
   sim::VehicleSim sim(l.scenario, nullptr);
   sim.RunToEnd();

@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "cadac/cadac_tables.hpp"
+#include "cadac/deck_convert.hpp"
 #include "core/error.hpp"
 #include "core/table.hpp"
-#include "io/cadac_tables.hpp"
-#include "io/deck_convert.hpp"
-#include "io/table_files.hpp"
+#include "scenario/table_files.hpp"
 
 namespace rocket6 {
 namespace {
@@ -221,7 +221,7 @@ class TempDir : public ::testing::Test {
 
 // Evaluates a deck table at each of its grid points through core tables; every value must come
 // back exactly. At a repeated breakpoint the table gives the second copy's value.
-void ExpectEveryBreakpointReproduced(const io::NamedTable& t) {
+void ExpectEveryBreakpointReproduced(const cadac::NamedTable& t) {
   const auto last_copy = [](const std::vector<double>& x, std::size_t i) {
     while (i + 1 < x.size() && x[i + 1] == x[i]) ++i;
     return i;
@@ -256,7 +256,7 @@ const std::vector<double> kAlphaDeg = {0, 2, 4, 6, 8, 10, 12, 18, 22, 26, 30};
 
 TEST(CadacDeck, ReadsTheSlvAeroDeck) {
   REQUIRE_SHARED_DECK(path, "aero_deck_SLV.asc");
-  const io::CadacTableDeck deck = io::ReadCadacTableDeck(path);
+  const cadac::CadacTableDeck deck = cadac::ReadCadacTableDeck(path);
   EXPECT_EQ(deck.title, "ROCKET6 Generic three-stage rocket booster");
   ASSERT_EQ(deck.tables.size(), 18u);
   for (const auto& t : deck.tables) {
@@ -269,7 +269,7 @@ TEST(CadacDeck, ReadsTheSlvAeroDeck) {
     }
   }
   // MODELS.md 9.3's example values.
-  const io::NamedTable* ca0 = deck.Find("ca0slv3_vs_mach");
+  const cadac::NamedTable* ca0 = deck.Find("ca0slv3_vs_mach");
   ASSERT_NE(ca0, nullptr);
   EXPECT_EQ(ca0->dimension, 1);
   EXPECT_EQ(ca0->line, 13);
@@ -277,7 +277,7 @@ TEST(CadacDeck, ReadsTheSlvAeroDeck) {
   EXPECT_EQ(ca0->values[0], 0.2295);
   EXPECT_EQ(ca0->values[6], 1.0428);
   EXPECT_EQ(ca0->values[16], 0.3636);
-  const io::NamedTable* cn0 = deck.Find("cn0slv3_vs_mach_alpha");
+  const cadac::NamedTable* cn0 = deck.Find("cn0slv3_vs_mach_alpha");
   ASSERT_NE(cn0, nullptr);
   EXPECT_EQ(cn0->dimension, 2);
   const std::vector<double> row0(cn0->values.begin(), cn0->values.begin() + 11);
@@ -289,13 +289,13 @@ TEST(CadacDeck, ReadsTheSlvAeroDeck) {
 
 TEST(CadacDeck, ReadsTheWallopsWeatherDeckWithItsRepeatedBreakpoint) {
   REQUIRE_SHARED_DECK(path, "weather_deck_Wallops.asc");
-  const io::CadacTableDeck deck = io::ReadCadacTableDeck(path);
+  const cadac::CadacTableDeck deck = cadac::ReadCadacTableDeck(path);
   EXPECT_EQ(deck.title, "Wallops Island, VA, January Weather Deck (expanded)");
   ASSERT_EQ(deck.tables.size(), 5u);
   const std::vector<std::string> names = {"density", "pressure", "temperature", "speed",
                                           "direction"};
   for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(deck.tables[i].name, names[i]);
-  const io::NamedTable& temp = deck.tables[2];
+  const cadac::NamedTable& temp = deck.tables[2];
   EXPECT_EQ(temp.breakpoints[0], (std::vector<double>{0, 2000, 5000, 10000, 20000, 30000, 30000,
                                                       40000, 50000, 60000, 70000, 80000, 100000}));
   EXPECT_EQ(temp.values,
@@ -310,23 +310,23 @@ TEST(CadacDeck, EveryBreakpointOfTheReferenceDecksReproducesTheDeckValue) {
   REQUIRE_SHARED_DECK(aero, "aero_deck_SLV.asc");
   REQUIRE_SHARED_DECK(weather, "weather_deck_Wallops.asc");
   for (const auto& file : {aero, weather}) {
-    for (const auto& t : io::ReadCadacTableDeck(file).tables) ExpectEveryBreakpointReproduced(t);
+    for (const auto& t : cadac::ReadCadacTableDeck(file).tables) ExpectEveryBreakpointReproduced(t);
   }
 }
 
 TEST(CadacDeck, ReadsTwoAndThreeDimensionalLayouts) {
   // 2-D with more x2 than x1 breakpoints: the last row carries only x2[2].
-  const io::CadacTableDeck d2 =
-      io::ParseCadacTableDeck("2DIM t\nNX1 2 NX2 3\n0  10  1 2 3\n1  20  4 5 6\n   30\n", "d2.asc");
+  const cadac::CadacTableDeck d2 = cadac::ParseCadacTableDeck(
+      "2DIM t\nNX1 2 NX2 3\n0  10  1 2 3\n1  20  4 5 6\n   30\n", "d2.asc");
   ASSERT_EQ(d2.tables.size(), 1u);
   EXPECT_EQ(d2.tables[0].breakpoints[0], (std::vector<double>{0, 1}));
   EXPECT_EQ(d2.tables[0].breakpoints[1], (std::vector<double>{10, 20, 30}));
   EXPECT_EQ(d2.tables[0].values, (std::vector<double>{1, 2, 3, 4, 5, 6}));
   // 3-D: row r holds x1[r], x2[r], x3[r], then n2 blocks of n3 values.
-  const io::CadacTableDeck d3 = io::ParseCadacTableDeck(
+  const cadac::CadacTableDeck d3 = cadac::ParseCadacTableDeck(
       "TITLE three\n3DIM t  // cube\nNX1 2 NX2 2 NX3 2\n0 0 0  0 4 2 6\n1 1 1  1 5 3 7\n",
       "d3.asc");
-  const io::NamedTable& t = d3.tables[0];
+  const cadac::NamedTable& t = d3.tables[0];
   EXPECT_EQ(d3.title, "three");
   EXPECT_EQ(t.dimension, 3);
   const Table3D table(t.breakpoints[0], t.breakpoints[1], t.breakpoints[2], t.values);
@@ -334,7 +334,7 @@ TEST(CadacDeck, ReadsTwoAndThreeDimensionalLayouts) {
   EXPECT_EQ(table.Eval(0, 1, 0), 2.0);
   EXPECT_EQ(table.Eval(0, 0, 1), 4.0);
   // CRLF line ends, tabs, '+' signs, exponents and comments are fine.
-  const io::CadacTableDeck crlf = io::ParseCadacTableDeck(
+  const cadac::CadacTableDeck crlf = cadac::ParseCadacTableDeck(
       "TITLE  spaced   title  // c\r\n\r\n1DIM a\r\nNX1 2\t// c\r\n0\t+1e1\r\n1 -2.5E-1 // c\r\n",
       "crlf.asc");
   EXPECT_EQ(crlf.title, "spaced   title");
@@ -354,7 +354,7 @@ class CadacDeckRejects : public ::testing::TestWithParam<BadDeck> {};
 TEST_P(CadacDeckRejects, WithFileLineAndWhatWasExpected) {
   const BadDeck& bad = GetParam();
   const std::string text(bad.text, bad.text + std::char_traits<char>::length(bad.text));
-  const std::string message = InputErrorOf([&] { io::ParseCadacTableDeck(text, "bad.asc"); });
+  const std::string message = InputErrorOf([&] { cadac::ParseCadacTableDeck(text, "bad.asc"); });
   ASSERT_FALSE(message.empty()) << bad.what << ": accepted";
   EXPECT_EQ(message.substr(0, std::string(bad.message).size()), bad.message)
       << bad.what << ": got\n  " << message;
@@ -451,15 +451,15 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(CadacDeck, RejectsNulBytes) {
   const char kText[] = "TITLE t\n1DIM a\nNX1 1\n0 1\0\x01\n";
   const std::string text(kText, sizeof(kText) - 1);
-  EXPECT_EQ(InputErrorOf([&] { io::ParseCadacTableDeck(text, "bad.asc"); }),
+  EXPECT_EQ(InputErrorOf([&] { cadac::ParseCadacTableDeck(text, "bad.asc"); }),
             "bad.asc:4:4: not a text file (contains a NUL byte)");
 }
 
 TEST(CadacDeck, MissingFileAndDirectoryAreInputErrors) {
-  EXPECT_EQ(InputErrorOf([] { io::ReadCadacTableDeck("/nonexistent/deck.asc"); }),
+  EXPECT_EQ(InputErrorOf([] { cadac::ReadCadacTableDeck("/nonexistent/deck.asc"); }),
             "/nonexistent/deck.asc: CADAC table deck not found");
   const std::string dir = fs::temp_directory_path().string();
-  EXPECT_EQ(InputErrorOf([&] { io::ReadCadacTableDeck(dir); }),
+  EXPECT_EQ(InputErrorOf([&] { cadac::ReadCadacTableDeck(dir); }),
             dir + ": is a directory, expected a CADAC table deck");
 }
 
@@ -467,12 +467,12 @@ TEST(CadacDeck, MissingFileAndDirectoryAreInputErrors) {
 // The shipped table files (data/slv): always in the repository.
 
 TEST(ShippedTables, AeroDeckUnitsAndHandComputedMidPoints) {
-  const io::TableSet set = io::LoadTableFile(ShippedFile("aero_deck.yaml"));
+  const scenario::TableSet set = scenario::LoadTableFile(ShippedFile("aero_deck.yaml"));
   EXPECT_EQ(set.source_file(), "aero_deck_SLV.asc");
   EXPECT_EQ(set.title(), "ROCKET6 Generic three-stage rocket booster");
   EXPECT_NE(set.note().find("rocket6"), std::string::npos);
   ASSERT_EQ(set.tables().size(), 18u);
-  const io::AxisSpec mach{"mach", "-"}, alpha{"alpha_deg", "deg"};
+  const scenario::AxisSpec mach{"mach", "-"}, alpha{"alpha_deg", "deg"};
   for (const char* n : {"slv3", "slv2", "slv1"}) {
     const std::string c = n;
     EXPECT_NO_THROW(set.Require1D("ca0" + c + "_vs_mach", mach, "-"));
@@ -508,9 +508,9 @@ TEST(ShippedTables, AeroDeckUnitsAndHandComputedMidPoints) {
 }
 
 TEST(ShippedTables, WeatherDeckUnitsAndHandComputedValues) {
-  const io::TableSet set = io::LoadTableFile(ShippedFile("weather_wallops.yaml"));
+  const scenario::TableSet set = scenario::LoadTableFile(ShippedFile("weather_wallops.yaml"));
   EXPECT_EQ(set.source_file(), "weather_deck_Wallops.asc");
-  const io::AxisSpec alt{"alt_m", "m"};
+  const scenario::AxisSpec alt{"alt_m", "m"};
   const Table1D& rho = set.Require1D("density", alt, "kg/m^3");
   const Table1D& p = set.Require1D("pressure", alt, "Pa");
   const Table1D& t = set.Require1D("temperature", alt, "degC");
@@ -531,11 +531,11 @@ TEST(ShippedTables, WeatherDeckUnitsAndHandComputedValues) {
 
 // Converting the reference decks again gives the shipped files byte for byte, and the loaded
 // files hold exactly the deck's breakpoints and values.
-void ExpectShippedFileIsTheConversion(const std::string& deck_file, io::DeckKind kind,
+void ExpectShippedFileIsTheConversion(const std::string& deck_file, cadac::DeckKind kind,
                                       const std::string& shipped) {
-  const io::CadacTableDeck deck = io::ReadCadacTableDeck(deck_file);
+  const cadac::CadacTableDeck deck = cadac::ReadCadacTableDeck(deck_file);
   const std::string fresh =
-      io::ConvertDeckToYaml(deck, kind, fs::path(deck_file).filename().string());
+      cadac::ConvertDeckToYaml(deck, kind, fs::path(deck_file).filename().string());
   const std::string file = ShippedFile(shipped);
   const std::string have = ReadText(file);
   if (fresh != have) {
@@ -557,11 +557,11 @@ void ExpectShippedFileIsTheConversion(const std::string& deck_file, io::DeckKind
     }
     ADD_FAILURE() << file << " is not the conversion of " << deck_file;
   }
-  const io::TableSet set = io::LoadTableFile(file);
+  const scenario::TableSet set = scenario::LoadTableFile(file);
   ASSERT_EQ(set.tables().size(), deck.tables.size());
   for (std::size_t i = 0; i < deck.tables.size(); ++i) {
-    const io::NamedTable& d = deck.tables[i];
-    const io::TableRecord& r = set.tables()[i];
+    const cadac::NamedTable& d = deck.tables[i];
+    const scenario::TableRecord& r = set.tables()[i];
     EXPECT_EQ(r.name, d.name);
     ASSERT_EQ(r.dimension(), d.dimension) << d.name;
     if (d.dimension == 1) {
@@ -579,12 +579,12 @@ void ExpectShippedFileIsTheConversion(const std::string& deck_file, io::DeckKind
 
 TEST(ShippedTables, AeroDeckFileIsAFreshConversionOfTheReferenceDeck) {
   REQUIRE_SHARED_DECK(deck, "aero_deck_SLV.asc");
-  ExpectShippedFileIsTheConversion(deck, io::DeckKind::kSlvAero, "aero_deck.yaml");
+  ExpectShippedFileIsTheConversion(deck, cadac::DeckKind::kSlvAero, "aero_deck.yaml");
 }
 
 TEST(ShippedTables, WeatherFileIsAFreshConversionOfTheReferenceDeck) {
   REQUIRE_SHARED_DECK(deck, "weather_deck_Wallops.asc");
-  ExpectShippedFileIsTheConversion(deck, io::DeckKind::kWallopsWeather, "weather_wallops.yaml");
+  ExpectShippedFileIsTheConversion(deck, cadac::DeckKind::kWallopsWeather, "weather_wallops.yaml");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -596,7 +596,7 @@ TEST_F(ConvertDeck, WritesAFileThatLoadsBackAndLeavesNoTemporaryFile) {
   REQUIRE_SHARED_DECK(deck, "weather_deck_Wallops.asc");
   const std::string out = (dir_ / "w.yaml").string();
   Write("w.yaml", "old content");
-  EXPECT_EQ(io::ConvertDeckFile(io::DeckKind::kWallopsWeather, deck, out), 5u);
+  EXPECT_EQ(cadac::ConvertDeckFile(cadac::DeckKind::kWallopsWeather, deck, out), 5u);
   EXPECT_EQ(ReadText(out), ReadText(ShippedFile("weather_wallops.yaml")));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
@@ -604,7 +604,7 @@ TEST_F(ConvertDeck, WritesAFileThatLoadsBackAndLeavesNoTemporaryFile) {
 TEST_F(ConvertDeck, RejectsTheWrongKindOfDeck) {
   REQUIRE_SHARED_DECK(weather, "weather_deck_Wallops.asc");
   const std::string out = (dir_ / "a.yaml").string();
-  EXPECT_EQ(InputErrorOf([&] { io::ConvertDeckFile(io::DeckKind::kSlvAero, weather, out); }),
+  EXPECT_EQ(InputErrorOf([&] { cadac::ConvertDeckFile(cadac::DeckKind::kSlvAero, weather, out); }),
             weather +
                 ":5: density: not a table of the SLV aero deck (rocket6 convert-aero-deck "
                 "converts ca0slvN_vs_mach, caaslvN_vs_mach, ca0bslvN_vs_mach, "
@@ -614,28 +614,30 @@ TEST_F(ConvertDeck, RejectsTheWrongKindOfDeck) {
 }
 
 TEST(ConvertDeckText, RejectsMissingTablesAndWrongDimensions) {
-  const io::CadacTableDeck partial =
-      io::ParseCadacTableDeck("1DIM density\nNX1 1\n0 1.2\n", "w.asc");
-  EXPECT_EQ(
-      InputErrorOf([&] { io::ConvertDeckToYaml(partial, io::DeckKind::kWallopsWeather, "w.asc"); }),
-      "w.asc: pressure: missing table 'pressure' of the weather deck (rocket6 "
-      "convert-weather-deck needs all of density, pressure, temperature, speed and "
-      "direction)");
-  const io::CadacTableDeck wrong_dim =
-      io::ParseCadacTableDeck("TITLE x\n\n2DIM speed\nNX1 1 NX2 2\n0 0 1 2\n  1\n", "w.asc");
-  EXPECT_EQ(InputErrorOf(
-                [&] { io::ConvertDeckToYaml(wrong_dim, io::DeckKind::kWallopsWeather, "w.asc"); }),
+  const cadac::CadacTableDeck partial =
+      cadac::ParseCadacTableDeck("1DIM density\nNX1 1\n0 1.2\n", "w.asc");
+  EXPECT_EQ(InputErrorOf([&] {
+              cadac::ConvertDeckToYaml(partial, cadac::DeckKind::kWallopsWeather, "w.asc");
+            }),
+            "w.asc: pressure: missing table 'pressure' of the weather deck (rocket6 "
+            "convert-weather-deck needs all of density, pressure, temperature, speed and "
+            "direction)");
+  const cadac::CadacTableDeck wrong_dim =
+      cadac::ParseCadacTableDeck("TITLE x\n\n2DIM speed\nNX1 1 NX2 2\n0 0 1 2\n  1\n", "w.asc");
+  EXPECT_EQ(InputErrorOf([&] {
+              cadac::ConvertDeckToYaml(wrong_dim, cadac::DeckKind::kWallopsWeather, "w.asc");
+            }),
             "w.asc:3: speed: is a 2DIM table, expected 1DIM in the weather deck");
 }
 
 TEST_F(ConvertDeck, AtomicWriteNeedsAnExistingDirectory) {
   const std::string out = (dir_ / "missing" / "x.yaml").string();
-  EXPECT_EQ(InputErrorOf([&] { io::WriteFileAtomically(out, "x"); }),
+  EXPECT_EQ(InputErrorOf([&] { cadac::WriteFileAtomically(out, "x"); }),
             out + ": output directory " + (dir_ / "missing").string() + " does not exist");
   // A failing check leaves the old file as it was and no temporary file.
   const std::string kept = Write("kept.yaml", "old");
-  EXPECT_THROW(io::WriteFileAtomically(kept, "new",
-                                       [](const std::string&) { throw std::runtime_error("no"); }),
+  EXPECT_THROW(cadac::WriteFileAtomically(
+                   kept, "new", [](const std::string&) { throw std::runtime_error("no"); }),
                std::runtime_error);
   EXPECT_EQ(ReadText(kept), "old");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
@@ -698,9 +700,9 @@ tables:
 using TableFile = TempDir;
 
 TEST_F(TableFile, NumbersAsTextAreTheNumbersOfLists) {
-  const io::TableSet a = io::LoadTableFile(Write("lists.yaml", kGoodTableFile));
-  const io::TableSet b = io::LoadTableFile(Write("text.yaml", kGoodTableFileAsText));
-  const io::AxisSpec x{"x_m", "m"}, y{"y_m", "m"}, z{"z_m", "m"};
+  const scenario::TableSet a = scenario::LoadTableFile(Write("lists.yaml", kGoodTableFile));
+  const scenario::TableSet b = scenario::LoadTableFile(Write("text.yaml", kGoodTableFileAsText));
+  const scenario::AxisSpec x{"x_m", "m"}, y{"y_m", "m"}, z{"z_m", "m"};
   const Table3D& ca = a.Require3D("cube", x, y, z, "-");
   const Table3D& cb = b.Require3D("cube", x, y, z, "-");
   EXPECT_EQ(ca.x1(), cb.x1());
@@ -715,7 +717,7 @@ TEST_F(TableFile, NumbersAsTextAreTheNumbersOfLists) {
 }
 
 TEST_F(TableFile, LoadsOneTwoAndThreeDimensionalTables) {
-  const io::TableSet set = io::LoadTableFile(Write("t.yaml", kGoodTableFile));
+  const scenario::TableSet set = scenario::LoadTableFile(Write("t.yaml", kGoodTableFile));
   EXPECT_EQ(set.source_file(), "hand.asc");
   EXPECT_EQ(set.title(), "");
   const Table3D& cube = set.Require3D("cube", {"x_m", "m"}, {"y_m", "m"}, {"z_m", "m"}, "-");
@@ -729,7 +731,7 @@ TEST_F(TableFile, LoadsOneTwoAndThreeDimensionalTables) {
 
 TEST_F(TableFile, RequireNamesWhatIsMissingOrDifferent) {
   const std::string file = Write("t.yaml", kGoodTableFile);
-  const io::TableSet set = io::LoadTableFile(file);
+  const scenario::TableSet set = scenario::LoadTableFile(file);
   EXPECT_EQ(InputErrorOf([&] {
               set.Require1D("lines", {"alt_m", "m"}, "m/s");
             }),
@@ -768,7 +770,7 @@ TEST_P(TableFileRejects, WithLineColumnAndKey) {
   ASSERT_NE(at, std::string::npos) << bad.what;
   text.replace(at, std::string(bad.from).size(), bad.to);
   const std::string file = Write("bad.yaml", text);
-  const std::string message = InputErrorOf([&] { io::LoadTableFile(file); });
+  const std::string message = InputErrorOf([&] { scenario::LoadTableFile(file); });
   ASSERT_FALSE(message.empty()) << bad.what << ": accepted";
   const std::string expected = file + ":" + bad.message;
   EXPECT_EQ(message.substr(0, expected.size()), expected) << bad.what << ": got\n  " << message;
@@ -869,14 +871,14 @@ tables:
     values: []
 )",
                                                          axis(100000), axis(101)));
-  EXPECT_EQ(InputErrorOf([&] { io::LoadTableFile(file); }),
+  EXPECT_EQ(InputErrorOf([&] { scenario::LoadTableFile(file); }),
             file +
                 ":7:7: tables.big.axes: 10100000 values are too many: at most 10000000 per "
                 "table");
 }
 
 TEST(TableFileMissing, IsAnInputError) {
-  EXPECT_EQ(InputErrorOf([] { io::LoadTableFile("/nonexistent/t.yaml"); }),
+  EXPECT_EQ(InputErrorOf([] { scenario::LoadTableFile("/nonexistent/t.yaml"); }),
             "/nonexistent/t.yaml: table file not found");
 }
 

@@ -1,9 +1,8 @@
-#include "io/cadac_deck.hpp"
+#include "cadac/cadac_deck.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,11 +11,15 @@
 #include <set>
 #include <sstream>
 
+#include "config/text_file.hpp"
+#include "config/yaml_reader.hpp"
 #include "core/error.hpp"
-#include "io/text_file.hpp"
-#include "io/yaml_reader.hpp"
 
-namespace rocket6::io {
+namespace rocket6::cadac {
+using config::CheckText;
+using config::EditDistance;
+using config::QuoteForMessage;
+using config::ReadUserFile;
 namespace {
 
 namespace fs = std::filesystem;
@@ -1326,31 +1329,22 @@ CadacDeck ImportCadacDeck(const std::string& file, const CadacImportOptions& opt
   return deck;
 }
 
-LoadedScenario LoadCadacScenario(const CadacDeck& deck, std::size_t vehicle,
-                                 const std::vector<std::string>& overrides,
-                                 const LoadOptions& options) {
-  static std::atomic<int> counter{0};
+namespace {
+
+// What names a vehicle's translation in messages.
+std::string TranslationName(const CadacDeck& deck, const CadacScenario& sc) {
+  return fmt::format("{}.yaml (the translation of {})", sc.name, deck.file);
+}
+
+// Runs `load`, reporting a problem of the translation at the deck line its value came from.
+template <typename Load>
+auto AtDeckLines(const CadacDeck& deck, std::size_t vehicle, Load load) {
   const CadacScenario& sc = deck.vehicles.at(vehicle);
-  const fs::path tmp = fs::temp_directory_path() /
-                       fmt::format("rocket6-deck-{}-{}-{}.yaml", ::getpid(), counter++, sc.name);
-  {
-    std::ofstream out(tmp);
-    out << sc.yaml;
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-  }
-  struct Remove {
-    fs::path p;
-    ~Remove() {
-      std::error_code ec;
-      fs::remove(p, ec);
-    }
-  } remove{tmp};
   try {
-    return LoadScenario(tmp.string(), overrides, options);
+    return load(sc);
   } catch (const core::InputError& e) {
-    // Report a problem of the translation at the deck line its value came from.
     const core::InputLocation& w = e.where();
-    if (w.file != tmp.string()) throw;
+    if (w.file != TranslationName(deck, sc)) throw;
     const int yaml_line = w.line;
     const int deck_line = yaml_line >= 1 && yaml_line <= static_cast<int>(sc.deck_lines.size())
                               ? sc.deck_lines[static_cast<std::size_t>(yaml_line - 1)]
@@ -1361,4 +1355,24 @@ LoadedScenario LoadCadacScenario(const CadacDeck& deck, std::size_t vehicle,
   }
 }
 
-}  // namespace rocket6::io
+}  // namespace
+
+scenario::ScenarioTemplate LoadCadacTemplate(const CadacDeck& deck, std::size_t vehicle,
+                                             const std::vector<std::string>& overrides) {
+  return AtDeckLines(deck, vehicle, [&](const CadacScenario& sc) {
+    // The translation names its data files by absolute paths; the deck's directory resolves
+    // any other.
+    const std::string dir = fs::path(deck.file).parent_path().string();
+    return scenario::ScenarioTemplate::FromText(sc.yaml, TranslationName(deck, sc), dir, overrides);
+  });
+}
+
+scenario::LoadedScenario LoadCadacScenario(const CadacDeck& deck, std::size_t vehicle,
+                                           const std::vector<std::string>& overrides,
+                                           const scenario::LoadOptions& options) {
+  const scenario::ScenarioTemplate t = LoadCadacTemplate(deck, vehicle, overrides);
+  return AtDeckLines(deck, vehicle,
+                     [&](const CadacScenario&) { return t.Sample(options.run_seed); });
+}
+
+}  // namespace rocket6::cadac

@@ -1,4 +1,4 @@
-#include "io/csv.hpp"
+#include "config/csv.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string_view>
 
+#include "config/text_file.hpp"
 #include "core/error.hpp"
-#include "io/text_file.hpp"
 
-namespace rocket6::io {
+namespace rocket6::config {
 namespace {
 
 // A wind profile is a few kilobytes; anything beyond this is not one.
@@ -102,4 +102,4 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& file) {
   return csv;
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::config

@@ -1,4 +1,4 @@
-#include "io/cadac_tables.hpp"
+#include "cadac/cadac_tables.hpp"
 
 #include <fmt/format.h>
 
@@ -10,12 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/table.hpp"
-#include "io/table_files.hpp"
-#include "io/text_file.hpp"
+#include "scenario/table_files.hpp"
 
-namespace rocket6::io {
+namespace rocket6::cadac {
+using config::CheckText;
+using config::ReadUserFile;
+using scenario::kMaxTableMagnitude;
 namespace {
 
 // A table deck is a few kilobytes; anything beyond this is not one.
@@ -428,4 +431,4 @@ CadacTableDeck ReadCadacTableDeck(const std::string& file) {
   return ParseCadacTableDeck(ReadUserFile(file, "CADAC table deck", kMaxDeckBytes), file);
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::cadac

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 
-namespace rocket6::io {
+namespace rocket6::cadac {
 
 struct CadacImportOptions {
   /// Unknown deck variables are warnings (on `warnings`) instead of errors.
@@ -50,11 +50,16 @@ bool IsCadacDeck(const std::string& file);
 /// SLV's.
 CadacDeck ImportCadacDeck(const std::string& file, const CadacImportOptions& options);
 
-/// Loads one translated vehicle with the strict loader (through a temporary file), applying
-/// `overrides` like `rocket6 run --set`. A loader error is reported at the deck line the
-/// offending value came from.
-LoadedScenario LoadCadacScenario(const CadacDeck& deck, std::size_t vehicle,
-                                 const std::vector<std::string>& overrides,
-                                 const LoadOptions& options = {});
+/// One translated vehicle as a scenario template, read by the strict loader from the
+/// translation in memory, with `overrides` applied like `rocket6 run --set`. A loader error
+/// is reported at the deck line the offending value came from.
+scenario::ScenarioTemplate LoadCadacTemplate(const CadacDeck& deck, std::size_t vehicle,
+                                             const std::vector<std::string>& overrides);
 
-}  // namespace rocket6::io
+/// LoadCadacTemplate(deck, vehicle, overrides).Sample(options.run_seed), errors likewise
+/// reported at the deck's lines.
+scenario::LoadedScenario LoadCadacScenario(const CadacDeck& deck, std::size_t vehicle,
+                                           const std::vector<std::string>& overrides,
+                                           const scenario::LoadOptions& options = {});
+
+}  // namespace rocket6::cadac

@@ -1,4 +1,4 @@
-#include "io/dispersion.hpp"
+#include "scenario/dispersion.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,13 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 
-namespace rocket6::io {
+namespace rocket6::scenario {
+using config::EditDistance;
+using config::MapReader;
+using config::NonNegative;
+using config::Positive;
+using config::Range;
+using config::ReaderContext;
 namespace {
 
 constexpr const char* kKinds[] = {"gauss", "uniform", "rayleigh", "exponential"};
@@ -184,14 +190,12 @@ Distribution ParseDistribution(const ReaderContext& ctx, const YAML::Node& node,
   return ReadParameters(kind, params);
 }
 
-double Disperser::Resolve(const ReaderContext& ctx, const YAML::Node& node,
-                          const std::string& locate_path, const std::string& key_path,
-                          const Range& range) {
+double DispersionFinder::Resolve(const ReaderContext& ctx, const YAML::Node& node,
+                                 const std::string& locate_path, const std::string& key_path,
+                                 const Range& range) {
   core::InputLocation where = ctx.Locate(node, locate_path);
   where.key = key_path;
   const Distribution d = ParseDistribution(ctx, node, key_path);
-  // The whole support of a uniform and the mean of the others must be allowed values, so a
-  // scenario is either valid on average or refused at load, whatever the seed.
   const double mean = d.Mean();
   if (d.kind() == DistributionKind::kUniform) {
     if (!range.Contains(d.Lower()) || !range.Contains(d.Upper())) {
@@ -204,21 +208,40 @@ double Disperser::Resolve(const ReaderContext& ctx, const YAML::Node& node,
     throw core::InputError(where, fmt::format("{} has its mean {} out of range: expected {}",
                                               d.Describe(), mean, range.Describe()));
   }
-  double value = mean;
-  if (run_seed_) {
-    core::RandomStream stream(core::StreamSeed(*run_seed_, "dispersion." + key_path));
-    value = d.Draw(stream);
-    if (!range.Contains(value)) {
-      throw core::InputError(
-          where, fmt::format("value {} drawn from {} (run seed {}) out of range: expected {}",
-                             value, d.Describe(), *run_seed_, range.Describe()));
-    }
+  const auto same = [&](const Dispersion& f) { return f.key == key_path; };
+  if (std::find_if(found_.begin(), found_.end(), same) == found_.end()) {
+    found_.push_back({key_path, d});
   }
-  const auto same = [&](const DispersedValue& v) { return v.key == key_path; };
-  if (std::find_if(values_.begin(), values_.end(), same) == values_.end()) {
-    values_.push_back({key_path, value});
+  return mean;
+}
+
+std::vector<DispersedValue> DrawDispersions(const std::vector<Dispersion>& dispersions,
+                                            uint64_t run_seed) {
+  std::vector<DispersedValue> draws;
+  draws.reserve(dispersions.size());
+  for (const Dispersion& d : dispersions) {
+    core::RandomStream stream(core::StreamSeed(run_seed, "dispersion." + d.key));
+    draws.push_back({d.key, d.distribution.Draw(stream)});
+  }
+  return draws;
+}
+
+double DrawnValues::Resolve(const ReaderContext& ctx, const YAML::Node& node,
+                            const std::string& locate_path, const std::string& key_path,
+                            const Range& range) {
+  std::size_t k = 0;
+  while (k < dispersions_.size() && dispersions_[k].key != key_path) ++k;
+  // The template's load read the same tree and found every distribution in it.
+  ROCKET6_CHECK(k < dispersions_.size() && k < draws_.size());
+  const double value = draws_[k].value;
+  if (!range.Contains(value)) {
+    core::InputLocation where = ctx.Locate(node, locate_path);
+    where.key = key_path;
+    throw core::InputError(
+        where, fmt::format("value {} drawn from {} (run seed {}) out of range: expected {}", value,
+                           dispersions_[k].distribution.Describe(), run_seed_, range.Describe()));
   }
   return value;
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::scenario

@@ -12,7 +12,7 @@
 
 #include "core/error.hpp"
 
-namespace rocket6::io {
+namespace rocket6::config {
 
 /// Allowed interval of a number, for validation and for the error message.
 struct Range {
@@ -30,7 +30,20 @@ Range Positive(const char* unit);
 Range NonNegative(const char* unit);
 Range Between(double lo, double hi, const char* unit);
 
-class Disperser;  // io/dispersion.hpp
+struct ReaderContext;
+
+/// Resolves a number written as a mapping (a distribution: scenario/dispersion.hpp). The
+/// config readers know no distributions; a reader whose context has no resolver refuses a
+/// mapping in a number's place like any other non-number.
+class NumberResolver {
+ public:
+  virtual ~NumberResolver() = default;
+  /// The value of the mapping `node` at `key_path`, checked against `range`; `locate_path`
+  /// names the key whose --set option (if any) supplied it.
+  virtual double Resolve(const ReaderContext& ctx, const YAML::Node& node,
+                         const std::string& locate_path, const std::string& key_path,
+                         const Range& range) = 0;
+};
 
 /// Shared by all readers of one document: where it came from, which keys came from --set.
 struct ReaderContext {
@@ -38,9 +51,8 @@ struct ReaderContext {
   std::string directory;                         ///< for resolving relative data-file paths
   std::map<std::string, std::string> overrides;  ///< dotted path -> "--set path=value"
   std::set<std::string> known_keys;              ///< every dotted key the schema asked about
-  /// Resolves a distribution written in a number's place (io/dispersion.hpp); without one a
-  /// mapping there is refused like any other non-number.
-  Disperser* disperser = nullptr;
+  /// Resolves a distribution written in a number's place; may be null.
+  NumberResolver* numbers = nullptr;
 
   /// Location of a node for messages; a node that came from --set is named by its option.
   core::InputLocation Locate(const YAML::Node& node, const std::string& path) const;
@@ -145,7 +157,10 @@ std::string ShortenForMessage(std::string_view text);
 /// ShortenForMessage in single quotes.
 std::string QuoteForMessage(std::string_view text);
 
+/// "a mapping", "a list", "text", ... for messages about a node of the wrong kind.
+const char* KindName(const YAML::Node& n);
+
 /// Levenshtein distance, for "did you mean" hints.
 int EditDistance(const std::string& a, const std::string& b);
 
-}  // namespace rocket6::io
+}  // namespace rocket6::config

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-namespace rocket6::io {
+namespace rocket6::config {
 
 /// Reads the whole of a file a user named, refusing with core::InputError naming the file:
 /// a path that does not exist ("<what> not found"), one the system will not open (its reason,
@@ -23,4 +23,4 @@ void CheckUserFile(const std::string& file, std::string_view what, std::uintmax_
 /// (1-based, in bytes) of the first offending byte.
 void CheckText(std::string_view text, const std::string& file);
 
-}  // namespace rocket6::io
+}  // namespace rocket6::config

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rocket6::io {
+namespace rocket6::cadac {
 
 /// Largest number of breakpoints accepted on one axis of a CADAC table, and of values in one
 /// table; checked before anything is allocated.
@@ -55,4 +55,4 @@ CadacTableDeck ReadCadacTableDeck(const std::string& file);
 /// As ReadCadacTableDeck, from text already in memory; file names the text in messages.
 CadacTableDeck ParseCadacTableDeck(std::string_view text, const std::string& file);
 
-}  // namespace rocket6::io
+}  // namespace rocket6::cadac

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace rocket6::io {
+namespace rocket6::config {
 
 /// A numeric table read from a CSV file: one header row of column names, then rows of numbers.
 struct NumericCsv {
@@ -25,4 +25,4 @@ NumericCsv ReadNumericCsv(const std::string& file);
 /// As ReadNumericCsv, from text already in memory; file names the text in messages.
 NumericCsv ParseNumericCsv(const std::string& text, const std::string& file);
 
-}  // namespace rocket6::io
+}  // namespace rocket6::config

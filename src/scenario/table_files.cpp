@@ -1,4 +1,4 @@
-#include "io/table_files.hpp"
+#include "scenario/table_files.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -15,29 +15,20 @@
 #include <string_view>
 #include <variant>
 
+#include "config/text_file.hpp"
+#include "config/yaml_reader.hpp"
 #include "core/error.hpp"
-#include "io/text_file.hpp"
-#include "io/yaml_reader.hpp"
 
-namespace rocket6::io {
+namespace rocket6::scenario {
+using config::EditDistance;
+using config::KindName;
+using config::ParseYamlText;
+using config::QuoteForMessage;
+using config::ReadUserFile;
+using config::ShortenForMessage;
 namespace {
 
 constexpr std::uintmax_t kMaxTableFileBytes = 64u << 20;
-
-const char* KindName(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null:
-      return "an empty value";
-    case YAML::NodeType::Scalar:
-      return "a scalar";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    default:
-      return "nothing";
-  }
-}
 
 bool IsIdentifier(std::string_view t) {
   if (t.empty() || std::isdigit(static_cast<unsigned char>(t[0]))) return false;
@@ -567,29 +558,7 @@ const core::Table3D& TableSet::Require3D(std::string_view name, AxisSpec x1, Axi
 }
 
 TableSet LoadTableFile(const std::string& file) {
-  std::string text = ReadUserFile(file, "table file", kMaxTableFileBytes);
-  // A campaign loads its scenario once per run, and a scenario may name one file twice (the
-  // weather deck's atmosphere and wind): the tables of the text last read from each file are
-  // kept, and a file whose text is unchanged is not parsed again. It is always read, so an
-  // edited file is seen; one entry per file name, and at most 16 names, bound the memory.
-  struct Parsed {
-    std::string text;
-    std::shared_ptr<const TableSet> tables;
-  };
-  static std::mutex mutex;
-  static std::map<std::string, Parsed> cache;
-  {
-    const std::lock_guard lock(mutex);
-    const auto it = cache.find(file);
-    if (it != cache.end() && it->second.text == text) return *it->second.tables;
-  }
-  auto tables = std::make_shared<const TableSet>(ParseTableFile(text, file));
-  const std::lock_guard lock(mutex);
-  if (cache.size() >= 16 && cache.find(file) == cache.end()) {
-    cache.clear();  // a bound, not a policy
-  }
-  cache[file] = Parsed{std::move(text), tables};
-  return *tables;
+  return ParseTableFile(ReadUserFile(file, "table file", kMaxTableFileBytes), file);
 }
 
 TableSet ParseTableFile(const std::string& text, const std::string& file) {
@@ -622,4 +591,4 @@ TableSet ParseTableFile(const std::string& text, const std::string& file) {
                   std::move(tables));
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::scenario

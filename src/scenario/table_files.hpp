@@ -7,7 +7,7 @@
 
 #include "core/table.hpp"
 
-namespace rocket6::io {
+namespace rocket6::scenario {
 
 /// The `format` value of a rocket6 table file.
 inline constexpr std::string_view kTableFileFormat = "rocket6-tables-v1";
@@ -118,11 +118,11 @@ class TableSet {
 ///
 /// Strict: every key known, every number finite, breakpoints valid (core/table.hpp), the shape
 /// of the values matching the axes. Every problem throws core::InputError naming
-/// file:line:column, the key and what was expected. The file is read at every call; the
-/// tables of an unchanged text are parsed once per process (thread-safe).
+/// file:line:column, the key and what was expected. A scenario template reads each of its table
+/// files once (scenario/data_files.hpp).
 TableSet LoadTableFile(const std::string& file);
 
 /// As LoadTableFile, from text already in memory; file names the text in messages.
 TableSet ParseTableFile(const std::string& text, const std::string& file);
 
-}  // namespace rocket6::io
+}  // namespace rocket6::scenario

@@ -1,4 +1,4 @@
-#include "io/run_output.hpp"
+#include "output/run_output.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace rocket6::io {
+namespace rocket6::output {
 namespace fs = std::filesystem;
 
 OutputDirectory::OutputDirectory(std::string final_dir) : final_dir_(std::move(final_dir)) {
@@ -221,4 +221,4 @@ void WriteTextFile(const std::string& file, const std::string& text) {
   if (!out) throw std::runtime_error(fmt::format("error writing {}", file));
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::output

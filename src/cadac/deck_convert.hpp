@@ -5,9 +5,9 @@
 #include <string>
 #include <string_view>
 
-#include "io/cadac_tables.hpp"
+#include "cadac/cadac_tables.hpp"
 
-namespace rocket6::io {
+namespace rocket6::cadac {
 
 /// The CADAC decks rocket6 knows how to convert, each with its table names and units.
 enum class DeckKind {
@@ -39,4 +39,4 @@ std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
 void WriteFileAtomically(const std::string& file, const std::string& text,
                          const std::function<void(const std::string&)>& verify = {});
 
-}  // namespace rocket6::io
+}  // namespace rocket6::cadac

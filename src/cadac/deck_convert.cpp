@@ -1,4 +1,4 @@
-#include "io/deck_convert.hpp"
+#include "cadac/deck_convert.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -11,9 +11,12 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/table_files.hpp"
+#include "scenario/table_files.hpp"
 
-namespace rocket6::io {
+namespace rocket6::cadac {
+using scenario::kTableFileFormat;
+using scenario::LoadTableFile;
+using scenario::TableSet;
 namespace {
 
 namespace fs = std::filesystem;
@@ -281,4 +284,4 @@ std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
   return deck.tables.size();
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::cadac

@@ -1,4 +1,4 @@
-#include "io/scenario_loader.hpp"
+#include "scenario/scenario_loader.hpp"
 
 #include <fmt/format.h>
 
@@ -8,15 +8,22 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "config/csv.hpp"
+#include "config/text_file.hpp"
+#include "config/yaml_reader.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
-#include "io/csv.hpp"
-#include "io/table_files.hpp"
-#include "io/yaml_reader.hpp"
+#include "scenario/table_files.hpp"
 
-namespace rocket6::io {
+namespace rocket6::scenario {
 namespace {
 
+using config::Between;
+using config::MapReader;
+using config::NonNegative;
+using config::Positive;
+using config::Range;
+using config::ReaderContext;
 using core::kDegToRad;
 using core::SimTime;
 
@@ -69,7 +76,7 @@ void ReadEarth(MapReader r, frames::EarthParams& e) {
   r.Finish();
 }
 
-void ReadWind(MapReader r, env::WindParams& w) {
+void ReadWind(MapReader r, env::WindParams& w, DataFiles& files) {
   const std::string model =
       r.Choice("model", "none", {"none", "constant", "table", "weather_deck"});
   if (model == "constant") {
@@ -79,7 +86,7 @@ void ReadWind(MapReader r, env::WindParams& w) {
   } else if (model == "table") {
     w.model = env::WindModel::kTable;
     const std::string file = r.ExistingFile("file");
-    const NumericCsv csv = ReadNumericCsv(file);
+    const config::NumericCsv& csv = files.Csv(file);
     const std::vector<double> alt = csv.Values("alt_m");
     for (std::size_t i = 1; i < alt.size(); ++i) {
       if (!(alt[i] > alt[i - 1])) {
@@ -94,7 +101,7 @@ void ReadWind(MapReader r, env::WindParams& w) {
   } else if (model == "weather_deck") {
     // Speed and direction-from vs altitude, the original's tabular wind (mwind 2).
     w.model = env::WindModel::kWeatherDeck;
-    const TableSet t = LoadTableFile(r.ExistingFile("file"));
+    const TableSet& t = files.Tables(r.ExistingFile("file"));
     // A factor on the deck's speeds, so that the wind can be dispersed (1: the deck's wind).
     const double speed_scale = r.Number("speed_scale", 1.0, Between(0.0, 10.0, "-"));
     w.weather.speed_mps = Scaled(t.Require1D("speed", {"alt_m", "m"}, "m/s"), speed_scale);
@@ -110,13 +117,13 @@ void ReadWind(MapReader r, env::WindParams& w) {
   r.Finish();
 }
 
-void ReadAtmosphere(MapReader a, dynamics::PlantParams& p) {
+void ReadAtmosphere(MapReader a, dynamics::PlantParams& p, DataFiles& files) {
   const std::string model = a.Choice("model", "us76", {"us76", "table", "none"});
   if (model == "us76") {
     p.atmosphere = dynamics::AtmosphereModel::kUs76;
   } else if (model == "table") {
     p.atmosphere = dynamics::AtmosphereModel::kTable;
-    const TableSet t = LoadTableFile(a.ExistingFile("file"));
+    const TableSet& t = files.Tables(a.ExistingFile("file"));
     // A factor on the deck's density, so that it can be dispersed (1: the deck's density).
     const double density_scale = a.Number("density_scale", 1.0, Between(0.5, 2.0, "-"));
     p.table_atmosphere.density_kgpm3 =
@@ -215,8 +222,8 @@ vehicle::AeroTables ReadAeroConfig(const TableSet& t, const std::string& config)
   return a;
 }
 
-void ReadSlv(MapReader& r, vehicle::SlvParams& slv) {
-  const TableSet aero = LoadTableFile(r.ExistingFile("aero_deck"));
+void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
+  const TableSet& aero = files.Tables(r.ExistingFile("aero_deck"));
   slv.ref_area_m2 = r.RequiredNumber("ref_area_m2", Range{0.0, 1e3, true, false, "m^2"});
   slv.ref_length_m = r.RequiredNumber("ref_length_m", Range{0.0, 100.0, true, false, "m"});
   slv.nozzle_station_m = r.RequiredNumber("nozzle_station_m", Between(0.0, 1000.0, "m"));
@@ -282,11 +289,11 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv) {
   }
 }
 
-void ReadVehicle(MapReader r, dynamics::PlantParams& p) {
+void ReadVehicle(MapReader r, dynamics::PlantParams& p, DataFiles& files) {
   const std::string model = r.Choice("model", "rigid_body", {"rigid_body", "slv"});
   if (model == "slv") {
     p.vehicle = dynamics::VehicleModel::kSlv;
-    ReadSlv(r, p.slv);
+    ReadSlv(r, p.slv, files);
     r.Finish();
     return;
   }
@@ -705,18 +712,11 @@ void ReadFlight(MapReader r, sim::Scenario& s) {
   }
 }
 
-}  // namespace
-
-LoadedScenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
-                            const LoadOptions& options) {
-  ReaderContext ctx;
-  ctx.file = file;
-  ctx.directory = std::filesystem::path(file).parent_path().string();
-  YAML::Node root = LoadYamlFile(file);
-  ApplyOverrides(root, overrides, ctx);
-  Disperser disperser(options.run_seed);
-  ctx.disperser = &disperser;
-
+// Reads the whole scenario from its tree: the one schema, for a template's load and for each
+// run sampled from it. With a run seed the run flies with it (shown in the effective
+// configuration); without, with simulation.seed.
+LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFiles& files,
+                            std::optional<uint64_t> run_seed) {
   LoadedScenario out;
   out.effective = YAML::Node(YAML::NodeType::Map);
   sim::Scenario& s = out.scenario;
@@ -724,15 +724,15 @@ LoadedScenario LoadScenario(const std::string& file, const std::vector<std::stri
   s.name = top.RequiredString("name");
   s.description = top.String("description", "");
   ReadEarth(top.Map("earth"), s.plant.earth);
-  ReadAtmosphere(top.Map("atmosphere"), s.plant);
-  ReadWind(top.Map("wind"), s.plant.wind);
+  ReadAtmosphere(top.Map("atmosphere"), s.plant, files);
+  ReadWind(top.Map("wind"), s.plant.wind, files);
   ReadRun(top.Map("simulation"), s.run);
-  if (options.run_seed) {
-    s.run.seed = *options.run_seed;
-    out.effective["simulation"]["seed"] = *options.run_seed;
+  if (run_seed) {
+    s.run.seed = *run_seed;
+    out.effective["simulation"]["seed"] = *run_seed;
   }
   ReadInitial(top.RequiredMap("initial"), s.initial);
-  ReadVehicle(top.RequiredMap("vehicle"), s.plant);
+  ReadVehicle(top.RequiredMap("vehicle"), s.plant, files);
   ReadTurbulence(top.Map("turbulence"), s.turbulence, s.run);
   ReadControl(top.Map("control"), s.control, s.run);
   ReadGuidance(top.Map("guidance"), s.guidance, s);
@@ -741,8 +741,65 @@ LoadedScenario LoadScenario(const std::string& file, const std::vector<std::stri
   ReadSequence(top, s);
   top.Finish();
   out.known_keys = std::move(ctx.known_keys);
-  out.dispersed = disperser.values();
   return out;
+}
+
+}  // namespace
+
+ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::string& file,
+                                            const std::string& directory,
+                                            const std::vector<std::string>& overrides) {
+  ScenarioTemplate t;
+  t.file_ = file;
+  t.directory_ = directory;
+  ReaderContext ctx = t.Context();
+  t.root_ = config::ParseScenarioText(text, file);
+  config::ApplyOverrides(t.root_, overrides, ctx);
+  t.overrides_ = ctx.overrides;
+  DispersionFinder finder;
+  ctx.numbers = &finder;
+  t.nominal_ = ReadScenario(ctx, t.root_, t.files_, std::nullopt);
+  t.dispersions_ = finder.found();
+  for (const Dispersion& d : t.dispersions_) {
+    t.nominal_.dispersed.push_back({d.key, d.distribution.Mean()});
+  }
+  return t;
+}
+
+ScenarioTemplate ScenarioTemplate::FromFile(const std::string& file,
+                                            const std::vector<std::string>& overrides) {
+  return FromText(config::ReadUserFile(file, "scenario file", config::kMaxScenarioFileBytes), file,
+                  std::filesystem::path(file).parent_path().string(), overrides);
+}
+
+ReaderContext ScenarioTemplate::Context() const {
+  ReaderContext ctx;
+  ctx.file = file_;
+  ctx.directory = directory_;
+  ctx.overrides = overrides_;
+  return ctx;
+}
+
+LoadedScenario ScenarioTemplate::Sample(std::optional<uint64_t> run_seed) const {
+  if (!run_seed) return nominal_;
+  const std::vector<DispersedValue> draws = DrawDispersions(dispersions_, *run_seed);
+  DrawnValues values(dispersions_, draws, *run_seed);
+  ReaderContext ctx = Context();
+  ctx.numbers = &values;
+  DataFiles files = files_;
+  LoadedScenario out;
+  {
+    // yaml-cpp's nodes are not safe to read from several threads at once.
+    const std::lock_guard lock(*tree_mutex_);
+    out = ReadScenario(ctx, root_, files, run_seed);
+  }
+  out.dispersed = draws;
+  return out;
+}
+
+LoadedScenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
+                            const LoadOptions& options) {
+  return ScenarioTemplate::FromFile(file, overrides).Sample(options.run_seed);
 }
 
 std::string EmitYaml(const YAML::Node& node) {
@@ -752,4 +809,4 @@ std::string EmitYaml(const YAML::Node& node) {
   return std::string(em.c_str()) + "\n";
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::scenario

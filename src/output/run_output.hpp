@@ -10,7 +10,7 @@
 
 #include "sim/vehicle_sim.hpp"
 
-namespace rocket6::io {
+namespace rocket6::output {
 
 /// An output directory that appears whole or not at all: files are written into a staging
 /// directory beside it, and Commit() renames it into place (replacing an older result).
@@ -74,4 +74,4 @@ void WriteTextFile(const std::string& file, const std::string& text);
 /// parent had resident when it forked.
 long PeakResidentKib();
 
-}  // namespace rocket6::io
+}  // namespace rocket6::output

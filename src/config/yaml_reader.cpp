@@ -1,4 +1,4 @@
-#include "io/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -8,18 +8,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <limits>
-#include <mutex>
 #include <sstream>
 
-#include "io/dispersion.hpp"
-#include "io/text_file.hpp"
+#include "config/text_file.hpp"
 
-namespace rocket6::io {
+namespace rocket6::config {
 namespace fs = std::filesystem;
 
 bool Range::Contains(double v) const {
@@ -78,8 +75,6 @@ core::InputLocation ReaderContext::Locate(const YAML::Node& node, const std::str
   return loc;
 }
 
-namespace {
-
 const char* KindName(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null:
@@ -94,6 +89,8 @@ const char* KindName(const YAML::Node& n) {
       return "nothing";
   }
 }
+
+namespace {
 
 // YAML's spellings of infinity and NaN, refused as not finite like the words inf and nan.
 bool IsYamlNonFinite(std::string_view s) {
@@ -208,9 +205,9 @@ void MapReader::Fail(const std::string& key, const std::string& message) const {
 }
 
 double MapReader::ToNumber(const YAML::Node& n, const std::string& key, const Range& range) const {
-  // A distribution in a number's place: this run's draw, or its mean (io/dispersion.hpp).
-  if (n.IsMap() && ctx_.disperser != nullptr) {
-    return ctx_.disperser->Resolve(ctx_, n, Child(key), Child(key), range);
+  // A distribution in a number's place: this run's draw, or its mean.
+  if (n.IsMap() && ctx_.numbers != nullptr) {
+    return ctx_.numbers->Resolve(ctx_, n, Child(key), Child(key), range);
   }
   double v = 0.0;
   if (!n.IsScalar() || !ParseDouble(n.Scalar(), v)) {
@@ -333,9 +330,9 @@ Eigen::Vector3d MapReader::Vector3(const std::string& key, const Eigen::Vector3d
     for (int i = 0; i < 3; ++i) {
       // A dispersed component is its own value, "key[i]", with its own random stream.
       const YAML::Node item = e->value[i];
-      v[i] = item.IsMap() && ctx_.disperser != nullptr
-                 ? ctx_.disperser->Resolve(ctx_, item, Child(key),
-                                           fmt::format("{}[{}]", Child(key), i), range)
+      v[i] = item.IsMap() && ctx_.numbers != nullptr
+                 ? ctx_.numbers->Resolve(ctx_, item, Child(key),
+                                         fmt::format("{}[{}]", Child(key), i), range)
                  : ToNumber(item, key, range);
     }
   }
@@ -594,25 +591,13 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   // text of more than a few lines (a scenario, the aero deck) the tree is built on a second
   // thread while this one checks; the check's verdict still comes first, as when the passes
   // run one after the other.
-  // A campaign reads its scenario once per run: the check of a text that has passed it is
-  // not repeated (the verdict depends on the text alone, not on the file's name, which for a
-  // translated deck is new at every load). The last few texts are remembered, no more.
-  constexpr std::size_t kRemembered = 4;
-  static std::mutex checked_mutex;
-  static std::deque<std::string> checked;  // texts that passed, newest last
-  bool known_good = false;
-  {
-    const std::lock_guard lock(checked_mutex);
-    known_good = std::find(checked.begin(), checked.end(), text) != checked.end();
-  }
   // yaml-cpp takes a few hundred microseconds per 2 KiB of scenario, a thread tens.
   constexpr std::size_t kParallelBytes = 2u << 10;
   std::future<YAML::Node> tree;
-  if (!known_good && text.size() >= kParallelBytes) {
+  if (text.size() >= kParallelBytes) {
     tree = std::async(std::launch::async, [&text] { return YAML::Load(text); });
   }
   try {
-    if (known_good) return YAML::Load(text);
     std::istringstream in(text);
     YAML::Parser parser(in);
     YamlChecker checker(text, file);
@@ -632,11 +617,7 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
                              "a second YAML document (or text after the end of the first): "
                              "the file must hold exactly one");
     }
-    YAML::Node root = tree.valid() ? tree.get() : YAML::Load(text);
-    const std::lock_guard lock(checked_mutex);
-    if (checked.size() == kRemembered) checked.pop_front();
-    checked.push_back(text);
-    return root;
+    return tree.valid() ? tree.get() : YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file".
     throw core::InputError({file, e.mark.line + 1, e.mark.column + 1, ""},
@@ -758,4 +739,4 @@ int EditDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::config

@@ -1,4 +1,4 @@
-#include "io/text_file.hpp"
+#include "config/text_file.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -10,7 +10,7 @@
 
 #include "core/error.hpp"
 
-namespace rocket6::io {
+namespace rocket6::config {
 namespace {
 
 [[noreturn]] void Refuse(const std::string& file, const std::string& message) {
@@ -145,4 +145,4 @@ void CheckText(std::string_view text, const std::string& file) {
   }
 }
 
-}  // namespace rocket6::io
+}  // namespace rocket6::config

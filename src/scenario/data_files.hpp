@@ -1,0 +1,28 @@
+// The data files a scenario names (table files, wind tables), read and parsed once per
+// scenario template and shared, read-only, by every run sampled from it.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "config/csv.hpp"
+#include "scenario/table_files.hpp"
+
+namespace rocket6::scenario {
+
+/// Parsed data files by path. A copy shares the parsed files (immutable) with the original,
+/// so a run sampled from a template copies a few pointers, not the tables.
+class DataFiles {
+ public:
+  /// The tables of a rocket6 table file (LoadTableFile), read at the first request.
+  const TableSet& Tables(const std::string& file);
+  /// A numeric CSV file (config::ReadNumericCsv), read at the first request.
+  const config::NumericCsv& Csv(const std::string& file);
+
+ private:
+  std::map<std::string, std::shared_ptr<const TableSet>> tables_;
+  std::map<std::string, std::shared_ptr<const config::NumericCsv>> csv_;
+};
+
+}  // namespace rocket6::scenario

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "scenario/data_files.hpp"
+#include "scenario/dispersion.hpp"
+#include "sim/scenario.hpp"
+
+namespace rocket6::scenario {
+
+/// A scenario as loaded: the validated parameters, every value as used (defaults filled in),
+/// and the dotted names of every key the schema knows on the branches this scenario took.
+struct LoadedScenario {
+  sim::Scenario scenario;
+  YAML::Node effective;
+  std::set<std::string> known_keys;
+  /// The values of the keys written as distributions, as this run has them (drawn, or their
+  /// means), in the order first read.
+  std::vector<DispersedValue> dispersed;
+};
+
+/// A scenario loaded once, the template of its runs: the text parsed and checked, the --set
+/// overrides applied, the data files it names parsed, its distributions found, and the
+/// scenario with every distribution at its mean. Runs are sampled from it, each with its own
+/// seed, without parsing anything again. Sample may be called from several threads at once.
+class ScenarioTemplate {
+ public:
+  /// Loads and validates a scenario file. Every problem throws core::InputError with file,
+  /// line, column, key and what was expected.
+  static ScenarioTemplate FromFile(const std::string& file,
+                                   const std::vector<std::string>& overrides);
+  /// As FromFile, from text in memory: `file` names it in messages, relative data-file paths
+  /// resolve in `directory`.
+  static ScenarioTemplate FromText(const std::string& text, const std::string& file,
+                                   const std::string& directory,
+                                   const std::vector<std::string>& overrides);
+
+  /// A run: with a run seed, every distribution takes its draw from its own stream of that
+  /// seed (scenario/dispersion.hpp) and the run flies with it (scenario.run.seed = run_seed,
+  /// shown in the effective configuration); a draw outside its key's range throws
+  /// core::InputError. Without a run seed: the nominal scenario (the means, simulation.seed).
+  LoadedScenario Sample(std::optional<uint64_t> run_seed) const;
+
+  /// The scenario with every distribution at its mean, and its effective configuration.
+  const LoadedScenario& nominal() const { return nominal_; }
+  /// The scenario's distributions, in the order first read.
+  const std::vector<Dispersion>& dispersions() const { return dispersions_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  ScenarioTemplate() = default;
+  config::ReaderContext Context() const;
+
+  std::string file_;
+  std::string directory_;
+  YAML::Node root_;  ///< the text's tree with the overrides applied
+  std::map<std::string, std::string> overrides_;
+  DataFiles files_;
+  std::vector<Dispersion> dispersions_;
+  LoadedScenario nominal_;
+  std::shared_ptr<std::mutex> tree_mutex_ = std::make_shared<std::mutex>();
+};
+
+/// How LoadScenario resolves the scenario's distributions.
+struct LoadOptions {
+  /// ScenarioTemplate::Sample's run seed.
+  std::optional<uint64_t> run_seed;
+};
+
+/// ScenarioTemplate::FromFile(file, overrides).Sample(options.run_seed), for a single run.
+LoadedScenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
+                            const LoadOptions& options = {});
+
+/// The effective configuration as YAML text (full double precision).
+std::string EmitYaml(const YAML::Node& node);
+
+}  // namespace rocket6::scenario
