@@ -110,14 +110,20 @@ add_library(rocket6_cadac src/cadac/cadac_deck.cpp src/cadac/cadac_tables.cpp
                           src/cadac/deck_convert.cpp)
 target_link_libraries(rocket6_cadac PUBLIC rocket6_scenario)
 
-add_library(rocket6_output src/output/run_output.cpp)
+add_library(rocket6_output src/output/run_output.cpp src/output/run_record.cpp
+                           src/output/fields.cpp src/output/plot.cpp)
 target_link_libraries(rocket6_output PUBLIC rocket6_scenario nlohmann_json::nlohmann_json
                                             Threads::Threads)
+
+# The runner: load a scenario or deck, sample a run, fly it, deliver its results to sinks.
+# Every front end calls it.
+add_library(rocket6_runner src/runner/runner.cpp src/runner/report.cpp)
+target_link_libraries(rocket6_runner PUBLIC rocket6_cadac rocket6_output)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
 add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistics.cpp
                       src/mc/progress.cpp)
-target_link_libraries(rocket6_mc PUBLIC rocket6_cadac rocket6_output Threads::Threads)
+target_link_libraries(rocket6_mc PUBLIC rocket6_runner Threads::Threads)
 
 add_executable(rocket6 apps/rocket6_main.cpp)
 target_link_libraries(rocket6 PRIVATE rocket6_mc CLI11::CLI11)

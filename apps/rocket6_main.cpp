@@ -1,28 +1,23 @@
 // rocket6 command line: the application's edge, where errors become messages and exit codes.
 #include <fmt/format.h>
 #include <malloc.h>
-#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <future>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "cadac/cadac_deck.hpp"
 #include "cadac/deck_convert.hpp"
+#include "config/text_file.hpp"
 #include "core/error.hpp"
-#include "core/random.hpp"
 #include "mc/campaign.hpp"
-#include "output/run_output.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/vehicle_sim.hpp"
+#include "output/plot.hpp"
+#include "runner/report.hpp"
+#include "runner/runner.hpp"
 
 namespace {
 
@@ -56,144 +51,6 @@ struct RunOptions {
   bool lenient = false;           ///< a CADAC deck's unknown variables are warnings
 };
 
-// A CADAC input deck (docs/cadac_decks.md) translated, its warnings on stderr.
-rocket6::cadac::CadacDeck ImportDeck(const std::string& file, bool lenient, bool warn = true) {
-  rocket6::cadac::CadacImportOptions o;
-  o.lenient = lenient;
-  o.data_dir = ROCKET6_DATA_DIR;
-  rocket6::cadac::CadacDeck deck = rocket6::cadac::ImportCadacDeck(file, o);
-  if (warn) {
-    for (const auto& w : deck.warnings) fmt::print(stderr, "rocket6: {}\n", w);
-  }
-  return deck;
-}
-
-// The seed of campaign run `opt.mc_run` (0 when only --seed is given) of master seed
-// `opt.seed` (default: the scenario's simulation.seed), or none for a run with the means.
-std::optional<uint64_t> ReplaySeed(const RunOptions& opt) {
-  if (!opt.mc_run && !opt.seed) return std::nullopt;
-  const uint64_t master =
-      opt.seed ? *opt.seed
-      : rocket6::cadac::IsCadacDeck(opt.scenario)
-          ? ImportDeck(opt.scenario, opt.lenient, false).monte_seed
-          : rocket6::scenario::LoadScenario(opt.scenario, opt.sets).scenario.run.seed;
-  return rocket6::core::MixSeed(master, static_cast<uint64_t>(opt.mc_run.value_or(0)));
-}
-
-void PrintSummary(const rocket6::sim::Scenario& s, const rocket6::sim::VehicleSim& sim,
-                  double wall_s, const std::string& dir) {
-  const auto o = sim.Observe();
-  fmt::print("rocket6: {} — {}\n", s.name,
-             sim.status() == rocket6::sim::RunStatus::kCompleted ? "completed" : "FAILED");
-  for (const auto& e : sim.events())
-    fmt::print("  event {:<18} t = {:10.4f} s\n", e.name, e.time_s);
-  fmt::print("  final: t {:.3f} s  alt {:.3f} m  lat {:.8f} deg  lon {:.8f} deg\n", o.time_s,
-             o.alt_m, o.lat_deg, o.lon_deg);
-  fmt::print("         v_NED [{:.4f}, {:.4f}, {:.4f}] m/s  |v_BI| {:.4f} m/s  mach {:.4f}\n",
-             o.vn_mps, o.ve_mps, o.vd_mps, o.dvbi_mps, o.mach);
-  fmt::print(
-      "         euler psi/theta/phi [{:.4f}, {:.4f}, {:.4f}] deg  pqr [{:.4f}, {:.4f}, {:.4f}] "
-      "deg/s\n",
-      o.psi_deg, o.theta_deg, o.phi_deg, o.p_degps, o.q_degps, o.r_degps);
-  if (const auto& in = sim.insertion()) {
-    fmt::print("  *** Boost engine cut-off time = {:.4f} s ***\n", in->time_s);
-    fmt::print(
-        "  Orbital position = {:.3f} m  Inertial speed = {:.4f} m/s  Flight path angle = "
-        "{:.6f} deg\n",
-        in->radius_m, in->inertial_speed_mps, in->flight_path_angle_deg);
-    fmt::print("  Position error = {:.4f} m  Speed error = {:.5f} m/s  Angle error = {:.6f} deg\n",
-               in->radius_error_m, in->speed_error_mps, in->flight_path_angle_error_deg);
-    fmt::print(
-        "  Orbit: perigee {:.3f} km, apogee {:.3f} km, inclination {:.4f} deg; "
-        "fuel left {:.1f} kg\n",
-        in->perigee_altitude_m / 1e3, in->apogee_altitude_m / 1e3, in->inclination_deg,
-        in->fuel_remaining_kg);
-  } else if (s.guidance.configured) {
-    fmt::print("  no boost engine cut-off: guidance did not reach its target\n");
-  }
-  fmt::print("  {} steps of {} s in {:.3f} s wall ({:.0f} simulated s per wall s)\n", sim.steps(),
-             s.run.step.Seconds(), wall_s, wall_s > 0 ? o.time_s / wall_s : 0.0);
-  fmt::print("  outputs: {}/{{trajectory.csv, summary.json, scenario_effective.yaml}}\n", dir);
-}
-
-// What summary.json says of the dispersed values and, for a replayed campaign run, which.
-void AddDispersionSummary(const RunOptions& opt, const rocket6::scenario::LoadedScenario& loaded,
-                          nlohmann::json& summary) {
-  if (!loaded.dispersed.empty()) {
-    nlohmann::json d = nlohmann::json::object();
-    for (const auto& v : loaded.dispersed) d[v.key] = v.value;
-    summary["dispersed"] = d;
-  }
-  if (opt.mc_run || opt.seed) {
-    summary["monte_carlo"] = {{"run", opt.mc_run.value_or(0)},
-                              {"run_seed", loaded.scenario.run.seed}};
-    if (opt.seed) summary["monte_carlo"]["master_seed"] = *opt.seed;
-  }
-}
-
-// Flies a loaded scenario into out_dir; `imported` (a deck's translation) is written beside.
-int FlyAndWrite(const RunOptions& opt, const rocket6::scenario::LoadedScenario& loaded,
-                const std::string& out_dir, const std::string& imported) {
-  const auto& scenario = loaded.scenario;
-  rocket6::output::OutputDirectory dir(out_dir);
-  if (!imported.empty()) {
-    rocket6::output::WriteTextFile(dir.File("imported_scenario.yaml"), imported);
-  }
-  rocket6::output::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
-  // The effective scenario's text is made while the vehicle flies, on the other core (the
-  // flight does not touch loaded.effective).
-  std::future<std::string> effective = std::async(
-      std::launch::async, [&loaded] { return rocket6::scenario::EmitYaml(loaded.effective); });
-  const auto t0 = std::chrono::steady_clock::now();
-  rocket6::sim::VehicleSim sim(scenario, &writer);
-  sim.RunToEnd();
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writer.Close();
-  nlohmann::json summary = rocket6::output::MakeSummary(scenario, sim, wall_s);
-  AddDispersionSummary(opt, loaded, summary);
-  rocket6::output::WriteTextFile(dir.File("summary.json"), summary.dump(2) + "\n");
-  rocket6::output::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
-  dir.Commit();
-  if (!opt.quiet) PrintSummary(scenario, sim, wall_s, dir.final_dir());
-  if (sim.status() == rocket6::sim::RunStatus::kFailed) {
-    fmt::print(stderr, "rocket6: run failed: {}\n", sim.failure_reason());
-    return kExitRunFailed;
-  }
-  return 0;
-}
-
-int MonteCarloOfDeck(const RunOptions& opt, const rocket6::cadac::CadacDeck& deck);
-
-int Run(const RunOptions& opt) {
-  const std::string out_dir =
-      opt.out_dir.empty()
-          ? (std::filesystem::path("out") / std::filesystem::path(opt.scenario).stem()).string()
-          : opt.out_dir;
-  // Everything is validated before anything is written.
-  rocket6::scenario::LoadOptions load;
-  load.run_seed = ReplaySeed(opt);
-  if (!rocket6::cadac::IsCadacDeck(opt.scenario)) {
-    return FlyAndWrite(opt, rocket6::scenario::LoadScenario(opt.scenario, opt.sets, load), out_dir,
-                       "");
-  }
-  const rocket6::cadac::CadacDeck deck = ImportDeck(opt.scenario, opt.lenient);
-  if (deck.monte_runs > 1 && !opt.mc_run && !opt.seed) return MonteCarloOfDeck(opt, deck);
-  // Every vehicle is loaded before the first flies; several fly one after the other, each
-  // into its own directory.
-  std::vector<rocket6::scenario::LoadedScenario> loaded;
-  for (std::size_t k = 0; k < deck.vehicles.size(); ++k)
-    loaded.push_back(rocket6::cadac::LoadCadacScenario(deck, k, opt.sets, load));
-  int status = 0;
-  for (std::size_t k = 0; k < loaded.size(); ++k) {
-    const std::string dir = loaded.size() == 1
-                                ? out_dir
-                                : (std::filesystem::path(out_dir) / deck.vehicles[k].name).string();
-    status = std::max(status, FlyAndWrite(opt, loaded[k], dir, deck.vehicles[k].yaml));
-  }
-  return status;
-}
-
 struct McOptions {
   std::string scenario;
   int64_t runs = 0;
@@ -206,65 +63,100 @@ struct McOptions {
   bool quiet = false;
 };
 
-// mc: a campaign, then its insertion errors in one screen.
-int MonteCarlo(const McOptions& opt) {
+rocket6::runner::Source SourceOf(const std::string& file, const std::vector<std::string>& sets,
+                                 bool lenient) {
+  rocket6::runner::Source s;
+  s.file = file;
+  s.overrides = sets;
+  s.lenient = lenient;
+  s.data_dir = ROCKET6_DATA_DIR;
+  s.on_warning = [](const std::string& w) { fmt::print(stderr, "rocket6: {}\n", w); };
+  return s;
+}
+
+// out/<file name without extension><suffix>, unless --out names the directory.
+std::string OutDir(const std::string& out, const std::string& file, const char* suffix) {
+  if (!out.empty()) return out;
+  return (std::filesystem::path("out") / (std::filesystem::path(file).stem().string() + suffix))
+      .string();
+}
+
+// mc, and a deck's MONTE N > 1: the campaign, then its insertion errors in one screen.
+int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
+  if (loaded.vehicles.size() != 1) {
+    throw rocket6::core::InputError(
+        {loaded.file, 0, 0, "MONTE"},
+        "a Monte Carlo campaign of a deck with several vehicles: import it ('rocket6 "
+        "import-cadac') and run 'rocket6 mc' on each vehicle's scenario");
+  }
   rocket6::mc::CampaignOptions c;
+  c.spec.scenario = &loaded.vehicles[0].scenario;
   c.spec.scenario_file = opt.scenario;
   c.spec.overrides = opt.sets;
   c.spec.runs = opt.runs;
-  c.spec.master_seed =
-      opt.seed ? *opt.seed
-               : rocket6::scenario::LoadScenario(opt.scenario, opt.sets).scenario.run.seed;
-  c.out_dir = opt.out_dir.empty() ? (std::filesystem::path("out") /
-                                     (std::filesystem::path(opt.scenario).stem().string() + "_mc"))
-                                        .string()
-                                  : opt.out_dir;
+  c.spec.master_seed = opt.seed.value_or(loaded.master_seed);
+  c.out_dir = OutDir(opt.out_dir, opt.scenario, "_mc");
   c.threads = opt.threads;
   c.resume = opt.resume;
   c.trace_runs = opt.traces;
   c.show_progress = !opt.quiet;
-  const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
-  if (opt.quiet) return 0;
-  const auto& st = r.statistics;
-  fmt::print("rocket6 mc: {} runs of {} (master seed {}), {} flown now on {} threads in {:.1f} s\n",
-             r.runs, opt.scenario, c.spec.master_seed, r.ran, r.threads, r.wall_time_s);
-  fmt::print("  completed {}, failed {}\n", st["completed"].get<int64_t>(),
-             st["failed"].get<int64_t>());
-  for (const char* name :
-       {"beco_time_s", "radius_error_m", "speed_error_mps", "flight_path_angle_error_deg"}) {
-    const auto& m = st["metrics"][name];
-    if (m["mean"].is_null()) continue;
-    fmt::print("  {:<28} mean {:>12.6g}  sigma {:>12.6g}  (n = {})\n", name,
-               m["mean"].get<double>(), m["sigma"].is_null() ? 0.0 : m["sigma"].get<double>(),
-               m["count"].get<int64_t>());
+  if (!loaded.vehicles[0].translation.empty()) {
+    // A deck's campaign keeps the scenario it flies beside its results.
+    std::filesystem::create_directories(c.out_dir);
+    rocket6::config::WriteTextFile(
+        (std::filesystem::path(c.out_dir) / "imported_scenario.yaml").string(),
+        loaded.vehicles[0].translation);
   }
-  fmt::print("  outputs: {}/{{runs.csv, statistics.json, campaign.json, traces/}}\n", c.out_dir);
+  const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
+  if (!opt.quiet) rocket6::mc::PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
   return 0;
 }
 
-// MONTE N SEED with N > 1: the campaign 'rocket6 mc' flies, of the deck's translation
-// (written into the campaign directory, which a resumed campaign finds again).
-int MonteCarloOfDeck(const RunOptions& opt, const rocket6::cadac::CadacDeck& deck) {
-  if (deck.vehicles.size() != 1) {
-    throw rocket6::core::InputError(
-        {deck.file, 0, 0, "MONTE"},
-        "a Monte Carlo campaign of a deck with several vehicles: import it ('rocket6 "
-        "import-cadac') and run 'rocket6 mc' on each vehicle's scenario");
+int MonteCarlo(const McOptions& opt) {
+  return Campaign(opt, rocket6::runner::Load(SourceOf(opt.scenario, opt.sets, false)));
+}
+
+// run: every vehicle of the scenario or deck sampled (validated) before the first flies; several
+// fly one after the other, each into its own directory. A deck asking for MONTE N > 1 is a
+// campaign, unless one of its runs is replayed.
+int Run(const RunOptions& opt) {
+  const std::string out_dir = OutDir(opt.out_dir, opt.scenario, "");
+  const rocket6::runner::Loaded loaded =
+      rocket6::runner::Load(SourceOf(opt.scenario, opt.sets, opt.lenient));
+  const bool replay = opt.mc_run || opt.seed;
+  if (loaded.is_deck && loaded.monte_runs > 1 && !replay) {
+    McOptions mc;
+    mc.scenario = opt.scenario;
+    mc.out_dir = OutDir(opt.out_dir, opt.scenario, "_mc");
+    mc.runs = loaded.monte_runs;
+    mc.sets = opt.sets;
+    mc.quiet = opt.quiet;
+    return Campaign(mc, loaded);
   }
-  rocket6::cadac::LoadCadacScenario(deck, 0, opt.sets);  // a bad translation is refused first
-  McOptions mc;
-  mc.out_dir = opt.out_dir.empty() ? (std::filesystem::path("out") /
-                                      (std::filesystem::path(opt.scenario).stem().string() + "_mc"))
-                                         .string()
-                                   : opt.out_dir;
-  std::filesystem::create_directories(mc.out_dir);
-  mc.scenario = (std::filesystem::path(mc.out_dir) / "imported_scenario.yaml").string();
-  rocket6::output::WriteTextFile(mc.scenario, deck.vehicles[0].yaml);
-  mc.runs = deck.monte_runs;
-  mc.seed = deck.monte_seed;
-  mc.sets = opt.sets;
-  mc.quiet = opt.quiet;
-  return MonteCarlo(mc);
+  // Without --mc-run and --seed, the dispersed values take their means.
+  std::optional<uint64_t> run_seed;
+  if (replay) {
+    run_seed =
+        rocket6::runner::RunSeed(opt.seed.value_or(loaded.master_seed), opt.mc_run.value_or(0));
+  }
+  std::vector<rocket6::scenario::LoadedScenario> runs;
+  for (const auto& v : loaded.vehicles) runs.push_back(v.scenario.Sample(run_seed));
+  int status = 0;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& vehicle = loaded.vehicles[k];
+    rocket6::runner::RunDirectory out;
+    out.dir = runs.size() == 1 ? out_dir : (std::filesystem::path(out_dir) / vehicle.name).string();
+    out.translation = vehicle.translation;
+    out.mc_run = opt.mc_run;
+    out.master_seed = opt.seed;
+    const rocket6::runner::Flight f = rocket6::runner::FlyToDirectory(std::move(runs[k]), out);
+    if (!opt.quiet) rocket6::runner::PrintRunSummary(stdout, f, out.dir);
+    if (f.sim->status() == rocket6::sim::RunStatus::kFailed) {
+      fmt::print(stderr, "rocket6: run failed: {}\n", f.sim->failure_reason());
+      status = kExitRunFailed;
+    }
+  }
+  return status;
 }
 
 struct ImportOptions {
@@ -275,23 +167,27 @@ struct ImportOptions {
 
 // import-cadac: a CADAC input deck to rocket6 scenario files, checked by loading them.
 int ImportCadac(const ImportOptions& opt) {
-  const rocket6::cadac::CadacDeck deck = ImportDeck(opt.deck, opt.lenient);
-  for (std::size_t k = 0; k < deck.vehicles.size(); ++k)
-    rocket6::cadac::LoadCadacScenario(deck, k, {});
+  const rocket6::runner::Loaded loaded = rocket6::runner::Load(SourceOf(opt.deck, {}, opt.lenient));
+  if (!loaded.is_deck) {
+    throw rocket6::core::InputError({opt.deck, 0, 0, ""},
+                                    "not a CADAC input deck (expected a .asc file or one whose "
+                                    "first word is TITLE)");
+  }
   const std::filesystem::path out(opt.out);
-  for (std::size_t k = 0; k < deck.vehicles.size(); ++k) {
+  const std::size_t n = loaded.vehicles.size();
+  for (std::size_t k = 0; k < n; ++k) {
     std::filesystem::path file = out;
-    if (deck.vehicles.size() > 1) {
+    if (n > 1) {
       file = out.parent_path() /
              fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
     }
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-    rocket6::output::WriteTextFile(file.string(), deck.vehicles[k].yaml);
+    rocket6::config::WriteTextFile(file.string(), loaded.vehicles[k].translation);
     fmt::print("rocket6: wrote {} (vehicle {} of {})\n", file.string(), k + 1, opt.deck);
   }
-  if (deck.monte_runs > 1) {
+  if (loaded.monte_runs > 1) {
     fmt::print("rocket6: the deck asks for MONTE {} {}: rocket6 mc SCENARIO --runs {}\n",
-               deck.monte_runs, deck.monte_seed, deck.monte_runs);
+               loaded.monte_runs, loaded.master_seed, loaded.monte_runs);
   }
   return 0;
 }
@@ -308,26 +204,10 @@ int ConvertDeck(rocket6::cadac::DeckKind kind, const ConvertOptions& opt) {
   return 0;
 }
 
-// Quotes a string for the POSIX shell.
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// plot: trajectory traces of a run directory, drawn by tools/rocket6_plot.py with Debian's
-// /usr/bin/python3 (which sees python3-matplotlib). ROCKET6_PLOT_SCRIPT overrides the script.
-int Plot(const std::string& run_dir) {
+// plot: tools/rocket6_plot.py, or the script ROCKET6_PLOT_SCRIPT names.
+int Plot(const std::string& dir) {
   const char* env = std::getenv("ROCKET6_PLOT_SCRIPT");
-  const std::string script = env != nullptr ? env : ROCKET6_PLOT_SCRIPT;
-  if (!std::filesystem::is_regular_file(script)) {
-    fmt::print(stderr, "rocket6: error: plot script not found: {}\n", script);
-    return 1;
-  }
-  const int status =
-      std::system(("/usr/bin/python3 " + ShellQuote(script) + " " + ShellQuote(run_dir)).c_str());
-  if (status == -1 || !WIFEXITED(status)) return 1;
-  return WEXITSTATUS(status);
+  return rocket6::output::Plot(dir, env != nullptr ? env : ROCKET6_PLOT_SCRIPT);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// libFuzzer target: the CADAC input-deck reader (io/cadac_deck) on arbitrary bytes, the way
+// libFuzzer target: the CADAC input-deck reader (cadac/cadac_deck) on arbitrary bytes, the way
 // `rocket6 run DECK.asc` reads a deck: translate it, then load each vehicle's translation with
 // the strict scenario loader. Every input must either load or be refused with
 // core::InputError; anything else (a crash, a sanitizer report, another exception, a hang) is

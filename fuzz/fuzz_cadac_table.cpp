@@ -1,4 +1,4 @@
-// libFuzzer target: the CADAC table-deck reader (io/cadac_tables) on arbitrary bytes.
+// libFuzzer target: the CADAC table-deck reader (cadac/cadac_tables) on arbitrary bytes.
 // Every input must either parse or be refused with core::InputError; anything else (a crash,
 // a sanitizer report, another exception, a hang) is a bug. A deck that parses is converted to
 // a rocket6 table file where it has the tables of a known deck, and that file must read back

@@ -1,4 +1,4 @@
-// libFuzzer target: the scenario loader (io/scenario_loader) on arbitrary bytes, through a
+// libFuzzer target: the scenario loader (scenario/scenario_loader) on arbitrary bytes, through a
 // scenario file as `rocket6 run` reads it. Every input must either load or be refused with
 // core::InputError; anything else (a crash, a sanitizer report, another exception, a hang) is
 // a bug. A scenario that loads must load again from its effective configuration (the promise

@@ -1,4 +1,4 @@
-// libFuzzer target: the rocket6 table-file reader (io/table_files) on arbitrary bytes.
+// libFuzzer target: the rocket6 table-file reader (scenario/table_files) on arbitrary bytes.
 // Every input must either load or be refused with core::InputError; anything else (a crash,
 // a sanitizer report, another exception, a hang) is a bug. The tables of a file that loads
 // are evaluated inside, at and beyond their breakpoints, where they must give finite values.

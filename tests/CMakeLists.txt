@@ -24,6 +24,7 @@ add_executable(rocket6_unit_tests
   unit/test_mc_statistics.cpp
   unit/test_cadac_deck.cpp
   unit/test_shortcuts.cpp
+  unit/test_runner.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
@@ -106,3 +107,6 @@ if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
   set_tests_properties(behaviour_identity PROPERTIES TIMEOUT 300
                        ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
 endif()
+
+# src/ keeps no mutable static state and no folder holds more than a third of it.
+add_test(NAME lint_src COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/run_lint.sh ${CMAKE_SOURCE_DIR})

@@ -15,7 +15,7 @@ enum class DeckKind {
   kWallopsWeather,  ///< weather_deck_Wallops.asc: 5 tables vs altitude, MODELS.md 9.4
 };
 
-/// The deck's tables as a rocket6 table file (io/table_files.hpp): names, breakpoints and
+/// The deck's tables as a rocket6 table file (scenario/table_files.hpp): names, breakpoints and
 /// values unchanged (each number written in the shortest form that reads back to the same
 /// double), with axis names, units and descriptions added for this kind of deck.
 /// source_name is recorded as header.source_file (pass the deck's file name, not its path,
@@ -31,12 +31,5 @@ std::string ConvertDeckToYaml(const CadacTableDeck& deck, DeckKind kind,
 /// throws std::runtime_error.
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
                             const std::string& out_file);
-
-/// Writes text to file through a temporary file in the same directory and a rename, so that
-/// readers see the old file or the whole new one. verify, when given, is called with the
-/// temporary file's path before the rename; whatever it throws aborts the write (the temporary
-/// file is removed). A missing directory is an InputError.
-void WriteFileAtomically(const std::string& file, const std::string& text,
-                         const std::function<void(const std::string&)>& verify = {});
 
 }  // namespace rocket6::cadac

@@ -7,10 +7,13 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 
 namespace rocket6::config {
+namespace fs = std::filesystem;
 namespace {
 
 [[noreturn]] void Refuse(const std::string& file, const std::string& message) {
@@ -143,6 +146,53 @@ void CheckText(std::string_view text, const std::string& file) {
     }
     i += static_cast<std::size_t>(n);
   }
+}
+
+void WriteFileAtomically(const std::string& file, const std::string& text,
+                         const std::function<void(const std::string&)>& verify) {
+  const fs::path target(file);
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw core::InputError({file, 0, 0, ""},
+                           fmt::format("output directory {} does not exist", dir.string()));
+  }
+  if (fs::is_directory(target, ec)) {
+    throw core::InputError({file, 0, 0, ""}, "is a directory, expected an output file name");
+  }
+  const fs::path temp = dir / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", temp.string()));
+    out << text;
+    out.close();
+    if (!out) {
+      fs::remove(temp, ec);
+      throw std::runtime_error(fmt::format("error writing {}", temp.string()));
+    }
+  }
+  if (verify) {
+    try {
+      verify(temp.string());
+    } catch (...) {
+      fs::remove(temp, ec);
+      throw;
+    }
+  }
+  fs::rename(temp, target, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw std::runtime_error(
+        fmt::format("cannot move {} to {}: {}", temp.string(), file, ec.message()));
+  }
+}
+
+void WriteTextFile(const std::string& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(fmt::format("error writing {}", file));
 }
 
 }  // namespace rocket6::config

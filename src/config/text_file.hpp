@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -22,5 +23,15 @@ void CheckUserFile(const std::string& file, std::string_view what, std::uintmax_
 /// instead of parsed into nonsense. Otherwise throws core::InputError at the line and column
 /// (1-based, in bytes) of the first offending byte.
 void CheckText(std::string_view text, const std::string& file);
+
+/// Writes text to file through a temporary file in the same directory and a rename, so that
+/// readers see the old file or the whole new one. verify, when given, is called with the
+/// temporary file's path before the rename; whatever it throws aborts the write (the temporary
+/// file is removed). A missing directory is an InputError.
+void WriteFileAtomically(const std::string& file, const std::string& text,
+                         const std::function<void(const std::string&)>& verify = {});
+
+/// Writes text to a file (created or truncated); throws std::runtime_error when it could not.
+void WriteTextFile(const std::string& file, const std::string& text);
 
 }  // namespace rocket6::config

@@ -347,7 +347,9 @@ std::string MapReader::ExistingFile(const std::string& key) {
   const std::string given = RequiredString(key);
   fs::path p(given);
   if (p.is_relative()) p = fs::path(ctx_.directory) / p;
-  // Refused here, so that the message points at the key that names the file.
+  // Refused here, so that the message points at the key that names the file. A tree read
+  // again (a run sampled from a scenario template) has had its files checked and read.
+  if (ctx_.files_checked) return p.string();
   try {
     CheckUserFile(p.string(), "data file", std::numeric_limits<std::uintmax_t>::max());
   } catch (const core::InputError& e) {

@@ -51,6 +51,9 @@ struct ReaderContext {
   std::string directory;                         ///< for resolving relative data-file paths
   std::map<std::string, std::string> overrides;  ///< dotted path -> "--set path=value"
   std::set<std::string> known_keys;              ///< every dotted key the schema asked about
+  /// The data files this document names were checked (and read) by an earlier reading of the
+  /// same tree: MapReader::ExistingFile only resolves their paths.
+  bool files_checked = false;
   /// Resolves a distribution written in a number's place; may be null.
   NumberResolver* numbers = nullptr;
 
@@ -133,7 +136,7 @@ class MapReader {
 inline constexpr std::uintmax_t kMaxScenarioFileBytes = 16u << 20;
 
 /// Parses YAML text holding at most one document (none: a null node), strictly. Refused, as
-/// InputError with file, line and column: text that is not text (io/text_file.hpp), syntax
+/// InputError with file, line and column: text that is not text (config/text_file.hpp), syntax
 /// errors, a quoted string never closed (yaml-cpp would run it to the end of the file), a
 /// second document (yaml-cpp would drop it), an alias to a node that contains it, and
 /// aliases expanding the document to more nodes than the text has bytes (so that reading it
@@ -143,7 +146,7 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file);
 /// Parses a scenario's text (ParseYamlText); the document must be a mapping of sections.
 YAML::Node ParseScenarioText(const std::string& text, const std::string& file);
 
-/// Reads a scenario file (io/text_file.hpp: ReadUserFile) and parses it (ParseScenarioText).
+/// Reads a scenario file (config/text_file.hpp: ReadUserFile) and parses it (ParseScenarioText).
 YAML::Node LoadYamlFile(const std::string& file);
 
 /// Applies "dotted.path=value" overrides (value parsed as YAML) to a document, recording each

@@ -19,12 +19,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "mc/progress.hpp"
 #include "mc/statistics.hpp"
 #include "output/run_output.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "runner/runner.hpp"
 
 namespace rocket6::mc {
 namespace fs = std::filesystem;
@@ -33,42 +34,6 @@ namespace {
 // The metrics statistics.json summarizes, in this order (those present in runs.csv).
 constexpr const char* kMetrics[] = {"beco_time_s", "radius_error_m", "speed_error_mps",
                                     "flight_path_angle_error_deg"};
-
-void FillOutcome(RunResult& r, const sim::Scenario& scenario, const sim::VehicleSim& sim) {
-  const sim::Observation o = sim.Observe();
-  r.final_radius_m = o.dbi_m;
-  r.final_speed_mps = o.dvbi_mps;
-  r.final_fpa_deg = o.fpa_inertial_deg;
-  if (sim.status() == sim::RunStatus::kFailed) {
-    r.outcome = RunOutcome::kFailed;
-    r.reason = sim.failure_reason();
-    return;
-  }
-  if (const auto& in = sim.insertion()) {
-    r.insertion = in;
-    r.final_radius_m = in->radius_m;
-    r.final_speed_mps = in->inertial_speed_mps;
-    r.final_fpa_deg = in->flight_path_angle_deg;
-    const bool finite = std::isfinite(in->radius_error_m) && std::isfinite(in->speed_error_mps) &&
-                        std::isfinite(in->flight_path_angle_error_deg);
-    r.outcome = finite ? RunOutcome::kCompleted : RunOutcome::kFailed;
-    if (!finite) r.reason = "non-finite insertion errors";
-    return;
-  }
-  if (scenario.guidance.configured) {
-    r.outcome = RunOutcome::kNoBeco;
-    r.reason = fmt::format("no boost engine cut-off by the end of the run at t = {} s", o.time_s);
-    return;
-  }
-  r.outcome = RunOutcome::kCompleted;
-}
-
-// Writes text to file through a temporary beside it and a rename, so the file is whole or old.
-void WriteFileAtomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + fmt::format(".tmp-{}", ::getpid());
-  output::WriteTextFile(tmp.string(), text);
-  fs::rename(tmp, file);
-}
 
 std::string ReadWholeFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -147,7 +112,7 @@ int64_t AdoptExistingRows(const fs::path& file, const std::string& header,
   }
   for (int64_t k = 0; k < rows; ++k) {
     const auto& row = table.rows[static_cast<std::size_t>(k)];
-    const std::string seed = fmt::format("{}", core::MixSeed(spec.master_seed, k));
+    const std::string seed = fmt::format("{}", runner::RunSeed(spec.master_seed, k));
     if (row.size() != table.columns.size() || row[0] != fmt::format("{}", k) || row[1] != seed) {
       NotThisCampaign(file, fmt::format("line {} is not run {} of master seed {} (seed {})", k + 2,
                                         k, spec.master_seed, seed));
@@ -212,38 +177,6 @@ nlohmann::json SummaryJson(const SampleSummary& s) {
 
 }  // namespace
 
-RunResult FlyRun(const CampaignSpec& spec, int64_t index, const std::string& trace_file) {
-  RunResult r;
-  r.index = index;
-  r.seed = core::MixSeed(spec.master_seed, static_cast<uint64_t>(index));
-  try {
-    scenario::LoadOptions load;
-    load.run_seed = r.seed;
-    const scenario::LoadedScenario loaded =
-        scenario::LoadScenario(spec.scenario_file, spec.overrides, load);
-    r.dispersed = loaded.dispersed;
-    std::optional<output::CsvTrajectoryWriter> trace;
-    const std::string partial = trace_file + ".partial";
-    if (!trace_file.empty()) trace.emplace(partial);
-    sim::VehicleSim sim(loaded.scenario, trace ? &*trace : nullptr);
-    sim.RunToEnd();
-    if (trace) {
-      trace->Close();
-      fs::rename(partial, trace_file);
-    }
-    FillOutcome(r, loaded.scenario, sim);
-  } catch (const core::InputError& e) {
-    // The scenario loaded with its means (the campaign checks that first), so this is a draw
-    // that breaks a rule: a value out of its range or a cross-check such as fuel < gross mass.
-    r.outcome = RunOutcome::kInvalidDraw;
-    r.reason = e.what();
-  } catch (const std::exception& e) {
-    r.outcome = RunOutcome::kError;
-    r.reason = e.what();
-  }
-  return r;
-}
-
 nlohmann::json CampaignStatistics(const RunTable& table) {
   nlohmann::json j;
   const int status = table.Column("status");
@@ -253,7 +186,7 @@ nlohmann::json CampaignStatistics(const RunTable& table) {
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::string& s = table.rows[i][static_cast<std::size_t>(status)];
     ++by_status[s];
-    if (s == OutcomeName(RunOutcome::kCompleted)) completed.push_back(i);
+    if (s == output::OutcomeName(output::RunOutcome::kCompleted)) completed.push_back(i);
   }
   j["runs"] = table.rows.size();
   j["completed"] = completed.size();
@@ -316,10 +249,10 @@ nlohmann::json CampaignStatistics(const RunTable& table) {
 CampaignResult RunCampaign(const CampaignOptions& opt) {
   const CampaignSpec& spec = opt.spec;
   const auto t0 = std::chrono::steady_clock::now();
-  // The scenario must be valid with its means before any run: a bad file is a load error
+  // The template was validated with its means when it was loaded: a bad file is a load error
   // with file:line:column, not a campaign of failed runs.
-  const scenario::LoadedScenario nominal =
-      scenario::LoadScenario(spec.scenario_file, spec.overrides);
+  ROCKET6_CHECK(spec.scenario != nullptr);
+  const scenario::LoadedScenario& nominal = spec.scenario->nominal();
   std::vector<std::string> keys;
   for (const auto& d : nominal.dispersed) keys.push_back(d.key);
   const std::string header = RunTableHeader(keys);
@@ -347,8 +280,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
   nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads);
-  WriteFileAtomically(dir / "campaign.json", cj.dump(2) + "\n");
-  WriteFileAtomically(dir / "scenario_effective.yaml", scenario::EmitYaml(nominal.effective));
+  config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");
+  config::WriteFileAtomically((dir / "scenario_effective.yaml").string(),
+                              scenario::EmitYaml(nominal.effective));
 
   // Workers take run indices in turn; finished rows wait in `ready` until every earlier row
   // is written, so runs.csv is in run order whatever order the runs finish in.
@@ -370,11 +304,13 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       const int64_t k = next.fetch_add(1);
       if (k >= spec.runs) return;
       const std::string trace = k < opt.trace_runs ? TraceFile(dir, k) : std::string();
-      const RunResult r = FlyRun(spec, k, trace);
+      const output::RunRecord r =
+          runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
       std::string row = RunTableRow(r, keys);
       {
         std::lock_guard lock(mu);
-        ready.emplace(k, std::make_pair(std::move(row), r.outcome == RunOutcome::kCompleted));
+        ready.emplace(k,
+                      std::make_pair(std::move(row), r.outcome == output::RunOutcome::kCompleted));
       }
       cv.notify_one();
     }
@@ -413,15 +349,33 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   result.ran = pending;
   result.threads = threads;
   result.statistics = CampaignStatistics(ParseRunTable(ReadWholeFile(runs_csv)));
-  WriteFileAtomically(dir / "statistics.json", result.statistics.dump(2) + "\n");
+  config::WriteFileAtomically((dir / "statistics.json").string(), result.statistics.dump(2) + "\n");
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cj["wall_time_s"] = result.wall_time_s;
   cj["peak_rss_kib"] = output::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
-  WriteFileAtomically(dir / "campaign.json", cj.dump(2) + "\n");
+  config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");
   return result;
+}
+
+void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const CampaignResult& r,
+                          const std::string& out_dir) {
+  const auto& st = r.statistics;
+  fmt::print(out,
+             "rocket6 mc: {} runs of {} (master seed {}), {} flown now on {} threads in {:.1f} s\n",
+             r.runs, spec.scenario_file, spec.master_seed, r.ran, r.threads, r.wall_time_s);
+  fmt::print(out, "  completed {}, failed {}\n", st["completed"].get<int64_t>(),
+             st["failed"].get<int64_t>());
+  for (const char* name : kMetrics) {
+    const auto& m = st["metrics"][name];
+    if (m["mean"].is_null()) continue;
+    fmt::print(out, "  {:<28} mean {:>12.6g}  sigma {:>12.6g}  (n = {})\n", name,
+               m["mean"].get<double>(), m["sigma"].is_null() ? 0.0 : m["sigma"].get<double>(),
+               m["count"].get<int64_t>());
+  }
+  fmt::print(out, "  outputs: {}/{{runs.csv, statistics.json, campaign.json, traces/}}\n", out_dir);
 }
 
 }  // namespace rocket6::mc

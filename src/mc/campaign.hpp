@@ -3,28 +3,25 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "mc/run_table.hpp"
+#include "scenario/scenario_loader.hpp"
 
 namespace rocket6::mc {
 
-/// What is flown: the scenario (file and --set overrides) `runs` times; run k has the seed
-/// core::MixSeed(master_seed, k).
+/// What is flown: the scenario template `runs` times; run k has the seed
+/// runner::RunSeed(master_seed, k) and its own draws (runner::FlyCampaignRun).
 struct CampaignSpec {
-  std::string scenario_file;
-  std::vector<std::string> overrides;
+  const scenario::ScenarioTemplate* scenario = nullptr;  ///< outlives the campaign
+  std::string scenario_file;           ///< the scenario's file, for campaign.json and messages
+  std::vector<std::string> overrides;  ///< its --set options, for campaign.json and --resume
   uint64_t master_seed = 1;
   int64_t runs = 0;
 };
-
-/// Run `index` of the campaign: its scenario loaded with its own draws and its seed
-/// (scenario::LoadOptions::run_seed), flown to the end. A bad draw or any exception becomes the
-/// run's outcome; it does not throw for a failed run. trace_file: when not empty, the run's
-/// trajectory.csv is written there (complete, or not at all). Thread-safe.
-RunResult FlyRun(const CampaignSpec& spec, int64_t index, const std::string& trace_file);
 
 struct CampaignOptions {
   CampaignSpec spec;
@@ -53,8 +50,12 @@ struct CampaignResult {
 /// An existing runs.csv is an error unless resume; with resume, its header must match this
 /// campaign's, its rows must be runs 0, 1, ... with this master seed's run seeds, and only
 /// the missing runs are flown, so the file ends exactly as an uninterrupted campaign's.
-/// Throws core::InputError for a bad scenario or a runs.csv of another campaign.
+/// Throws core::InputError for a runs.csv of another campaign.
 CampaignResult RunCampaign(const CampaignOptions& options);
+
+/// The campaign's counts and the mean and sigma of its insertion errors, for the console.
+void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const CampaignResult& result,
+                          const std::string& out_dir);
 
 /// statistics.json: over the completed runs, count, mean, sigma (n - 1), min, max,
 /// percentiles 5/50/95 and 95 % confidence intervals of mean and sigma of the BECO time and

@@ -5,54 +5,14 @@
 
 #include <algorithm>
 #include <charconv>
-#include <functional>
 #include <stdexcept>
+
+#include "output/fields.hpp"
 
 namespace rocket6::mc {
 namespace {
 
 using Value = std::optional<double>;
-
-// The result columns after run, seed, status and reason, each with how a result fills it.
-// A new column (e.g. navigation errors at insertion) is one more line here.
-struct ResultColumn {
-  const char* name;
-  std::function<Value(const RunResult&)> value;
-};
-
-Value FromInsertion(const RunResult& r, double sim::Insertion::*field) {
-  if (!r.insertion) return std::nullopt;
-  return (*r.insertion).*field;
-}
-
-const std::vector<ResultColumn>& ResultColumns() {
-  static const std::vector<ResultColumn> kColumns = {
-      {"beco_time_s", [](const RunResult& r) { return FromInsertion(r, &sim::Insertion::time_s); }},
-      {"radius_error_m",
-       [](const RunResult& r) { return FromInsertion(r, &sim::Insertion::radius_error_m); }},
-      {"speed_error_mps",
-       [](const RunResult& r) { return FromInsertion(r, &sim::Insertion::speed_error_mps); }},
-      {"flight_path_angle_error_deg",
-       [](const RunResult& r) {
-         return FromInsertion(r, &sim::Insertion::flight_path_angle_error_deg);
-       }},
-      {"final_radius_m", [](const RunResult& r) { return r.final_radius_m; }},
-      {"final_inertial_speed_mps", [](const RunResult& r) { return r.final_speed_mps; }},
-      {"final_flight_path_angle_deg", [](const RunResult& r) { return r.final_fpa_deg; }},
-      {"fuel_left_kg",
-       [](const RunResult& r) { return FromInsertion(r, &sim::Insertion::fuel_remaining_kg); }},
-      // Navigation errors at cut-off (INS computed minus true), magnitudes.
-      {"nav_position_error_m",
-       [](const RunResult& r) { return FromInsertion(r, &sim::Insertion::nav_position_error_m); }},
-      {"nav_velocity_error_mps",
-       [](const RunResult& r) {
-         return FromInsertion(r, &sim::Insertion::nav_velocity_error_mps);
-       }},
-      {"nav_tilt_error_mrad",
-       [](const RunResult& r) { return FromInsertion(r, &sim::Insertion::nav_tilt_error_mrad); }},
-  };
-  return kColumns;
-}
 
 std::string Format(const Value& v) { return v ? fmt::format("{}", *v) : std::string(); }
 
@@ -65,25 +25,11 @@ std::string CleanReason(std::string s) {
 
 }  // namespace
 
-const char* OutcomeName(RunOutcome o) {
-  switch (o) {
-    case RunOutcome::kCompleted:
-      return "completed";
-    case RunOutcome::kNoBeco:
-      return "no_beco";
-    case RunOutcome::kFailed:
-      return "failed";
-    case RunOutcome::kInvalidDraw:
-      return "invalid_draw";
-    case RunOutcome::kError:
-      return "error";
-  }
-  return "error";
-}
-
 std::vector<std::string> RunTableColumns(const std::vector<std::string>& dispersed_keys) {
   std::vector<std::string> c = {"run", "seed", "status", "reason"};
-  for (const auto& col : ResultColumns()) c.emplace_back(col.name);
+  for (const auto& f : output::kResultFields) {
+    if (f.runs_column != nullptr) c.emplace_back(f.runs_column);
+  }
   c.insert(c.end(), dispersed_keys.begin(), dispersed_keys.end());
   return c;
 }
@@ -92,10 +38,13 @@ std::string RunTableHeader(const std::vector<std::string>& dispersed_keys) {
   return fmt::format("{}", fmt::join(RunTableColumns(dispersed_keys), ","));
 }
 
-std::string RunTableRow(const RunResult& r, const std::vector<std::string>& dispersed_keys) {
+std::string RunTableRow(const output::RunRecord& r,
+                        const std::vector<std::string>& dispersed_keys) {
   std::vector<std::string> cells = {fmt::format("{}", r.index), fmt::format("{}", r.seed),
-                                    OutcomeName(r.outcome), CleanReason(r.reason)};
-  for (const auto& col : ResultColumns()) cells.push_back(Format(col.value(r)));
+                                    output::OutcomeName(r.outcome), CleanReason(r.reason)};
+  for (const auto& f : output::kResultFields) {
+    if (f.runs_column != nullptr) cells.push_back(Format(f.value(r)));
+  }
   for (const auto& key : dispersed_keys) {
     const auto it = std::find_if(r.dispersed.begin(), r.dispersed.end(),
                                  [&](const scenario::DispersedValue& v) { return v.key == key; });

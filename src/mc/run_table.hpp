@@ -6,34 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "scenario/dispersion.hpp"
-#include "sim/vehicle_sim.hpp"
+#include "output/run_record.hpp"
 
 namespace rocket6::mc {
 
-/// How a run ended, as runs.csv names it.
-enum class RunOutcome {
-  kCompleted,    ///< reached BECO (or, without guidance, its end)
-  kNoBeco,       ///< ended without the guidance cutting the engine off
-  kFailed,       ///< the simulation failed (non-finite state or insertion)
-  kInvalidDraw,  ///< a drawn value broke a scenario rule (range or a cross-check)
-  kError,        ///< any other exception
-};
-const char* OutcomeName(RunOutcome o);
-
-/// The outcome of one run: everything its runs.csv row shows.
-struct RunResult {
-  int64_t index = 0;
-  uint64_t seed = 0;
-  RunOutcome outcome = RunOutcome::kError;
-  std::string reason;                       ///< why, when not completed
-  std::optional<sim::Insertion> insertion;  ///< at BECO
-  /// The end state: at BECO when there is one, else at the end of the run (inertial).
-  std::optional<double> final_radius_m, final_speed_mps, final_fpa_deg;
-  std::vector<scenario::DispersedValue> dispersed;
-};
-
-/// The runs.csv columns: run, seed, status, reason, the result columns, then one column per
+/// The runs.csv columns: run, seed, status, reason, the result columns (output::kResultFields
+/// with a runs.csv column), then one column per
 /// dispersed key path, in the order given.
 std::vector<std::string> RunTableColumns(const std::vector<std::string>& dispersed_keys);
 /// The header line (no newline).
@@ -41,7 +19,7 @@ std::string RunTableHeader(const std::vector<std::string>& dispersed_keys);
 /// The one function that builds a row (no newline): the columns of RunTableColumns. Doubles
 /// in their shortest round-trip form ({fmt} "{}"), so a row read back gives the same bits;
 /// absent values are empty; the reason has its commas and line breaks replaced by ';' and ' '.
-std::string RunTableRow(const RunResult& r, const std::vector<std::string>& dispersed_keys);
+std::string RunTableRow(const output::RunRecord& r, const std::vector<std::string>& dispersed_keys);
 
 /// A runs.csv read back.
 struct RunTable {

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "output/fields.hpp"
+
 namespace rocket6::output {
 namespace fs = std::filesystem;
 
@@ -149,7 +151,7 @@ long PeakResidentKib() {
 }
 
 nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim& sim,
-                           double wall_time_s) {
+                           const RunRecord& record, double wall_time_s) {
   nlohmann::json j;
   j["scenario"] = scenario.name;
   switch (sim.status()) {
@@ -172,24 +174,21 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   for (const auto& e : sim.events()) {
     j["events"].push_back({{"name", e.name}, {"time_s", e.time_s}});
   }
-  if (const auto& in = sim.insertion()) {
-    j["insertion"] = {{"beco_time_s", in->time_s},
-                      {"radius_m", in->radius_m},
-                      {"inertial_speed_mps", in->inertial_speed_mps},
-                      {"flight_path_angle_deg", in->flight_path_angle_deg},
-                      {"geographic_flight_path_angle_deg", in->geographic_flight_path_angle_deg},
-                      {"radius_error_m", in->radius_error_m},
-                      {"speed_error_mps", in->speed_error_mps},
-                      {"flight_path_angle_error_deg", in->flight_path_angle_error_deg},
-                      {"perigee_altitude_m", in->perigee_altitude_m},
-                      {"apogee_altitude_m", in->apogee_altitude_m},
-                      {"inclination_deg", in->inclination_deg},
-                      {"fuel_remaining_kg", in->fuel_remaining_kg}};
-    j["insertion"]["navigation"] = {{"position_error_m", in->nav_position_error_m},
-                                    {"velocity_error_mps", in->nav_velocity_error_mps},
-                                    {"tilt_error_mrad", in->nav_tilt_error_mrad},
-                                    {"gps_position_sigma_m", in->gps_position_sigma_m},
-                                    {"gps_velocity_sigma_mps", in->gps_velocity_sigma_mps}};
+  if (record.insertion) {
+    nlohmann::json in = nlohmann::json::object();
+    nlohmann::json nav = nlohmann::json::object();
+    constexpr std::string_view kNav = "navigation.";
+    for (const ResultField& f : kResultFields) {
+      if (f.summary_key == nullptr) continue;
+      const std::string_view key = f.summary_key;
+      if (key.starts_with(kNav)) {
+        nav[std::string(key.substr(kNav.size()))] = *f.value(record);
+      } else {
+        in[std::string(key)] = *f.value(record);
+      }
+    }
+    in["navigation"] = nav;
+    j["insertion"] = in;
   } else if (scenario.guidance.configured) {
     j["insertion"] = nullptr;  // guidance never cut the engine off
   }
@@ -212,13 +211,6 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   fin["q_IB"] = {q.w(), q.x(), q.y(), q.z()};
   j["final"] = fin;
   return j;
-}
-
-void WriteTextFile(const std::string& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(fmt::format("error writing {}", file));
 }
 
 }  // namespace rocket6::output

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "output/run_record.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6::output {
@@ -63,11 +64,10 @@ class CsvTrajectoryWriter : public sim::Recorder {
   std::thread writer_;
 };
 
-/// summary.json content: status, events, final state, wall time.
+/// summary.json content: status, events, the insertion (of `record`, kResultFields), the
+/// final state, wall time.
 nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim& sim,
-                           double wall_time_s);
-
-void WriteTextFile(const std::string& file, const std::string& text);
+                           const RunRecord& record, double wall_time_s);
 
 /// This process's peak resident set so far, KiB (VmHWM of /proc/self/status), or -1 where the
 /// system does not say. Unlike a parent's rusage of the child, it does not count what the

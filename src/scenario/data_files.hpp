@@ -11,8 +11,10 @@
 
 namespace rocket6::scenario {
 
-/// Parsed data files by path. A copy shares the parsed files (immutable) with the original,
-/// so a run sampled from a template copies a few pointers, not the tables.
+/// Parsed data files by path. A run sampled from a template finds every file its reading asks
+/// for already parsed (the same tree names the same files), so it opens none. A copy shares the
+/// parsed files (immutable) with the original, so a run sampled from a template copies a few
+/// pointers, not the tables.
 class DataFiles {
  public:
   /// The tables of a rocket6 table file (LoadTableFile), read at the first request.

@@ -786,6 +786,7 @@ LoadedScenario ScenarioTemplate::Sample(std::optional<uint64_t> run_seed) const 
   DrawnValues values(dispersions_, draws, *run_seed);
   ReaderContext ctx = Context();
   ctx.numbers = &values;
+  ctx.files_checked = true;  // the template's load checked and read them: no file is opened
   DataFiles files = files_;
   LoadedScenario out;
   {

@@ -1,5 +1,5 @@
 // The original's input decks (../shared/reference/rocket6g) translated into scenarios
-// (io/cadac_deck.hpp): the insertion deck flies exactly the native scenario, the other decks
+// (cadac/cadac_deck.hpp): the insertion deck flies exactly the native scenario, the other decks
 // fly to their end, and a misspelled variable is refused at its line.
 #include <gtest/gtest.h>
 
@@ -8,11 +8,12 @@
 #include <sstream>
 
 #include "cadac/cadac_deck.hpp"
+#include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6::cadac {
-using output::WriteTextFile;
+using config::WriteTextFile;
 using scenario::LoadedScenario;
 using scenario::LoadScenario;
 using scenario::LoadTableFile;

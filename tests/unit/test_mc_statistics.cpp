@@ -94,10 +94,10 @@ TEST(ErrorEllipse, HoldsHalfOf1e4CorrelatedBivariateNormalPoints) {
 }
 
 TEST(RunTable, RowsReadBackToTheSameBits) {
-  RunResult r;
+  output::RunRecord r;
   r.index = 7;
   r.seed = 18446744073709551615ull;
-  r.outcome = RunOutcome::kCompleted;
+  r.outcome = output::RunOutcome::kCompleted;
   sim::Insertion in;
   in.time_s = 182.0 + 1.0 / 3.0;
   in.radius_error_m = -1.0e-17;
@@ -119,8 +119,8 @@ TEST(RunTable, RowsReadBackToTheSameBits) {
   EXPECT_FALSE(t.Number(0, t.Column("wind.speed_scale")).has_value());
   EXPECT_FALSE(t.Number(0, t.Column("final_inertial_speed_mps")).has_value());
 
-  RunResult bad;
-  bad.outcome = RunOutcome::kError;
+  output::RunRecord bad;
+  bad.outcome = output::RunOutcome::kError;
   bad.reason = "a, b\nc";
   const RunTable u = ParseRunTable(RunTableHeader({}) + "\n" + RunTableRow(bad, {}) + "\n");
   EXPECT_EQ(u.rows[0][u.Column("reason")], "a; b c");
@@ -130,9 +130,9 @@ TEST(RunTable, RowsReadBackToTheSameBits) {
 TEST(CampaignStatistics, CountsFailedRunsAndSummarizesCompletedOnes) {
   std::string text = RunTableHeader({}) + "\n";
   for (int k = 0; k < 5; ++k) {
-    RunResult r;
+    output::RunRecord r;
     r.index = k;
-    r.outcome = k == 2 ? RunOutcome::kNoBeco : RunOutcome::kCompleted;
+    r.outcome = k == 2 ? output::RunOutcome::kNoBeco : output::RunOutcome::kCompleted;
     if (k != 2) {
       sim::Insertion in;
       in.radius_error_m = k;

@@ -1,5 +1,5 @@
-// Look-up tables (core/table.hpp), the CADAC table-deck reader (io/cadac_tables.hpp), the
-// rocket6 table files (io/table_files.hpp) and the deck converter (io/deck_convert.hpp).
+// Look-up tables (core/table.hpp), the CADAC table-deck reader (cadac/cadac_tables.hpp), the
+// rocket6 table files (scenario/table_files.hpp) and the deck converter (cadac/deck_convert.hpp).
 // References: hand computations written next to each value; the original decks in
 // ../shared/reference/rocket6g (MODELS.md 9.1-9.4). Tolerances: exact where the value is a
 // table entry, 1e-12 where it comes out of interpolation arithmetic.
@@ -19,6 +19,7 @@
 
 #include "cadac/cadac_tables.hpp"
 #include "cadac/deck_convert.hpp"
+#include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/table.hpp"
 #include "scenario/table_files.hpp"
@@ -632,11 +633,11 @@ TEST(ConvertDeckText, RejectsMissingTablesAndWrongDimensions) {
 
 TEST_F(ConvertDeck, AtomicWriteNeedsAnExistingDirectory) {
   const std::string out = (dir_ / "missing" / "x.yaml").string();
-  EXPECT_EQ(InputErrorOf([&] { cadac::WriteFileAtomically(out, "x"); }),
+  EXPECT_EQ(InputErrorOf([&] { config::WriteFileAtomically(out, "x"); }),
             out + ": output directory " + (dir_ / "missing").string() + " does not exist");
   // A failing check leaves the old file as it was and no temporary file.
   const std::string kept = Write("kept.yaml", "old");
-  EXPECT_THROW(cadac::WriteFileAtomically(
+  EXPECT_THROW(config::WriteFileAtomically(
                    kept, "new", [](const std::string&) { throw std::runtime_error("no"); }),
                std::runtime_error);
   EXPECT_EQ(ReadText(kept), "old");
@@ -669,7 +670,7 @@ tables:
     values: [0, 1, 5, 7]
 )";
 
-// kGoodTableFile with its numbers written as text (io/table_files.hpp): a literal block
+// kGoodTableFile with its numbers written as text (scenario/table_files.hpp): a literal block
 // of rows for the 3-D table, one-line text for the 1-D table and all breakpoints.
 const char* kGoodTableFileAsText = R"(format: rocket6-tables-v1
 header:

@@ -1,4 +1,4 @@
-# Breakpoints and values written as text (io/table_files.hpp), every form the reader takes.
+# Breakpoints and values written as text (scenario/table_files.hpp), every form the reader takes.
 format: rocket6-tables-v1
 header:
   source_file: hand.asc

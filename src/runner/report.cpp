@@ -1,0 +1,46 @@
+#include "runner/report.hpp"
+
+#include <fmt/format.h>
+
+namespace rocket6::runner {
+
+void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& dir) {
+  const sim::Scenario& s = flight.run->scenario;
+  const sim::VehicleSim& sim = *flight.sim;
+  const double wall_s = flight.wall_time_s;
+  const auto o = sim.Observe();
+  fmt::print(out, "rocket6: {} — {}\n", s.name,
+             sim.status() == sim::RunStatus::kCompleted ? "completed" : "FAILED");
+  for (const auto& e : sim.events())
+    fmt::print(out, "  event {:<18} t = {:10.4f} s\n", e.name, e.time_s);
+  fmt::print(out, "  final: t {:.3f} s  alt {:.3f} m  lat {:.8f} deg  lon {:.8f} deg\n", o.time_s,
+             o.alt_m, o.lat_deg, o.lon_deg);
+  fmt::print(out, "         v_NED [{:.4f}, {:.4f}, {:.4f}] m/s  |v_BI| {:.4f} m/s  mach {:.4f}\n",
+             o.vn_mps, o.ve_mps, o.vd_mps, o.dvbi_mps, o.mach);
+  fmt::print(out,
+             "         euler psi/theta/phi [{:.4f}, {:.4f}, {:.4f}] deg  pqr [{:.4f}, {:.4f}, "
+             "{:.4f}] deg/s\n",
+             o.psi_deg, o.theta_deg, o.phi_deg, o.p_degps, o.q_degps, o.r_degps);
+  if (const auto& in = sim.insertion()) {
+    fmt::print(out, "  *** Boost engine cut-off time = {:.4f} s ***\n", in->time_s);
+    fmt::print(out,
+               "  Orbital position = {:.3f} m  Inertial speed = {:.4f} m/s  Flight path angle = "
+               "{:.6f} deg\n",
+               in->radius_m, in->inertial_speed_mps, in->flight_path_angle_deg);
+    fmt::print(out,
+               "  Position error = {:.4f} m  Speed error = {:.5f} m/s  Angle error = {:.6f} deg\n",
+               in->radius_error_m, in->speed_error_mps, in->flight_path_angle_error_deg);
+    fmt::print(out,
+               "  Orbit: perigee {:.3f} km, apogee {:.3f} km, inclination {:.4f} deg; "
+               "fuel left {:.1f} kg\n",
+               in->perigee_altitude_m / 1e3, in->apogee_altitude_m / 1e3, in->inclination_deg,
+               in->fuel_remaining_kg);
+  } else if (s.guidance.configured) {
+    fmt::print(out, "  no boost engine cut-off: guidance did not reach its target\n");
+  }
+  fmt::print(out, "  {} steps of {} s in {:.3f} s wall ({:.0f} simulated s per wall s)\n",
+             sim.steps(), s.run.step.Seconds(), wall_s, wall_s > 0 ? o.time_s / wall_s : 0.0);
+  fmt::print(out, "  outputs: {}/{{trajectory.csv, summary.json, scenario_effective.yaml}}\n", dir);
+}
+
+}  // namespace rocket6::runner

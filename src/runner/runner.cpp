@@ -1,0 +1,130 @@
+#include "runner/runner.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <future>
+#include <nlohmann/json.hpp>
+
+#include "cadac/cadac_deck.hpp"
+#include "config/text_file.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "output/run_output.hpp"
+
+namespace rocket6::runner {
+namespace fs = std::filesystem;
+
+Loaded Load(const Source& source) {
+  Loaded l;
+  l.file = source.file;
+  if (!cadac::IsCadacDeck(source.file)) {
+    l.vehicles.push_back({fs::path(source.file).stem().string(),
+                          scenario::ScenarioTemplate::FromFile(source.file, source.overrides), ""});
+    l.master_seed = l.vehicles[0].scenario.nominal().scenario.run.seed;
+    return l;
+  }
+  cadac::CadacImportOptions o;
+  o.lenient = source.lenient;
+  o.data_dir = source.data_dir;
+  const cadac::CadacDeck deck = cadac::ImportCadacDeck(source.file, o);
+  if (source.on_warning) {
+    for (const auto& w : deck.warnings) source.on_warning(w);
+  }
+  l.is_deck = true;
+  l.monte_runs = deck.monte_runs;
+  l.master_seed = deck.monte_seed;
+  for (std::size_t k = 0; k < deck.vehicles.size(); ++k) {
+    l.vehicles.push_back({deck.vehicles[k].name,
+                          cadac::LoadCadacTemplate(deck, k, source.overrides),
+                          deck.vehicles[k].yaml});
+  }
+  return l;
+}
+
+uint64_t RunSeed(uint64_t master_seed, int64_t index) {
+  return core::MixSeed(master_seed, static_cast<uint64_t>(index));
+}
+
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder) {
+  Flight f;
+  f.run = std::make_unique<const scenario::LoadedScenario>(std::move(run));
+  const auto t0 = std::chrono::steady_clock::now();
+  f.sim = std::make_unique<sim::VehicleSim>(f.run->scenario, recorder);
+  f.sim->RunToEnd();
+  f.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  f.record.seed = f.run->scenario.run.seed;
+  f.record.dispersed = f.run->dispersed;
+  output::RecordOutcome(f.run->scenario, *f.sim, f.record);
+  return f;
+}
+
+output::RunRecord FlyCampaignRun(const scenario::ScenarioTemplate& scenario, uint64_t master_seed,
+                                 int64_t index, const std::string& trace_file) {
+  output::RunRecord r;
+  r.index = index;
+  r.seed = RunSeed(master_seed, index);
+  try {
+    scenario::LoadedScenario run = scenario.Sample(r.seed);
+    r.dispersed = run.dispersed;
+    std::optional<output::CsvTrajectoryWriter> trace;
+    const std::string partial = trace_file + ".partial";
+    if (!trace_file.empty()) trace.emplace(partial);
+    Flight f = Fly(std::move(run), trace ? &*trace : nullptr);
+    if (trace) {
+      trace->Close();
+      fs::rename(partial, trace_file);
+    }
+    f.record.index = index;
+    return f.record;
+  } catch (const core::InputError& e) {
+    // The template loaded with its means, so this is a draw that breaks a rule: a value out
+    // of its range or a cross-check such as fuel < gross mass.
+    r.outcome = output::RunOutcome::kInvalidDraw;
+    r.reason = e.what();
+  } catch (const std::exception& e) {
+    r.outcome = output::RunOutcome::kError;
+    r.reason = e.what();
+  }
+  return r;
+}
+
+namespace {
+
+// What summary.json says of the dispersed values and, for a replayed campaign run, which.
+void AddDispersionSummary(const RunDirectory& out, const scenario::LoadedScenario& run,
+                          nlohmann::json& summary) {
+  if (!run.dispersed.empty()) {
+    nlohmann::json d = nlohmann::json::object();
+    for (const auto& v : run.dispersed) d[v.key] = v.value;
+    summary["dispersed"] = d;
+  }
+  if (out.mc_run || out.master_seed) {
+    summary["monte_carlo"] = {{"run", out.mc_run.value_or(0)}, {"run_seed", run.scenario.run.seed}};
+    if (out.master_seed) summary["monte_carlo"]["master_seed"] = *out.master_seed;
+  }
+}
+
+}  // namespace
+
+Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out) {
+  output::OutputDirectory dir(out.dir);
+  if (!out.translation.empty()) {
+    config::WriteTextFile(dir.File("imported_scenario.yaml"), out.translation);
+  }
+  output::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
+  // The effective scenario's text is made while the vehicle flies, on the other core (the
+  // flight does not touch the effective configuration).
+  const YAML::Node effective_tree = run.effective;
+  std::future<std::string> effective = std::async(
+      std::launch::async, [&effective_tree] { return scenario::EmitYaml(effective_tree); });
+  Flight f = Fly(std::move(run), &writer);
+  writer.Close();
+  nlohmann::json summary = output::MakeSummary(f.run->scenario, *f.sim, f.record, f.wall_time_s);
+  AddDispersionSummary(out, *f.run, summary);
+  config::WriteTextFile(dir.File("summary.json"), summary.dump(2) + "\n");
+  config::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
+  dir.Commit();
+  return f;
+}
+
+}  // namespace rocket6::runner

@@ -1,0 +1,95 @@
+// The runner: what every front end (the command line, Monte Carlo executors, the Python
+// module) calls to load a scenario, sample a run of it, fly it and deliver its results to
+// sinks (a run directory, a trace file, memory). Front ends parse their arguments and call
+// these; none loads, flies or writes by itself.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "output/run_record.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "sim/vehicle_sim.hpp"
+
+namespace rocket6::runner {
+
+/// What to load.
+struct Source {
+  std::string file;  ///< a YAML scenario, or an original CADAC input deck (cadac::IsCadacDeck)
+  std::vector<std::string> overrides;  ///< "dotted.key=value", as --set
+  bool lenient = false;                ///< a deck's unknown variables are warnings
+  std::string data_dir;  ///< rocket6's data/, to which a deck's AERO_DECK and WEATHER_DECK map
+  /// Called with each of a deck's translation warnings as soon as the deck is translated
+  /// (before its vehicles are loaded, which may still fail); may be empty.
+  std::function<void(const std::string&)> on_warning;
+};
+
+/// A loaded source: the template of each vehicle's runs (a YAML scenario has one vehicle).
+struct Loaded {
+  struct Vehicle {
+    std::string name;                     ///< a deck vehicle's name (its output folder)
+    scenario::ScenarioTemplate scenario;  ///< with the source's overrides applied
+    std::string translation;              ///< a deck vehicle's scenario text, else empty
+  };
+  std::string file;
+  bool is_deck = false;
+  std::vector<Vehicle> vehicles;
+  int64_t monte_runs = 0;  ///< a deck's MONTE N (0 for a YAML scenario)
+  /// A campaign's default master seed: a deck's MONTE seed, else the scenario's
+  /// simulation.seed (with the overrides).
+  uint64_t master_seed = 1;
+};
+
+/// Loads and validates a source; everything is checked before anything is flown or written.
+/// Throws core::InputError (file, line, column, key) for bad input.
+Loaded Load(const Source& source);
+
+/// The seed of run `index` of a campaign of master seed `master_seed`.
+uint64_t RunSeed(uint64_t master_seed, int64_t index);
+
+/// One run flown to its end: the run as sampled, its simulation, and its wall time.
+struct Flight {
+  std::unique_ptr<const scenario::LoadedScenario> run;  ///< the simulation refers to it
+  std::unique_ptr<sim::VehicleSim> sim;
+  double wall_time_s = 0.0;
+  output::RunRecord record;  ///< its outcome (seed and draws included)
+};
+
+/// Flies a sampled run to its end; every recorded sample goes to `recorder` (may be null).
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder);
+
+/// Keeps every recorded sample in memory (a sink for in-process front ends).
+class MemoryRecorder : public sim::Recorder {
+ public:
+  void Record(const sim::Observation& o) override { samples_.push_back(o); }
+  const std::vector<sim::Observation>& samples() const { return samples_; }
+
+ private:
+  std::vector<sim::Observation> samples_;
+};
+
+/// Run `index` of a campaign of `master_seed`: sampled from the template with its seed
+/// (RunSeed), flown, its trajectory written to trace_file when that is not empty (complete,
+/// or not at all). A draw that breaks a scenario rule or any other exception is the run's
+/// outcome; it does not throw for a failed run. Thread-safe.
+output::RunRecord FlyCampaignRun(const scenario::ScenarioTemplate& scenario, uint64_t master_seed,
+                                 int64_t index, const std::string& trace_file);
+
+/// A single run's output directory and what it records of how the run was chosen.
+struct RunDirectory {
+  std::string dir;
+  std::string translation;        ///< written as imported_scenario.yaml when not empty
+  std::optional<int64_t> mc_run;  ///< the campaign run it replays, for summary.json
+  std::optional<uint64_t> master_seed;
+};
+
+/// Flies `run` into a directory that appears whole once the run has finished (an older one
+/// is replaced): trajectory.csv, summary.json, scenario_effective.yaml and, for a deck,
+/// imported_scenario.yaml.
+Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out);
+
+}  // namespace rocket6::runner
