@@ -85,14 +85,16 @@ add_library(rocket6_vehicle src/vehicle/air_data.cpp src/vehicle/constant_aero.c
                            src/vehicle/actuator.cpp src/vehicle/slv.cpp)
 target_link_libraries(rocket6_vehicle PUBLIC rocket6_frames)
 
-add_library(rocket6_dynamics src/dynamics/plant.cpp)
+add_library(rocket6_dynamics src/dynamics/plant.cpp src/dynamics/rigid_body_model.cpp
+                             src/dynamics/slv_model.cpp)
 target_link_libraries(rocket6_dynamics PUBLIC rocket6_env rocket6_vehicle)
 
-add_library(rocket6_gnc src/gnc/autopilot.cpp src/gnc/kepler.cpp src/gnc/ltg.cpp src/gnc/rcs.cpp
+add_library(rocket6_gnc src/gnc/attitude_control.cpp src/gnc/autopilot.cpp src/gnc/kepler.cpp src/gnc/ltg.cpp src/gnc/rcs.cpp
   src/gnc/ins.cpp src/gnc/gps.cpp src/gnc/star_tracker.cpp)
 target_link_libraries(rocket6_gnc PUBLIC rocket6_dynamics)
 
-add_library(rocket6_sim src/sim/scenario.cpp src/sim/observation.cpp src/sim/vehicle_sim.cpp)
+add_library(rocket6_sim src/sim/scenario.cpp src/sim/sequencer.cpp src/sim/observation.cpp
+                        src/sim/vehicle_sim.cpp)
 target_link_libraries(rocket6_sim PUBLIC rocket6_dynamics rocket6_gnc)
 
 add_library(rocket6_io src/io/yaml_reader.cpp src/io/text_file.cpp src/io/csv.cpp

@@ -55,8 +55,8 @@ const Scenario& SlvFull() {
 // left at zero; they change no branch of the derivative (the nozzle states are in x).
 PlantInputs InputsOf(const VehicleSim& sim) {
   PlantInputs u;
-  u.stage = sim.mode().stage;
-  u.burning = sim.mode().engine_on && !sim.mode().burned_out;
+  u.vehicle.stage = sim.mode().stage;
+  u.vehicle.burning = sim.mode().engine_on && !sim.mode().burned_out;
   return u;
 }
 
@@ -150,7 +150,8 @@ std::vector<double> Spread(double lo, double hi, std::size_t n, uint64_t seed) {
 }
 
 void BM_Table1DLookup(benchmark::State& state) {
-  const auto& t = SlvIdeal().plant.slv.stages[0].aero.ca0;
+  const auto& t =
+      std::get<rocket6::dynamics::SlvModel>(SlvIdeal().plant.vehicle).params.stages[0].aero.ca0;
   const auto args = Spread(t.x().front(), t.x().back(), 1024, 1);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -162,7 +163,8 @@ void BM_Table1DLookup(benchmark::State& state) {
 BENCHMARK(BM_Table1DLookup);
 
 void BM_Table2DLookup(benchmark::State& state) {
-  const auto& t = SlvIdeal().plant.slv.stages[0].aero.cn0;
+  const auto& t =
+      std::get<rocket6::dynamics::SlvModel>(SlvIdeal().plant.vehicle).params.stages[0].aero.cn0;
   const auto mach = Spread(t.x1().front(), t.x1().back(), 1024, 2);
   const auto alpha = Spread(t.x2().front(), t.x2().back(), 1024, 3);
   std::size_t i = 0;
@@ -223,8 +225,7 @@ GuidanceSnapshot GuidanceAt(double t_s) {
       on = true;
       start = sim.time() - s.run.step;
       ContinuousState x0 = before;
-      x0.fuel_expended_kg() = 0.0;
-      x0.x.segment<4>(ContinuousState::kTvc).setZero();
+      rocket6::dynamics::StartStage(s.plant.vehicle, x0);
       dv_last = x0.dv_sensed_I();
       cycle(x0, InputsOf(sim), start, nullptr);
     }

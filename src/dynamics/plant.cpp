@@ -1,6 +1,7 @@
 #include "dynamics/plant.hpp"
 
 #include <cmath>
+#include <variant>
 
 #include "env/gravity.hpp"
 
@@ -17,42 +18,6 @@ env::AirState Atmosphere(const PlantParams& p, double alt_m) {
   }
   return env::AirState{0.0, 0.0, 0.0, 0.0};
 }
-
-namespace {
-
-// Loads of the rigid body with constant coefficients (the NESC check cases).
-void RigidBodyLoads(const PlantParams& p, PlantEval& e, const ContinuousState& s,
-                    const PlantInputs& u) {
-  e.mass.mass_kg = p.mass.mass_kg;
-  e.aero_loads = vehicle::ConstantAeroLoads(p.aero, e.air_data, e.air.density_kgpm3, s.w_BI_B());
-  e.loads = e.aero_loads;
-  e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm;
-  e.loads.m_B_Nm = e.m_without_rcs_B_Nm + u.m_rcs_B_Nm;
-}
-
-// Loads of the SLV: tables of the active configuration, thrust through the nozzle, RCS.
-void SlvLoads(const PlantParams& p, PlantEval& e, const ContinuousState& s, const PlantInputs& u) {
-  const vehicle::SlvParams& slv = p.slv;
-  const vehicle::StageParams& stage = slv.stages[u.stage];
-  e.mass = vehicle::StageMassProperties(stage, s.fuel_expended_kg());
-  e.thrust_n =
-      u.burning ? vehicle::StageThrust(stage, e.air.pressure_pa, slv.sea_level_pressure_pa) : 0.0;
-  e.slv_aero = vehicle::SlvAero(stage.aero, e.air_data, s.w_BI_B(), e.mass.xcg_m, stage.xcg_ref_m,
-                                slv.ref_length_m, u.burning);
-  const double qs = e.air_data.qbar_pa * slv.ref_area_m2;
-  const double qsd = qs * slv.ref_length_m;
-  const auto& c = e.slv_aero;
-  e.aero_loads.f_B_N = qs * Eigen::Vector3d(c.cx, c.cy, c.cz);
-  e.aero_loads.m_B_Nm = qsd * Eigen::Vector3d(c.cl, c.cm, c.cn_yaw);
-  // Only the first stage has a movable nozzle; the others' nozzle angles stay zero.
-  const vehicle::Loads thrust = vehicle::NozzleLoads(e.thrust_n, s.eta_rad(), s.zeta_rad(),
-                                                     slv.nozzle_station_m, e.mass.xcg_m);
-  e.loads.f_B_N = e.aero_loads.f_B_N + thrust.f_B_N;
-  e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + thrust.m_B_Nm;
-  e.loads.m_B_Nm = e.m_without_rcs_B_Nm + u.m_rcs_B_Nm;
-}
-
-}  // namespace
 
 PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, const PlantInputs& u,
                    EvalPurpose purpose) {
@@ -84,15 +49,14 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   e.v_WE_D_raw = env::WindNed(p.wind, e.geodetic.alt_m);
   e.v_WE_D = p.wind.smoothing_time_s > 0.0 ? Eigen::Vector3d(s.v_WE_D()) : e.v_WE_D_raw;
   const Eigen::Vector3d v_BA_B = e.T_BI * (v_BE_I - e.T_DI.transpose() * e.v_WE_D) - u.v_gust_B_mps;
-  // The constant-coefficient body (NESC cases) needs alpha and beta in its derivatives too.
-  e.air_data = vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
-                                       full || p.vehicle != VehicleModel::kSlv);
-
-  if (p.vehicle == VehicleModel::kSlv) {
-    SlvLoads(p, e, s, u);
-  } else {
-    RigidBodyLoads(p, e, s, u);
-  }
+  std::visit(
+      [&](const auto& model) {
+        e.air_data = vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
+                                             full || model.kAirDataAnglesInDerivatives);
+        model.Loads(s, u, e);
+      },
+      p.vehicle);
+  SetRcsMoment(e, u.m_rcs_B_Nm);
   e.f_sp_B = e.loads.f_B_N / e.mass.mass_kg;
   e.g_I = env::Gravitation(r_BI_I, p.earth);
   return e;
@@ -115,31 +79,15 @@ StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const 
   dx.segment<3>(ContinuousState::kV) = f_sp_I + e.g_I;
   dx.segment<3>(ContinuousState::kDv) = f_sp_I;
 
-  const Eigen::Vector3d w = s.w_BI_B();
-  if (p.vehicle == VehicleModel::kSlv) {
-    // Axisymmetric: J = diag(roll, trans, trans) about the current centre of mass.
-    const Eigen::Vector3d j(e.mass.roll_moi_kgm2, e.mass.trans_moi_kgm2, e.mass.trans_moi_kgm2);
-    const Eigen::Vector3d h_B = j.cwiseProduct(w);
-    dx.segment<3>(ContinuousState::kW) = (e.loads.m_B_Nm - w.cross(h_B)).cwiseQuotient(j);
-    const vehicle::StageParams& stage = p.slv.stages[u.stage];
-    dx[ContinuousState::kFuel] = u.burning ? stage.fuel_flow_kgps : 0.0;
-    for (int axis = 0; axis < 2; ++axis) {
-      const int i = ContinuousState::kTvc + 2 * axis;
-      const vehicle::ActuatorState d = vehicle::Derivative(
-          {s.x[i], s.x[i + 1]}, axis == 0 ? u.eta_cmd_rad : u.zeta_cmd_rad, p.slv.tvc);
-      dx[i] = d.position_rad;
-      dx[i + 1] = d.rate_radps;
-    }
-  } else {
-    const Eigen::Vector3d h_B = p.mass.J_B_kgm2 * w;
-    dx.segment<3>(ContinuousState::kW) = p.mass.J_B_inv * (e.loads.m_B_Nm - w.cross(h_B));
-  }
+  // Euler's equations with the model's inertia, and the model's own states.
+  std::visit([&](const auto& model) { model.Derivatives(e, s, u, dx); }, p.vehicle);
   if (p.wind.smoothing_time_s > 0.0) {
     dx.segment<3>(ContinuousState::kWind) =
         env::SmoothedWindDerivative(e.v_WE_D_raw, s.v_WE_D(), p.wind.smoothing_time_s);
   }
 
   // q' = 1/2 q (x) (0, w): scalar part -1/2 v.w, vector part 1/2 (q_w w + v x w).
+  const Eigen::Vector3d w = s.w_BI_B();
   const double qw = s.x[ContinuousState::kQ];
   const Eigen::Vector3d qv = s.x.segment<3>(ContinuousState::kQ + 1);
   dx[ContinuousState::kQ] = -0.5 * qv.dot(w);
@@ -149,16 +97,11 @@ StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const 
 
 namespace {
 
-// After a step: the quaternion back to unit norm, the nozzle states onto their limits.
+// After a step: the quaternion back to unit norm, the model's states projected (SLV: the
+// nozzle states onto their limits).
 void FinishStep(const PlantParams& p, ContinuousState& s) {
   s.x.segment<4>(ContinuousState::kQ).normalize();
-  if (p.vehicle == VehicleModel::kSlv) {
-    for (int i = ContinuousState::kTvc; i < ContinuousState::kTvc + 4; i += 2) {
-      const vehicle::ActuatorState a = vehicle::Project({s.x[i], s.x[i + 1]}, p.slv.tvc);
-      s.x[i] = a.position_rad;
-      s.x[i + 1] = a.rate_radps;
-    }
-  }
+  std::visit([&](const auto& model) { model.Project(s); }, p.vehicle);
 }
 
 StateVector FirstStage(double t_s, const PlantParams& p, const PlantInputs& u,
@@ -202,6 +145,20 @@ void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParam
       HeunStep(t_s, h_s, p, u, s, at_start);
       return;
   }
+}
+
+std::optional<vehicle::AirframeDerivatives> ControlDerivatives(const PlantParams& p,
+                                                               const PlantEval& e,
+                                                               const PlantInputs& u,
+                                                               double alpha_total_deg) {
+  return std::visit(
+      [&](const auto& model) { return model.ControlDerivatives(e, u, alpha_total_deg); },
+      p.vehicle);
+}
+
+VehicleTelemetry Telemetry(const PlantParams& p, const PlantEval& e, const ContinuousState& s,
+                           const PlantInputs& u) {
+  return std::visit([&](const auto& model) { return model.Telemetry(e, s, u); }, p.vehicle);
 }
 
 }  // namespace rocket6::dynamics

@@ -3,20 +3,20 @@
 #include <Eigen/Core>
 
 #include "dynamics/state.hpp"
+#include "dynamics/vehicle_model.hpp"
 #include "env/atmosphere_us76.hpp"
 #include "env/weather_atmosphere.hpp"
 #include "env/wind.hpp"
 #include "frames/earth.hpp"
 #include "frames/geodetic.hpp"
 #include "vehicle/air_data.hpp"
+#include "vehicle/airframe_derivatives.hpp"
 #include "vehicle/constant_aero.hpp"
-#include "vehicle/rigid_body.hpp"
 #include "vehicle/slv.hpp"
 
 namespace rocket6::dynamics {
 
 enum class AtmosphereModel { kNone, kUs76, kTable };
-enum class VehicleModel { kRigidBody, kSlv };
 
 /// Everything the continuous dynamics depend on; constant during a run.
 struct PlantParams {
@@ -24,18 +24,13 @@ struct PlantParams {
   AtmosphereModel atmosphere = AtmosphereModel::kUs76;
   env::WeatherAtmosphereParams table_atmosphere;
   env::WindParams wind;
-  VehicleModel vehicle = VehicleModel::kRigidBody;
-  vehicle::MassParams mass;          ///< rigid body
-  vehicle::ConstantAeroParams aero;  ///< rigid body
-  vehicle::SlvParams slv;            ///< SLV
+  VehicleModel vehicle;  ///< the vehicle model flown, with its parameters
 };
 
 /// Inputs held constant over one integration step: the outputs of the discrete tasks and the
 /// flight mode. The derivative reads them and never changes them.
 struct PlantInputs {
-  int stage = 0;                                           ///< active SLV stage (0-based)
-  bool burning = false;                                    ///< the active stage's motor burns
-  double eta_cmd_rad = 0.0, zeta_cmd_rad = 0.0;            ///< nozzle commands (TVC)
+  VehicleCommands vehicle;  ///< stage, motor, control commands; the model reads what it has
   Eigen::Vector3d m_rcs_B_Nm = Eigen::Vector3d::Zero();    ///< RCS moment, body axes
   Eigen::Vector3d v_gust_B_mps = Eigen::Vector3d::Zero();  ///< turbulence, body axes
 };
@@ -52,14 +47,13 @@ struct PlantEval {
   Eigen::Vector3d v_WE_D_raw;  ///< wind at the vehicle's altitude before smoothing
   env::AirState air;
   vehicle::AirData air_data;
-  vehicle::MassProperties mass;  ///< current mass properties
-  double thrust_n = 0.0;
-  vehicle::SlvAeroCoefficients slv_aero;  ///< SLV only
-  vehicle::Loads aero_loads;              ///< aerodynamic force and moment, body axes
-  vehicle::Loads loads;                   ///< all external non-gravitational loads, body axes
-  Eigen::Vector3d m_without_rcs_B_Nm;     ///< loads.m_B_Nm before the RCS moment is added
-  Eigen::Vector3d f_sp_B;                 ///< specific force (non-gravitational acceleration), body
-  Eigen::Vector3d g_I;                    ///< gravitational acceleration, inertial axes, m/s^2
+  vehicle::MassProperties mass;        ///< current mass properties
+  ModelEval model;                     ///< what the vehicle model adds (its M::Eval)
+  vehicle::Loads aero_loads;           ///< aerodynamic force and moment, body axes
+  vehicle::Loads loads;                ///< all external non-gravitational loads, body axes
+  Eigen::Vector3d m_without_rcs_B_Nm;  ///< loads.m_B_Nm before the RCS moment is added
+  Eigen::Vector3d f_sp_B;              ///< specific force (non-gravitational acceleration), body
+  Eigen::Vector3d g_I;                 ///< gravitational acceleration, inertial axes, m/s^2
 };
 
 /// Ambient air at a geodetic altitude for the chosen model.
@@ -67,7 +61,7 @@ env::AirState Atmosphere(const PlantParams& p, double alt_m);
 
 /// What an evaluation is for: kFull fills every field; kDerivatives, inside the integrator,
 /// leaves the angles nothing downstream of the derivatives reads (geodetic latitude and
-/// longitude, and for the SLV alpha, beta and phi') NaN.
+/// longitude, and alpha, beta and phi' for a model whose derivatives do not read them) NaN.
 enum class EvalPurpose { kFull, kDerivatives };
 
 PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, const PlantInputs& u,
@@ -78,8 +72,9 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
 void SetRcsMoment(PlantEval& e, const Eigen::Vector3d& m_rcs_B_Nm);
 
 /// Time derivative of the continuous state: Newton's law in the inertial frame, Euler's
-/// equations in body axes (full inertia tensor; no dI/dt or jet-damping term, as the original),
-/// quaternion kinematics q' = 1/2 q (x) (0, w_BI_B), fuel flow, nozzle actuator dynamics.
+/// equations in body axes (the vehicle model's inertia; no dI/dt or jet-damping term, as the
+/// original), quaternion kinematics q' = 1/2 q (x) (0, w_BI_B), the vehicle model's states (SLV:
+/// fuel flow, nozzle actuator dynamics).
 /// Pure: no I/O, no randomness, no allocation.
 StateVector Derivatives(double t_s, const ContinuousState& s, const PlantParams& p,
                         const PlantInputs& u);
@@ -88,7 +83,8 @@ StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const 
                             const PlantInputs& u);
 
 /// One classical fourth-order Runge-Kutta step of size h_s from t_s, inputs held; the
-/// quaternion is renormalised afterwards and the nozzle states projected onto their limits.
+/// quaternion is renormalised afterwards and the vehicle model's states projected (SLV: the
+/// nozzle states onto their limits).
 /// at_start, when given, is Evaluate(t_s, s, p, u): the first stage then reuses it (the
 /// discrete tasks have just evaluated the same instant) instead of evaluating again.
 void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
@@ -107,5 +103,16 @@ enum class Integrator { kRk4, kHeun };
 /// One step of the chosen method.
 void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParams& p,
                      const PlantInputs& u, ContinuousState& s, const PlantEval* at_start = nullptr);
+
+/// The autopilot's airframe derivatives at the evaluated flight condition (e = Evaluate(..., u))
+/// and total angle of attack alpha_total_deg; nullopt for a model without controls.
+std::optional<vehicle::AirframeDerivatives> ControlDerivatives(const PlantParams& p,
+                                                               const PlantEval& e,
+                                                               const PlantInputs& u,
+                                                               double alpha_total_deg);
+
+/// The model-dependent recorded columns of an evaluation e = Evaluate(t_s, s, p, u).
+VehicleTelemetry Telemetry(const PlantParams& p, const PlantEval& e, const ContinuousState& s,
+                           const PlantInputs& u);
 
 }  // namespace rocket6::dynamics

@@ -10,8 +10,10 @@ namespace rocket6::dynamics {
 ///   [3..5]   v_BI_I   inertial velocity, inertial axes, m/s
 ///   [6..9]   q_IB     attitude quaternion (w, x, y, z), v_I = q_IB v_B q_IB*, unit norm
 ///   [10..12] w_BI_B   body angular velocity wrt inertial, body axes, rad/s
-///   [13]     fuel expended by the active stage, kg
-///   [14..17] nozzle pitch angle eta, its rate, nozzle yaw angle zeta, its rate (rad, rad/s)
+///   [13..17] the vehicle model's own states, a segment of fixed size that the model interprets
+///            (dynamics/vehicle_model.hpp; SLV: fuel expended by the active stage, the nozzle
+///            states; the rigid body has none and leaves it zero). Fixed so that the state stays
+///            one fixed-size vector for every model: no allocation, no per-model integrator.
 ///   [18..20] v_WE_D   smoothed mean wind wrt Earth, NED, m/s (when the wind is smoothed)
 ///   [21..23] dv_sensed_I  integral of the specific force, inertial axes, m/s (what ideal
 ///                         accelerometers accumulate; guidance and navigation difference it)
@@ -19,7 +21,8 @@ inline constexpr int kStateSize = 24;
 using StateVector = Eigen::Matrix<double, kStateSize, 1>;
 
 struct ContinuousState {
-  static constexpr int kR = 0, kV = 3, kQ = 6, kW = 10, kFuel = 13, kTvc = 14, kWind = 18, kDv = 21;
+  static constexpr int kR = 0, kV = 3, kQ = 6, kW = 10, kModel = 13, kWind = 18, kDv = 21;
+  static constexpr int kModelSize = kWind - kModel;  ///< size of the vehicle model's segment
   StateVector x = StateVector::Zero();
 
   auto r_BI_I() { return x.segment<3>(kR); }
@@ -28,10 +31,6 @@ struct ContinuousState {
   auto v_BI_I() const { return x.segment<3>(kV); }
   auto w_BI_B() { return x.segment<3>(kW); }
   auto w_BI_B() const { return x.segment<3>(kW); }
-  double& fuel_expended_kg() { return x[kFuel]; }
-  double fuel_expended_kg() const { return x[kFuel]; }
-  double eta_rad() const { return x[kTvc]; }
-  double zeta_rad() const { return x[kTvc + 2]; }
   auto v_WE_D() { return x.segment<3>(kWind); }
   auto v_WE_D() const { return x.segment<3>(kWind); }
   auto dv_sensed_I() const { return x.segment<3>(kDv); }

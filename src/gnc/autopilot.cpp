@@ -3,75 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/constants.hpp"
-
 namespace rocket6::gnc {
 
-using core::kDegToRad;
-using core::kRadToDeg;
-
-AirframeDerivatives ComputeAirframeDerivatives(const vehicle::SlvParams& slv,
-                                               const vehicle::StageParams& stage,
-                                               const vehicle::MassProperties& mass,
-                                               const vehicle::AirData& air, double thrust_n,
-                                               double alpha_total_deg) {
-  AirframeDerivatives d;
-  const auto& t = stage.aero;
-  const double mach = air.mach;
-  const double speed = air.airspeed_mps;
-  const double alpha_limit_deg = slv.alpha_limit_rad * kRadToDeg;
-  const double alpha_deg = std::min(alpha_total_deg, alpha_limit_deg - 3.0);
-  const double hi = alpha_deg + 3.0;
-  const double lo = std::max(alpha_deg - 3.0, 0.0);
-  const double arm_ref = (stage.xcg_ref_m - mass.xcg_m) / slv.ref_length_m;
-  // Where the tables share their axes (vehicle::FindSharedAxes), Mach and each alpha are
-  // located once for all of them; the same values as a search per table.
-  const auto cn0 = [&](double alpha) { return t.cn0.Eval(mach, alpha); };
-  const auto clm0 = [&](double alpha) { return t.clm0.Eval(mach, alpha); };
-  double cn_hi, cn_lo, cm_hi, cm_lo, cn_limit, clmq;
-  if (t.shared_axes) {
-    const core::AxisCell m = core::LocateOnAxis(t.cn0.x1(), mach);
-    const core::AxisCell a_hi = core::LocateOnAxis(t.cn0.x2(), hi);
-    const core::AxisCell a_lo = core::LocateOnAxis(t.cn0.x2(), lo);
-    const core::AxisCell a_limit = core::LocateOnAxis(t.cn0.x2(), alpha_limit_deg);
-    cn_hi = t.cn0.EvalAt(m, a_hi), cn_lo = t.cn0.EvalAt(m, a_lo);
-    cm_hi = t.clm0.EvalAt(m, a_hi), cm_lo = t.clm0.EvalAt(m, a_lo);
-    cn_limit = t.cn0.EvalAt(m, a_limit);
-    clmq = t.clmq_per_rad.EvalAt(m);
-  } else {
-    cn_hi = cn0(hi), cn_lo = cn0(lo), cm_hi = clm0(hi), cm_lo = clm0(lo);
-    cn_limit = cn0(alpha_limit_deg);
-    clmq = t.clmq_per_rad.Eval(mach);
-  }
-  d.cla_per_deg = (cn_hi - cn_lo) / (hi - lo);
-  d.cma_per_deg = (cm_hi - cm_lo) / (hi - lo) - d.cla_per_deg * arm_ref;
-  d.static_margin_cal = d.cla_per_deg != 0.0 ? -d.cma_per_deg / d.cla_per_deg : 0.0;
-
-  const double qs = air.qbar_pa * slv.ref_area_m2;
-  const double qsd = qs * slv.ref_length_m;
-  const double iyy = mass.trans_moi_kgm2;
-  d.dla = qs / mass.mass_kg * d.cla_per_deg * kRadToDeg;
-  d.dma = qsd / iyy * d.cma_per_deg * kRadToDeg;
-  d.dmq = speed > 0 ? qsd / iyy * slv.ref_length_m / (2 * speed) * clmq : 0.0;
-  const double arm = slv.nozzle_station_m - mass.xcg_m;
-  d.dmde = -arm * slv.tvc_gain * thrust_n / iyy;
-  // Axisymmetric body: the yaw plane mirrors the pitch plane (cyb = -cla, cnb = -cma).
-  d.dyb = -d.dla;
-  d.dnb = -d.dma;
-  d.dnr = d.dmq;
-  d.dndr = d.dmde;
-
-  const double g = core::kG0;
-  const double aero_limit = cn_limit * qs / mass.mass_kg;
-  d.load_limit_mps2 = std::min(aero_limit, slv.load_limit_g * g);
-  return d;
-}
-
-AccelAutopilotOutput AccelAutopilotStep(const AccelAutopilotParams& p, const AirframeDerivatives& d,
-                                        double qbar_pa, double speed_mps,
-                                        const Eigen::Vector3d& f_sp_B, const Eigen::Vector3d& w_B,
-                                        double an_cmd_mps2, double al_cmd_mps2, double h_s,
-                                        AccelAutopilotState& s) {
+AccelAutopilotOutput AccelAutopilotStep(const AccelAutopilotParams& p,
+                                        const vehicle::AirframeDerivatives& d, double qbar_pa,
+                                        double speed_mps, const Eigen::Vector3d& f_sp_B,
+                                        const Eigen::Vector3d& w_B, double an_cmd_mps2,
+                                        double al_cmd_mps2, double h_s, AccelAutopilotState& s) {
   AccelAutopilotOutput out;
   if (d.dla == 0.0 || d.dmde == 0.0 || speed_mps <= 0.0) return out;
   const double lim = d.load_limit_mps2;

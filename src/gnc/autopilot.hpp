@@ -2,33 +2,9 @@
 
 #include <Eigen/Core>
 
-#include "vehicle/slv.hpp"
+#include "vehicle/airframe_derivatives.hpp"
 
 namespace rocket6::gnc {
-
-/// Dimensional airframe and control derivatives of the SLV at one flight condition, as the
-/// autopilot gain schedule needs them (Zipfel, Modeling and Simulation of Aerospace Vehicle
-/// Dynamics, sec. 9.2; MODELS.md 10.5). SI per radian.
-struct AirframeDerivatives {
-  double cla_per_deg = 0.0;  ///< normal-force slope
-  double cma_per_deg = 0.0;  ///< pitching-moment slope about the centre of mass
-  double dla = 0.0;          ///< normal acceleration per alpha, m/s^2
-  double dma = 0.0;          ///< pitch acceleration per alpha, 1/s^2
-  double dmq = 0.0;          ///< pitch damping, 1/s
-  double dmde = 0.0;         ///< pitch acceleration per nozzle pitch angle, 1/s^2
-  double dyb = 0.0, dnb = 0.0, dnr = 0.0, dndr = 0.0;  ///< yaw counterparts
-  double static_margin_cal = 0.0;  ///< -cma/cla, calibres; > 0 is statically stable
-  double load_limit_mps2 = 0.0;    ///< min(normal force at alpha limit, structural limit)
-};
-
-/// Derivatives from the aero tables by differences of +-3 deg about the total angle of attack
-/// alpha_total_deg (one-sided below 3 deg, at most 3 deg below the alpha limit), at the Mach
-/// number and dynamic pressure of `air`.
-AirframeDerivatives ComputeAirframeDerivatives(const vehicle::SlvParams& slv,
-                                               const vehicle::StageParams& stage,
-                                               const vehicle::MassProperties& mass,
-                                               const vehicle::AirData& air, double thrust_n,
-                                               double alpha_total_deg);
 
 /// Acceleration autopilot settings (the original's deck names in brackets).
 struct AccelAutopilotParams {
@@ -57,10 +33,10 @@ struct AccelAutopilotOutput {
 /// MODELS.md 10.13). Commands: normal (body -z) acceleration an_cmd and lateral (body +y)
 /// acceleration al_cmd, m/s^2, limited to +-load_limit. f_sp_B: specific force; w_B: body
 /// rates; speed: speed wrt Earth; h_s: the task period. Updates the integrators in state.
-AccelAutopilotOutput AccelAutopilotStep(const AccelAutopilotParams& p, const AirframeDerivatives& d,
-                                        double qbar_pa, double speed_mps,
-                                        const Eigen::Vector3d& f_sp_B, const Eigen::Vector3d& w_B,
-                                        double an_cmd_mps2, double al_cmd_mps2, double h_s,
-                                        AccelAutopilotState& state);
+AccelAutopilotOutput AccelAutopilotStep(const AccelAutopilotParams& p,
+                                        const vehicle::AirframeDerivatives& d, double qbar_pa,
+                                        double speed_mps, const Eigen::Vector3d& f_sp_B,
+                                        const Eigen::Vector3d& w_B, double an_cmd_mps2,
+                                        double al_cmd_mps2, double h_s, AccelAutopilotState& state);
 
 }  // namespace rocket6::gnc

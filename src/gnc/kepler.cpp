@@ -1,5 +1,7 @@
 #include "gnc/kepler.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace rocket6::gnc {
@@ -61,6 +63,24 @@ OrbitState KeplerPropagate(const OrbitState& s0, double dt_s, double gm) {
   const double gdot = 1.0 - chi2 / rn * c;
   out.v_mps = fdot * r0 + gdot * v0;
   return out;
+}
+
+OsculatingElements OsculatingOrbit(const Eigen::Vector3d& r_m, const Eigen::Vector3d& v_mps,
+                                   double gm) {
+  const Eigen::Vector3d& r = r_m;
+  const Eigen::Vector3d& v = v_mps;
+  const double mu = gm;
+  const Eigen::Vector3d h = r.cross(v);
+  const double energy = 0.5 * v.squaredNorm() - mu / r.norm();
+  OsculatingElements o;
+  const double a = -mu / (2.0 * energy);
+  const double ecc = std::sqrt(std::max(0.0, 1.0 + 2.0 * energy * h.squaredNorm() / (mu * mu)));
+  o.semi_major_axis_m = a;
+  o.eccentricity = ecc;
+  o.perigee_radius_m = a * (1.0 - ecc);
+  o.apogee_radius_m = a * (1.0 + ecc);
+  o.inclination_rad = std::acos(h.z() / h.norm());
+  return o;
 }
 
 }  // namespace rocket6::gnc

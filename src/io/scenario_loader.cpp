@@ -282,15 +282,7 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv) {
   }
 }
 
-void ReadVehicle(MapReader r, dynamics::PlantParams& p) {
-  const std::string model = r.Choice("model", "rigid_body", {"rigid_body", "slv"});
-  if (model == "slv") {
-    p.vehicle = dynamics::VehicleModel::kSlv;
-    ReadSlv(r, p.slv);
-    r.Finish();
-    return;
-  }
-  p.vehicle = dynamics::VehicleModel::kRigidBody;
+void ReadRigidBody(MapReader& r, dynamics::RigidBodyModel& p) {
   p.mass.mass_kg = r.RequiredNumber("mass_kg", Range{0.0, 1e9, true, false, "kg"});
   {
     MapReader j = r.RequiredMap("inertia_kgm2");
@@ -340,6 +332,15 @@ void ReadVehicle(MapReader r, dynamics::PlantParams& p) {
     c.cmq = a.Number("cmq", 0.0, damp);
     c.cnr = a.Number("cnr", 0.0, damp);
     a.Finish();
+  }
+}
+
+void ReadVehicle(MapReader r, dynamics::PlantParams& p) {
+  const std::string model = r.Choice("model", "rigid_body", {"rigid_body", "slv"});
+  if (model == "slv") {
+    ReadSlv(r, p.vehicle.emplace<dynamics::SlvModel>().params);
+  } else {
+    ReadRigidBody(r, p.vehicle.emplace<dynamics::RigidBodyModel>());
   }
   r.Finish();
 }
@@ -611,7 +612,7 @@ sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
 }
 
 void ReadSequence(MapReader& top, sim::Scenario& s) {
-  const int stages = static_cast<int>(s.plant.slv.stages.size());
+  const int stages = dynamics::StageCount(s.plant.vehicle);
   int last_stage = s.initial_mode.engine_on ? s.initial_mode.stage + 1 : 0;
   for (MapReader& ev : top.MapList("sequence")) {
     sim::EventSpec spec;
@@ -657,7 +658,7 @@ void ReadSequence(MapReader& top, sim::Scenario& s) {
       ev.Fail("set", "needs a guidance section (target and stages)");
     }
     if (spec.action.ignite_stage) {
-      if (s.plant.vehicle != dynamics::VehicleModel::kSlv) {
+      if (stages == 0) {
         ev.Fail("set", "ignite_stage needs vehicle.model: slv");
       }
       if (*spec.action.ignite_stage <= last_stage) {
@@ -675,32 +676,15 @@ void ReadFlight(MapReader r, sim::Scenario& s) {
   sim::FlightMode& m = s.initial_mode;
   m.rcs_trigger = s.control.rcs_trigger;
   m.rcs_lead_time_s = s.control.rcs_lead_time_s;
-  const int stages = static_cast<int>(s.plant.slv.stages.size());
+  // Hold the initial attitude unless told otherwise.
+  m.attitude_cmd = s.initial.euler_BD;
+  // Only the SLV has stages, nozzle and RCS (vehicle.model: slv).
+  const int stages = dynamics::StageCount(s.plant.vehicle);
   const sim::EventAction a = ReadAction(r, stages, false);
   r.Finish();
-  if (a.ignite_stage) {
-    if (s.plant.vehicle != dynamics::VehicleModel::kSlv) {
-      r.Fail("ignite_stage", "needs vehicle.model: slv");
-    }
-    m.stage = *a.ignite_stage - 1;
-    m.engine_on = true;
-    const auto& st = s.plant.slv.stages[m.stage];
-    m.rcs_roll_moment_max_nm = st.rcs_roll_moment_max_nm;
-    m.rcs_pitch_yaw_moment_max_nm = st.rcs_pitch_yaw_moment_max_nm;
-  }
-  if (a.control) m.control = *a.control;
-  if (a.normal_accel_cmd_mps2) m.normal_accel_cmd_mps2 = *a.normal_accel_cmd_mps2;
-  if (a.lateral_accel_cmd_mps2) m.lateral_accel_cmd_mps2 = *a.lateral_accel_cmd_mps2;
-  // Hold the initial attitude unless told otherwise.
-  m.attitude_cmd = a.attitude_cmd ? *a.attitude_cmd : s.initial.euler_BD;
-  if (a.rcs_roll_moment_max_nm) m.rcs_roll_moment_max_nm = *a.rcs_roll_moment_max_nm;
-  if (a.rcs_pitch_yaw_moment_max_nm) {
-    m.rcs_pitch_yaw_moment_max_nm = *a.rcs_pitch_yaw_moment_max_nm;
-  }
-  if (a.rcs_dead_zone_rad) m.rcs_trigger.dead_zone_rad = *a.rcs_dead_zone_rad;
-  if (a.rcs_hysteresis_rad) m.rcs_trigger.hysteresis_rad = *a.rcs_hysteresis_rad;
-  if (a.rcs_lead_time_s) m.rcs_lead_time_s = *a.rcs_lead_time_s;
-  if (m.control != sim::FlightControl::kNone && s.plant.vehicle != dynamics::VehicleModel::kSlv) {
+  if (a.ignite_stage && stages == 0) r.Fail("ignite_stage", "needs vehicle.model: slv");
+  sim::ApplyToMode(a, s.plant.vehicle, m);
+  if (m.control != sim::FlightControl::kNone && stages == 0) {
     r.Fail("control", "flight control needs vehicle.model: slv");
   }
 }

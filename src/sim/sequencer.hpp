@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/sim_time.hpp"
+#include "dynamics/vehicle_model.hpp"
 #include "frames/rotations.hpp"
 #include "gnc/rcs.hpp"
 
@@ -68,5 +69,13 @@ struct FlightMode {
   bool guidance_on = false;
   bool beco = false;  ///< guidance has cut the engine off
 };
+
+/// The effects of an event's action on the flight mode: the one place they are written, for the
+/// initial mode (the loader's flight section) and for every event of the run. vehicle gives the
+/// ignited stage's RCS moment limits. Leaves alone what the action does not set, and what is not
+/// the mode's: the simulation applies the action's effects on its own state (the stage's fuel
+/// and nozzle, the autopilot, the guidance clock, the attitude captured by hold_current_attitude)
+/// and end_run. Precondition: an ignited stage is < StageCount(vehicle).
+void ApplyToMode(const EventAction& a, const dynamics::VehicleModel& vehicle, FlightMode& m);
 
 }  // namespace rocket6::sim

@@ -4,24 +4,31 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <span>
 
 #include "core/constants.hpp"
 #include "core/random.hpp"
 #include "dynamics/plant.hpp"
+#include "gnc/attitude_control.hpp"
+#include "gnc/kepler.hpp"
 
 namespace rocket6::sim {
 namespace {
 
-// Angle difference wrapped into (-pi, pi].
-double WrapAngle(double a) { return std::remainder(a, 2.0 * core::kPi); }
-
-// Small-rotation attitude error: the rotation vector (body axes) that turns the body B into
-// the commanded body C, from T_CB = T_CD T_DB. Well defined at every attitude, including the
-// vertical launch attitude where 3-2-1 Euler angles are singular.
-Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& T_CD, const Eigen::Matrix3d& T_BD) {
-  const Eigen::Matrix3d T_CB = T_CD * T_BD.transpose();
-  const Eigen::AngleAxisd aa(Eigen::Matrix3d(T_CB.transpose()));
-  return aa.angle() * aa.axis();
+// The RCS law of a control mode.
+gnc::RcsErrorLaw RcsLawOf(FlightControl control, bool have_steering) {
+  switch (control) {
+    case FlightControl::kNone:
+      return gnc::RcsErrorLaw::kOff;
+    case FlightControl::kRcsAttitude:
+      return gnc::RcsErrorLaw::kAttitudeHold;
+    case FlightControl::kTvcAcceleration:
+      return gnc::RcsErrorLaw::kRollHold;
+    case FlightControl::kRcsThrustDirection:
+      // Until guidance has converged: hold the commanded attitude.
+      return have_steering ? gnc::RcsErrorLaw::kThrustDirection : gnc::RcsErrorLaw::kAttitudeHold;
+  }
+  return gnc::RcsErrorLaw::kOff;
 }
 
 }  // namespace
@@ -63,17 +70,23 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
   }
   // Every sequence event, the burn-outs, cut-off and the end: reserved so that the step never
   // allocates.
-  events_.reserve(scenario.sequence.size() + scenario.plant.slv.stages.size() + 8);
+  events_.reserve(scenario.sequence.size() + dynamics::StageCount(scenario.plant.vehicle) + 8);
   events_.push_back({"start", 0.0});
   RecordIfDue();
 }
 
+dynamics::VehicleCommands VehicleSim::Commands() const {
+  dynamics::VehicleCommands c;
+  c.stage = mode_.stage;
+  c.burning = mode_.engine_on && !mode_.burned_out;
+  c.pitch_cmd_rad = control_.autopilot.delta_pitch_rad;
+  c.yaw_cmd_rad = control_.autopilot.delta_yaw_rad;
+  return c;
+}
+
 dynamics::PlantInputs VehicleSim::Inputs() const {
   dynamics::PlantInputs u;
-  u.stage = mode_.stage;
-  u.burning = mode_.engine_on && !mode_.burned_out;
-  u.eta_cmd_rad = scenario_.plant.slv.tvc_gain * control_.autopilot.delta_pitch_rad;
-  u.zeta_cmd_rad = scenario_.plant.slv.tvc_gain * control_.autopilot.delta_yaw_rad;
+  u.vehicle = Commands();
   u.m_rcs_B_Nm = control_.rcs.m_B_Nm;
   u.v_gust_B_mps = v_gust_B_mps_;
   return u;
@@ -148,44 +161,25 @@ void VehicleSim::RecordIfDue() {
 }
 
 void VehicleSim::ApplyAction(const EventAction& a) {
-  const auto& slv = scenario_.plant.slv;
+  const bool guidance_starts = a.start_guidance && !mode_.guidance_on;
+  ApplyToMode(a, scenario_.plant.vehicle, mode_);
+  // The effects on the simulation's own state.
   if (a.ignite_stage) {
-    // Separation of the spent stage and ignition of the next happen together, as in the
-    // original (its mass drops at the next stage's event).
-    mode_.stage = *a.ignite_stage - 1;
-    mode_.engine_on = true;
-    mode_.burned_out = false;
-    state_.fuel_expended_kg() = 0.0;
-    state_.x.segment<4>(dynamics::ContinuousState::kTvc).setZero();
-    const auto& stage = slv.stages[mode_.stage];
-    mode_.rcs_roll_moment_max_nm = stage.rcs_roll_moment_max_nm;
-    mode_.rcs_pitch_yaw_moment_max_nm = stage.rcs_pitch_yaw_moment_max_nm;
+    dynamics::StartStage(scenario_.plant.vehicle, state_);
     autopilot_state_ = {};
   }
   if (a.control) {
-    mode_.control = *a.control;
     autopilot_state_ = {};
     control_.autopilot = {};
   }
-  if (a.normal_accel_cmd_mps2) mode_.normal_accel_cmd_mps2 = *a.normal_accel_cmd_mps2;
-  if (a.lateral_accel_cmd_mps2) mode_.lateral_accel_cmd_mps2 = *a.lateral_accel_cmd_mps2;
-  if (a.attitude_cmd) mode_.attitude_cmd = *a.attitude_cmd;
   if (a.hold_current_attitude) {
     // The attitude the navigation believes it has: that is what the RCS will hold.
     const auto e = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, Inputs());
     mode_.attitude_cmd =
         frames::Euler321FromDcm(ins_.ComputedAttitude(e.T_BI) * e.T_DI.transpose());
   }
-  if (a.rcs_roll_moment_max_nm) mode_.rcs_roll_moment_max_nm = *a.rcs_roll_moment_max_nm;
-  if (a.rcs_pitch_yaw_moment_max_nm) {
-    mode_.rcs_pitch_yaw_moment_max_nm = *a.rcs_pitch_yaw_moment_max_nm;
-  }
-  if (a.rcs_dead_zone_rad) mode_.rcs_trigger.dead_zone_rad = *a.rcs_dead_zone_rad;
-  if (a.rcs_hysteresis_rad) mode_.rcs_trigger.hysteresis_rad = *a.rcs_hysteresis_rad;
-  if (a.rcs_lead_time_s) mode_.rcs_lead_time_s = *a.rcs_lead_time_s;
-  if (a.start_guidance && !mode_.guidance_on) {
+  if (guidance_starts) {
     // The guidance clock starts here; its cycles fall on this instant plus whole periods.
-    mode_.guidance_on = true;
     guidance_start_ = time_;
     guidance_rate_.offset = time_;
     ltg_state_ = {};
@@ -268,7 +262,6 @@ void VehicleSim::Cutoff(double t_s) {
   const auto& target = scenario_.guidance.ltg.target;
   const dynamics::PlantEval e = dynamics::Evaluate(t_s, state_, plant, Inputs());
   const Eigen::Vector3d r = state_.r_BI_I(), v = state_.v_BI_I();
-  const double mu = plant.earth.gm_m3ps2;
   Insertion in;
   in.time_s = t_s;
   in.radius_m = r.norm();
@@ -282,15 +275,11 @@ void VehicleSim::Cutoff(double t_s) {
   in.flight_path_angle_error_deg =
       target.flight_path_angle_rad * core::kRadToDeg - in.flight_path_angle_deg;
   // The osculating two-body orbit (point-mass GM).
-  const Eigen::Vector3d h = r.cross(v);
-  const double energy = 0.5 * v.squaredNorm() - mu / r.norm();
-  const double a = -mu / (2.0 * energy);
-  const double ecc = std::sqrt(std::max(0.0, 1.0 + 2.0 * energy * h.squaredNorm() / (mu * mu)));
-  in.perigee_altitude_m = a * (1.0 - ecc) - plant.earth.semi_major_axis_m;
-  in.apogee_altitude_m = a * (1.0 + ecc) - plant.earth.semi_major_axis_m;
-  in.inclination_deg = std::acos(h.z() / h.norm()) * core::kRadToDeg;
-  const auto& stage = plant.slv.stages[mode_.stage];
-  in.fuel_remaining_kg = stage.fuel_mass_kg - state_.fuel_expended_kg();
+  const gnc::OsculatingElements orbit = gnc::OsculatingOrbit(r, v, plant.earth.gm_m3ps2);
+  in.perigee_altitude_m = orbit.perigee_radius_m - plant.earth.semi_major_axis_m;
+  in.apogee_altitude_m = orbit.apogee_radius_m - plant.earth.semi_major_axis_m;
+  in.inclination_deg = orbit.inclination_rad * core::kRadToDeg;
+  in.fuel_remaining_kg = dynamics::FuelRemainingKg(plant.vehicle, state_, Commands());
   in.nav_position_error_m = ins_.position_error_I().norm();
   in.nav_velocity_error_mps = ins_.velocity_error_I().norm();
   in.nav_tilt_error_mrad = ins_.tilt_I().norm() * 1e3;
@@ -303,96 +292,78 @@ void VehicleSim::Cutoff(double t_s) {
 }
 
 void VehicleSim::RunTasks() {
-  const auto& plant = scenario_.plant;
-  const double t = time_.Seconds();
   task_inputs_ = Inputs();
   // What the tasks read of the evaluation is what the derivatives read, but for the air-data
   // angles of the gust models, which are added when a gust is due.
-  task_eval_ =
-      dynamics::Evaluate(t, state_, plant, task_inputs_, dynamics::EvalPurpose::kDerivatives);
-  dynamics::PlantEval& e = task_eval_;
-  RunNavigation(e);
+  task_eval_ = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, task_inputs_,
+                                  dynamics::EvalPurpose::kDerivatives);
+  RunNavigation(task_eval_);
   RunGuidance();
-  const bool turbulence_due = (dryden_ && scenario_.turbulence.dryden.rate.Due(time_)) ||
-                              (mil_dryden_ && scenario_.turbulence.mil.rate.Due(time_));
-  const bool control_due = control_rate_.Due(time_);
-  if (!turbulence_due && !control_due) return;
-
-  if (turbulence_due) {
-    vehicle::AddAirDataAngles(e.air_data);
-    // The gust task sees the air data without its own previous gust (the mean flow).
-    const double v = e.air_data.airspeed_mps;
-    if (dryden_ && dryden_->Update(time_, v)) {
-      v_gust_B_mps_ = env::DrydenGustInLoadFactorPlaneB(
-          dryden_->gust_mps(), e.air_data.alpha_total_rad, e.air_data.phi_aero_rad);
-    }
-    if (mil_dryden_ && mil_dryden_->Update(time_, v, e.geodetic.alt_m)) {
-      // Wind axes to body axes through alpha and beta of the air-relative velocity.
-      const auto& a = e.air_data;
-      const Eigen::Matrix3d T_BW = (Eigen::AngleAxisd(-a.alpha_rad, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(a.beta_rad, Eigen::Vector3d::UnitZ()))
-                                       .toRotationMatrix();
-      v_gust_B_mps_ = T_BW * mil_dryden_->gust_W_mps();
-    }
+  RunTurbulence(task_eval_);
+  if (control_rate_.Due(time_)) {
+    RunAutopilot(task_eval_);
+    RunRcs(task_eval_);
   }
+}
 
-  if (!control_due) return;
-  const double h = scenario_.control.period.Seconds();
-  const bool burning = mode_.engine_on && !mode_.burned_out;
-  // Control flies on the navigation solution: the INS's body rates, specific force and
-  // attitude; air data (Mach, dynamic pressure) and the local level frame are the truth.
-  const Eigen::Vector3d w = nav_.w_BI_B;
+void VehicleSim::RunTurbulence(dynamics::PlantEval& e) {
+  const bool due = (dryden_ && scenario_.turbulence.dryden.rate.Due(time_)) ||
+                   (mil_dryden_ && scenario_.turbulence.mil.rate.Due(time_));
+  if (!due) return;
+  vehicle::AddAirDataAngles(e.air_data);
+  // The gust task sees the air data without its own previous gust (the mean flow).
+  const double v = e.air_data.airspeed_mps;
+  if (dryden_ && dryden_->Update(time_, v)) {
+    v_gust_B_mps_ = env::DrydenGustInLoadFactorPlaneB(
+        dryden_->gust_mps(), e.air_data.alpha_total_rad, e.air_data.phi_aero_rad);
+  }
+  if (mil_dryden_ && mil_dryden_->Update(time_, v, e.geodetic.alt_m)) {
+    // Wind axes to body axes through alpha and beta of the air-relative velocity.
+    const auto& a = e.air_data;
+    const Eigen::Matrix3d T_BW = (Eigen::AngleAxisd(-a.alpha_rad, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(a.beta_rad, Eigen::Vector3d::UnitZ()))
+                                     .toRotationMatrix();
+    v_gust_B_mps_ = T_BW * mil_dryden_->gust_W_mps();
+  }
+}
 
+// Control flies on the navigation solution: the INS's body rates, specific force and attitude;
+// air data (Mach, dynamic pressure) and the local level frame are the truth.
+
+void VehicleSim::RunAutopilot(const dynamics::PlantEval& e) {
   control_.autopilot = {};
-  if (plant.vehicle == dynamics::VehicleModel::kSlv &&
-      mode_.control == FlightControl::kTvcAcceleration && burning) {
-    const auto& stage = plant.slv.stages[mode_.stage];
-    // Gains are scheduled with Mach and dynamic pressure on the slopes at zero incidence. The
-    // original took the slopes at the current alpha; in this plant that feeds the alpha
-    // excursion back into the gains and the first stage diverges to 26 deg alpha at 42-48 s
-    // (docs/deviations.md).
-    control_.derivatives =
-        gnc::ComputeAirframeDerivatives(plant.slv, stage, e.mass, e.air_data, e.thrust_n, 0.0);
-    control_.autopilot = gnc::AccelAutopilotStep(scenario_.control.autopilot, control_.derivatives,
-                                                 e.air_data.qbar_pa, e.v_BE_D.norm(), nav_.f_sp_B,
-                                                 w, mode_.normal_accel_cmd_mps2,
-                                                 mode_.lateral_accel_cmd_mps2, h, autopilot_state_);
-  }
+  const bool burning = mode_.engine_on && !mode_.burned_out;
+  if (mode_.control != FlightControl::kTvcAcceleration || !burning) return;
+  // Gains are scheduled with Mach and dynamic pressure on the slopes at zero incidence. The
+  // original took the slopes at the current alpha; in this plant that feeds the alpha
+  // excursion back into the gains and the first stage diverges to 26 deg alpha at 42-48 s
+  // (docs/deviations.md).
+  const auto d = dynamics::ControlDerivatives(scenario_.plant, e, task_inputs_, 0.0);
+  if (!d) return;  // a model without controls
+  control_.derivatives = *d;
+  control_.autopilot = gnc::AccelAutopilotStep(
+      scenario_.control.autopilot, control_.derivatives, e.air_data.qbar_pa, e.v_BE_D.norm(),
+      nav_.f_sp_B, nav_.w_BI_B, mode_.normal_accel_cmd_mps2, mode_.lateral_accel_cmd_mps2,
+      scenario_.control.period.Seconds(), autopilot_state_);
+}
 
-  // RCS switching errors e = attitude error - lead * rate, per body axis.
-  Eigen::Vector3d err = Eigen::Vector3d::Zero();
-  const double lead = mode_.rcs_lead_time_s;
-  const Eigen::Matrix3d T_BD = nav_.T_BI * e.T_DI.transpose();
-  if (mode_.control == FlightControl::kRcsAttitude) {
-    err = AttitudeError(frames::DcmFromEuler321(mode_.attitude_cmd), T_BD) - lead * w;
-  } else if (mode_.control == FlightControl::kTvcAcceleration) {
-    err.x() = WrapAngle(mode_.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)) - lead * w.x();
-  } else if (mode_.control == FlightControl::kRcsThrustDirection) {
-    if (steering_) {
-      // Pitch and yaw: the rotation that turns body x onto the commanded thrust direction,
-      // the law evaluated at this tick; roll: the commanded roll angle. The rate lead acts on
-      // the body rate, as the original's: a lead on the rate relative to the turning command
-      // was tried and gave larger insertion errors (docs/deviations.md).
-      const Eigen::Vector3d u_B =
-          nav_.T_BI * gnc::SteeringLaw(*steering_, (time_ - guidance_start_).Seconds());
-      const Eigen::Vector3d axis = Eigen::Vector3d::UnitX().cross(u_B);
-      const double angle = std::atan2(axis.norm(), u_B.x());
-      const Eigen::Vector3d rot =
-          axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized() * angle) : Eigen::Vector3d::Zero();
-      err = Eigen::Vector3d(WrapAngle(mode_.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)),
-                            rot.y(), rot.z()) -
-            lead * w;
-    } else {
-      // Until guidance has converged: hold the commanded attitude.
-      err = AttitudeError(frames::DcmFromEuler321(mode_.attitude_cmd), T_BD) - lead * w;
-    }
+void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
+  const gnc::RcsErrorLaw law = RcsLawOf(mode_.control, steering_.has_value());
+  gnc::RcsErrorInputs in;
+  in.T_BD = nav_.T_BI * e.T_DI.transpose();
+  in.w_BI_B = nav_.w_BI_B;
+  in.attitude_cmd = mode_.attitude_cmd;
+  in.lead_time_s = mode_.rcs_lead_time_s;
+  if (law == gnc::RcsErrorLaw::kThrustDirection) {
+    // The steering law evaluated at this tick.
+    in.u_B = nav_.T_BI * gnc::SteeringLaw(*steering_, (time_ - guidance_start_).Seconds());
   }
   gnc::RcsParams rcs;
   rcs.trigger = mode_.rcs_trigger;
   rcs.max_moment_Nm =
       Eigen::Vector3d(mode_.rcs_roll_moment_max_nm, mode_.rcs_pitch_yaw_moment_max_nm,
                       mode_.rcs_pitch_yaw_moment_max_nm);
-  control_.rcs = gnc::RcsUpdate(rcs, err, rcs_state_);
+  control_.rcs = gnc::RcsUpdate(rcs, gnc::RcsSwitchingErrors(law, in), rcs_state_);
 }
 
 void VehicleSim::Integrate() {
@@ -406,7 +377,8 @@ void VehicleSim::Integrate() {
   const dynamics::PlantEval* at_start = nullptr;
   {
     const dynamics::PlantInputs u = Inputs();
-    if (u.stage == task_inputs_.stage && u.burning == task_inputs_.burning &&
+    if (u.vehicle.stage == task_inputs_.vehicle.stage &&
+        u.vehicle.burning == task_inputs_.vehicle.burning &&
         u.v_gust_B_mps == task_inputs_.v_gust_B_mps) {
       dynamics::SetRcsMoment(task_eval_, u.m_rcs_B_Nm);
       at_start = &task_eval_;
@@ -416,12 +388,9 @@ void VehicleSim::Integrate() {
   // burn and cut-off times are not rounded to the step.
   while (true) {
     dynamics::PlantInputs u = Inputs();
-    double t_burnout = t_end + 1.0;
-    if (plant.vehicle == dynamics::VehicleModel::kSlv && u.burning) {
-      const auto& stage = plant.slv.stages[mode_.stage];
-      t_burnout = t + (stage.fuel_mass_kg - state_.fuel_expended_kg()) / stage.fuel_flow_kgps;
-    }
-    const double t_cut = u.burning && cutoff_time_s_ ? *cutoff_time_s_ : t_end + 1.0;
+    const double t_burnout =
+        dynamics::BurnoutTime(plant.vehicle, t, state_, u.vehicle).value_or(t_end + 1.0);
+    const double t_cut = u.vehicle.burning && cutoff_time_s_ ? *cutoff_time_s_ : t_end + 1.0;
     const double t_next = std::min(t_burnout, t_cut);
     if (t_next >= t_end) {
       dynamics::IntegrationStep(scenario_.run.integrator, t, t_end - t, plant, u, state_, at_start);
@@ -436,12 +405,15 @@ void VehicleSim::Integrate() {
     if (t_cut <= t_burnout) {
       Cutoff(t);
     } else {
-      const auto& stage = plant.slv.stages[mode_.stage];
-      state_.fuel_expended_kg() = stage.fuel_mass_kg;
-      mode_.burned_out = true;
-      events_.push_back({fmt::format("burnout_stage{}", mode_.stage + 1), t});
+      Burnout(t);
     }
   }
+}
+
+void VehicleSim::Burnout(double t_s) {
+  dynamics::Burnout(scenario_.plant.vehicle, state_, Commands());
+  mode_.burned_out = true;
+  events_.push_back({fmt::format("burnout_stage{}", mode_.stage + 1), t_s});
 }
 
 void VehicleSim::Step() {
@@ -454,41 +426,47 @@ void VehicleSim::Step() {
   time_ += scenario_.run.step;
   ++steps_;
   if (!state_.x.allFinite()) {
-    // Say which part of the state went bad, and where the vehicle was one step before.
-    static constexpr struct {
-      int first, size;
-      const char* name;
-    } kParts[] = {{dynamics::ContinuousState::kR, 3, "position"},
-                  {dynamics::ContinuousState::kV, 3, "velocity"},
-                  {dynamics::ContinuousState::kQ, 4, "attitude quaternion"},
-                  {dynamics::ContinuousState::kW, 3, "body rates"},
-                  {dynamics::ContinuousState::kFuel, 1, "fuel expended"},
-                  {dynamics::ContinuousState::kTvc, 4, "nozzle states"},
-                  {dynamics::ContinuousState::kWind, 3, "smoothed wind"},
-                  {dynamics::ContinuousState::kDv, 3, "sensed velocity"}};
-    std::string bad;
-    for (const auto& part : kParts) {
+    Fail(last_good);
+    return;
+  }
+  RecordIfDue();
+}
+
+void VehicleSim::Fail(const dynamics::ContinuousState& last_good) {
+  // Say which part of the state went bad, and where the vehicle was one step before.
+  using dynamics::ContinuousState;
+  static constexpr dynamics::StatePart kBefore[] = {{ContinuousState::kR, 3, "position"},
+                                                    {ContinuousState::kV, 3, "velocity"},
+                                                    {ContinuousState::kQ, 4, "attitude quaternion"},
+                                                    {ContinuousState::kW, 3, "body rates"}};
+  static constexpr dynamics::StatePart kAfter[] = {{ContinuousState::kWind, 3, "smoothed wind"},
+                                                   {ContinuousState::kDv, 3, "sensed velocity"}};
+  std::string bad;
+  const auto note = [&](std::span<const dynamics::StatePart> parts) {
+    for (const auto& part : parts) {
       if (!state_.x.segment(part.first, part.size).allFinite()) {
         bad += bad.empty() ? part.name : std::string(", ") + part.name;
       }
     }
-    const auto g = frames::EcefToGeodetic(
-        frames::T_EI(time_.Seconds() - scenario_.run.step.Seconds(), scenario_.plant.earth) *
-            last_good.r_BI_I(),
-        scenario_.plant.earth);
-    const Eigen::Vector3d w = last_good.w_BI_B();
-    status_ = RunStatus::kFailed;
-    failure_reason_ = fmt::format(
-        "state became non-finite at t = {:.6f} s ({}); last good state at t = {:.6f} s: alt {:.3f} "
-        "m, |v_BI| {:.4f} m/s, body rates [{:.4g}, {:.4g}, {:.4g}] rad/s, fuel expended {:.3f} kg",
-        time_.Seconds(), bad, time_.Seconds() - scenario_.run.step.Seconds(), g.alt_m,
-        last_good.v_BI_I().norm(), w.x(), w.y(), w.z(), last_good.fuel_expended_kg());
-    state_ = last_good;  // the outputs show the last finite state
-    time_ = time_ - scenario_.run.step;
-    events_.push_back({"failed", time_.Seconds()});
-    return;
-  }
-  RecordIfDue();
+  };
+  note(kBefore);
+  note(dynamics::ModelStateParts(scenario_.plant.vehicle));
+  note(kAfter);
+  const auto g = frames::EcefToGeodetic(
+      frames::T_EI(time_.Seconds() - scenario_.run.step.Seconds(), scenario_.plant.earth) *
+          last_good.r_BI_I(),
+      scenario_.plant.earth);
+  const Eigen::Vector3d w = last_good.w_BI_B();
+  status_ = RunStatus::kFailed;
+  failure_reason_ = fmt::format(
+      "state became non-finite at t = {:.6f} s ({}); last good state at t = {:.6f} s: alt {:.3f} "
+      "m, |v_BI| {:.4f} m/s, body rates [{:.4g}, {:.4g}, {:.4g}] rad/s, fuel expended {:.3f} kg",
+      time_.Seconds(), bad, time_.Seconds() - scenario_.run.step.Seconds(), g.alt_m,
+      last_good.v_BI_I().norm(), w.x(), w.y(), w.z(),
+      dynamics::FuelExpendedKg(scenario_.plant.vehicle, last_good));
+  state_ = last_good;  // the outputs show the last finite state
+  time_ = time_ - scenario_.run.step;
+  events_.push_back({"failed", time_.Seconds()});
 }
 
 void VehicleSim::RunToEnd() {

@@ -66,7 +66,7 @@ class Recorder {
 struct ControlOutputs {
   gnc::AccelAutopilotOutput autopilot;
   gnc::RcsOutput rcs;
-  gnc::AirframeDerivatives derivatives;
+  vehicle::AirframeDerivatives derivatives;
 };
 
 /// One vehicle flying one scenario. Step() is the only place where the models are wired.
@@ -77,12 +77,20 @@ class VehicleSim {
 
   /// Advance by one integration step, in this fixed order:
   ///  1. events due at the current time: end time, ground impact, then the scenario's sequence
-  ///     (staging, ignition, control modes), strictly in order;
-  ///  2. discrete tasks on their own clocks: turbulence, then flight control (acceleration
-  ///     autopilot -> nozzle commands, RCS Schmitt triggers -> moments);
-  ///  3. one RK4 step of the continuous state with the task outputs held; a burn-out inside
-  ///     the step splits it at the exact instant the fuel is gone;
-  ///  4. recording, when the record clock is due at the new time.
+  ///     (staging, ignition, control modes, guidance start), strictly in order (CheckEvents);
+  ///  then the discrete tasks on their own clocks, all on one evaluation of the plant at the
+  ///  step's start (RunTasks):
+  ///  2. navigation: the INS propagates on the true motion, then the GPS filter and the star
+  ///     tracker correct it when due (RunNavigation);
+  ///  3. guidance: linear tangent guidance on the navigation solution, which may schedule the
+  ///     cut-off inside a coming step (RunGuidance);
+  ///  4. turbulence: the gust models (RunTurbulence);
+  ///  5. flight control: the acceleration autopilot -> nozzle commands (RunAutopilot), the RCS
+  ///     switching errors and Schmitt triggers -> moments (RunRcs);
+  ///  6. one integration step of the continuous state with the task outputs held; a burn-out or
+  ///     the cut-off inside the step splits it at its exact instant (Integrate, Burnout, Cutoff);
+  ///  7. recording, when the record clock is due at the new time (RecordIfDue).
+  /// A state that becomes non-finite ends the run as failed, at the last finite state (Fail).
   void Step();
   /// Step until the run has ended.
   void RunToEnd();
@@ -112,10 +120,17 @@ class VehicleSim {
   void RunTasks();
   void RunNavigation(const dynamics::PlantEval& e);
   void RunGuidance();
+  void RunTurbulence(dynamics::PlantEval& e);
+  void RunAutopilot(const dynamics::PlantEval& e);
+  void RunRcs(const dynamics::PlantEval& e);
   Eigen::Vector3d SensedDv() const;
-  void Cutoff(double t_s);
   void Integrate();
+  void Burnout(double t_s);
+  void Cutoff(double t_s);
+  void Fail(const dynamics::ContinuousState& last_good);
   void RecordIfDue();
+  /// What the mode and the autopilot command the vehicle model.
+  dynamics::VehicleCommands Commands() const;
   dynamics::PlantInputs Inputs() const;
 
   const Scenario& scenario_;

@@ -7,6 +7,8 @@
 
 namespace rocket6::vehicle {
 
+using core::kRadToDeg;
+
 MassProperties StageMassProperties(const StageParams& s, double fuel_expended_kg) {
   const double burned = std::clamp(fuel_expended_kg, 0.0, s.fuel_mass_kg);
   const double r = s.fuel_mass_kg > 0.0 ? burned / s.fuel_mass_kg : 0.0;
@@ -84,6 +86,61 @@ Loads NozzleLoads(double thrust_n, double eta_rad, double zeta_rad, double nozzl
   const double arm = nozzle_station_m - xcg_m;
   l.m_B_Nm = Eigen::Vector3d(0.0, arm * l.f_B_N.z(), -arm * l.f_B_N.y());
   return l;
+}
+
+AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const StageParams& stage,
+                                               const MassProperties& mass, const AirData& air,
+                                               double thrust_n, double alpha_total_deg) {
+  AirframeDerivatives d;
+  const auto& t = stage.aero;
+  const double mach = air.mach;
+  const double speed = air.airspeed_mps;
+  const double alpha_limit_deg = slv.alpha_limit_rad * kRadToDeg;
+  const double alpha_deg = std::min(alpha_total_deg, alpha_limit_deg - 3.0);
+  const double hi = alpha_deg + 3.0;
+  const double lo = std::max(alpha_deg - 3.0, 0.0);
+  const double arm_ref = (stage.xcg_ref_m - mass.xcg_m) / slv.ref_length_m;
+  // Where the tables share their axes (vehicle::FindSharedAxes), Mach and each alpha are
+  // located once for all of them; the same values as a search per table.
+  const auto cn0 = [&](double alpha) { return t.cn0.Eval(mach, alpha); };
+  const auto clm0 = [&](double alpha) { return t.clm0.Eval(mach, alpha); };
+  double cn_hi, cn_lo, cm_hi, cm_lo, cn_limit, clmq;
+  if (t.shared_axes) {
+    const core::AxisCell m = core::LocateOnAxis(t.cn0.x1(), mach);
+    const core::AxisCell a_hi = core::LocateOnAxis(t.cn0.x2(), hi);
+    const core::AxisCell a_lo = core::LocateOnAxis(t.cn0.x2(), lo);
+    const core::AxisCell a_limit = core::LocateOnAxis(t.cn0.x2(), alpha_limit_deg);
+    cn_hi = t.cn0.EvalAt(m, a_hi), cn_lo = t.cn0.EvalAt(m, a_lo);
+    cm_hi = t.clm0.EvalAt(m, a_hi), cm_lo = t.clm0.EvalAt(m, a_lo);
+    cn_limit = t.cn0.EvalAt(m, a_limit);
+    clmq = t.clmq_per_rad.EvalAt(m);
+  } else {
+    cn_hi = cn0(hi), cn_lo = cn0(lo), cm_hi = clm0(hi), cm_lo = clm0(lo);
+    cn_limit = cn0(alpha_limit_deg);
+    clmq = t.clmq_per_rad.Eval(mach);
+  }
+  d.cla_per_deg = (cn_hi - cn_lo) / (hi - lo);
+  d.cma_per_deg = (cm_hi - cm_lo) / (hi - lo) - d.cla_per_deg * arm_ref;
+  d.static_margin_cal = d.cla_per_deg != 0.0 ? -d.cma_per_deg / d.cla_per_deg : 0.0;
+
+  const double qs = air.qbar_pa * slv.ref_area_m2;
+  const double qsd = qs * slv.ref_length_m;
+  const double iyy = mass.trans_moi_kgm2;
+  d.dla = qs / mass.mass_kg * d.cla_per_deg * kRadToDeg;
+  d.dma = qsd / iyy * d.cma_per_deg * kRadToDeg;
+  d.dmq = speed > 0 ? qsd / iyy * slv.ref_length_m / (2 * speed) * clmq : 0.0;
+  const double arm = slv.nozzle_station_m - mass.xcg_m;
+  d.dmde = -arm * slv.tvc_gain * thrust_n / iyy;
+  // Axisymmetric body: the yaw plane mirrors the pitch plane (cyb = -cla, cnb = -cma).
+  d.dyb = -d.dla;
+  d.dnb = -d.dma;
+  d.dnr = d.dmq;
+  d.dndr = d.dmde;
+
+  const double g = core::kG0;
+  const double aero_limit = cn_limit * qs / mass.mass_kg;
+  d.load_limit_mps2 = std::min(aero_limit, slv.load_limit_g * g);
+  return d;
 }
 
 }  // namespace rocket6::vehicle

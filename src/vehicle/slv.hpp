@@ -6,6 +6,7 @@
 #include "core/table.hpp"
 #include "vehicle/actuator.hpp"
 #include "vehicle/air_data.hpp"
+#include "vehicle/airframe_derivatives.hpp"
 #include "vehicle/constant_aero.hpp"
 
 namespace rocket6::vehicle {
@@ -100,5 +101,13 @@ SlvAeroCoefficients SlvAero(const AeroTables& t, const AirData& air, const Eigen
 /// the centre of mass at xcg_m (MODELS.md 10.14): F = T [cos e cos z, cos e sin z, -sin e].
 Loads NozzleLoads(double thrust_n, double eta_rad, double zeta_rad, double nozzle_station_m,
                   double xcg_m);
+
+/// Airframe and control derivatives of the SLV (the acceleration autopilot's gain schedule) from
+/// the aero tables of `stage` by differences of +-3 deg about the total angle of attack
+/// alpha_total_deg (one-sided below 3 deg, at most 3 deg below the alpha limit), at the Mach
+/// number and dynamic pressure of `air`. dmde is per nozzle command (the TVC gain included).
+AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const StageParams& stage,
+                                               const MassProperties& mass, const AirData& air,
+                                               double thrust_n, double alpha_total_deg);
 
 }  // namespace rocket6::vehicle

@@ -19,6 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The rigid body's mass parameters of a loaded scenario.
+const vehicle::MassParams& MassOf(const sim::Scenario& s) {
+  return std::get<dynamics::RigidBodyModel>(s.plant.vehicle).mass;
+}
+
 struct Moments {
   double mean = 0.0;
   double sigma = 0.0;
@@ -125,7 +130,7 @@ TEST_F(DispersedScenario, WithoutARunSeedEveryDistributionGivesItsMean) {
       Write("{uniform: {min: 2.0, max: 4.0}}",
             "wind:\n  model: constant\n  ned_mps: [0, {rayleigh: {mode: 2}}, 0]\n");
   const LoadedScenario l = LoadScenario(f, {});
-  EXPECT_DOUBLE_EQ(l.scenario.plant.mass.mass_kg, 3.0);
+  EXPECT_DOUBLE_EQ(MassOf(l.scenario).mass_kg, 3.0);
   EXPECT_DOUBLE_EQ(l.scenario.plant.wind.v_WE_D_mps.y(), 2.0 * std::sqrt(std::numbers::pi / 2.0));
   ASSERT_EQ(l.dispersed.size(), 2u);
   EXPECT_EQ(l.dispersed[0].key, "wind.ned_mps[1]");
@@ -140,19 +145,19 @@ TEST_F(DispersedScenario, EachKeyDrawsFromItsOwnStreamOfTheRunSeed) {
   const LoadedScenario c = LoadScenario(f, {}, LoadOptions{43});
   // The value is the first draw of stream StreamSeed(run seed, "dispersion.vehicle.mass_kg").
   core::RandomStream s(core::StreamSeed(42, "dispersion.vehicle.mass_kg"));
-  EXPECT_EQ(a.scenario.plant.mass.mass_kg, s.Gaussian(10.0, 1.0));
-  EXPECT_EQ(a.scenario.plant.mass.mass_kg, b.scenario.plant.mass.mass_kg);
-  EXPECT_NE(a.scenario.plant.mass.mass_kg, c.scenario.plant.mass.mass_kg);
+  EXPECT_EQ(MassOf(a.scenario).mass_kg, s.Gaussian(10.0, 1.0));
+  EXPECT_EQ(MassOf(a.scenario).mass_kg, MassOf(b.scenario).mass_kg);
+  EXPECT_NE(MassOf(a.scenario).mass_kg, MassOf(c.scenario).mass_kg);
   EXPECT_EQ(a.scenario.run.seed, 42u);
   EXPECT_EQ(a.effective["simulation"]["seed"].as<uint64_t>(), 42u);
-  EXPECT_EQ(a.effective["vehicle"]["mass_kg"].as<double>(), a.scenario.plant.mass.mass_kg);
+  EXPECT_EQ(a.effective["vehicle"]["mass_kg"].as<double>(), MassOf(a.scenario).mass_kg);
 
   // Dispersing another key changes nothing of this one's draw.
   const std::string g =
       Write("{gauss: {mean: 10.0, sigma: 1.0}}",
             "wind:\n  model: constant\n  ned_mps: [{gauss: {mean: 0, sigma: 3}}, 0, 0]\n");
-  EXPECT_EQ(LoadScenario(g, {}, LoadOptions{42}).scenario.plant.mass.mass_kg,
-            a.scenario.plant.mass.mass_kg);
+  EXPECT_EQ(MassOf(LoadScenario(g, {}, LoadOptions{42}).scenario).mass_kg,
+            MassOf(a.scenario).mass_kg);
 }
 
 TEST_F(DispersedScenario, DrawsAcrossRunSeedsHaveTheDistributionsMoments) {
@@ -162,7 +167,7 @@ TEST_F(DispersedScenario, DrawsAcrossRunSeedsHaveTheDistributionsMoments) {
   double sum = 0.0;
   constexpr int kRuns = 400;
   for (int k = 0; k < kRuns; ++k) {
-    sum += LoadScenario(f, {}, LoadOptions{core::MixSeed(7, k)}).scenario.plant.mass.mass_kg;
+    sum += MassOf(LoadScenario(f, {}, LoadOptions{core::MixSeed(7, k)}).scenario).mass_kg;
   }
   EXPECT_NEAR(sum / kRuns, 2.0, 4.0 * 2.0 / std::sqrt(kRuns));
 }
@@ -203,7 +208,7 @@ TEST_F(DispersedScenario, ADistributionFromSetIsNamedByItsOption) {
   EXPECT_NE(e.find("--set vehicle.mass_kg={gauss: {mean: 2, sigma: -3}}"), std::string::npos) << e;
   const LoadedScenario l =
       LoadScenario(Write("2.0"), {"vehicle.mass_kg={gauss: {mean: 5, sigma: 1}}"});
-  EXPECT_DOUBLE_EQ(l.scenario.plant.mass.mass_kg, 5.0);
+  EXPECT_DOUBLE_EQ(MassOf(l.scenario).mass_kg, 5.0);
 }
 
 TEST_F(DispersedScenario, ADrawOutsideTheAllowedRangeIsAnErrorNamingTheRunSeed) {

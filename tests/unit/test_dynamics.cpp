@@ -71,7 +71,7 @@ double NozzleStepResponseError(Integrator method, double h_s) {
   ContinuousState s = sim.state();
   PlantInputs u;
   const double xc = 1.0 * M_PI / 180.0, wn = 100.0, z = 0.7, wd = wn * std::sqrt(1 - z * z);
-  u.eta_cmd_rad = xc;
+  u.vehicle.pitch_cmd_rad = xc;  // through the deck's TVC gain 1
   double worst = 0.0;
   const int n = static_cast<int>(std::lround(0.2 / h_s));
   for (int k = 1; k <= n; ++k) {
@@ -79,7 +79,7 @@ double NozzleStepResponseError(Integrator method, double h_s) {
     const double t = k * h_s, e = std::exp(-z * wn * t);
     const double x =
         xc * (1 - e * (std::cos(wd * t) + z / std::sqrt(1 - z * z) * std::sin(wd * t)));
-    worst = std::max(worst, std::abs(s.eta_rad() - x));
+    worst = std::max(worst, std::abs(SlvModel::EtaRad(s) - x));
   }
   return worst / xc;
 }
@@ -128,8 +128,9 @@ TEST(Dynamics, TorqueFreeAsymmetricBodyConservesAngularMomentumAndEnergy) {
   j << 0.00256821, -0.0002, 0.0001,  //
       -0.0002, 0.00842101, -0.0003,  //
       0.0001, -0.0003, 0.00975465;
-  p.mass.J_B_kgm2 = j;
-  p.mass.J_B_inv = j.inverse();
+  RigidBodyModel& body = std::get<RigidBodyModel>(p.vehicle);
+  body.mass.J_B_kgm2 = j;
+  body.mass.J_B_inv = j.inverse();
   ContinuousState s;
   s.r_BI_I() = Eigen::Vector3d(7e6, 0, 0);
   s.set_q_IB(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized())));

@@ -13,6 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The rigid body's mass parameters of a loaded scenario.
+const vehicle::MassParams& MassOf(const sim::Scenario& s) {
+  return std::get<dynamics::RigidBodyModel>(s.plant.vehicle).mass;
+}
+
 const char* kMinimal = R"(name: minimal
 simulation:
   end_time_s: 1.0
@@ -58,7 +63,7 @@ TEST_F(ScenarioFile, MinimalLoadsWithDefaults) {
   EXPECT_EQ(l.scenario.run.step.us, 1000);
   EXPECT_EQ(l.scenario.run.end_time.us, 1000000);
   EXPECT_DOUBLE_EQ(l.scenario.plant.earth.semi_major_axis_m, 6378137.0);
-  EXPECT_DOUBLE_EQ(l.scenario.plant.mass.J_B_kgm2(2, 2), 2.5);
+  EXPECT_DOUBLE_EQ(MassOf(l.scenario).J_B_kgm2(2, 2), 2.5);
   // The effective configuration has every default filled in.
   EXPECT_DOUBLE_EQ(l.effective["earth"]["gm_m3ps2"].as<double>(), 3.986004418e14);
   EXPECT_EQ(l.effective["atmosphere"]["model"].as<std::string>(), "us76");
@@ -123,7 +128,7 @@ TEST_F(ScenarioFile, StepsAndPeriodsMustFitTheIntegerClock) {
 TEST_F(ScenarioFile, SetOverridesAreValidatedLikeTheFileAndNamedInErrors) {
   const LoadedScenario l =
       LoadScenario(Write(kMinimal), {"vehicle.mass_kg=5", "earth.rotating=false"});
-  EXPECT_DOUBLE_EQ(l.scenario.plant.mass.mass_kg, 5.0);
+  EXPECT_DOUBLE_EQ(MassOf(l.scenario).mass_kg, 5.0);
   EXPECT_DOUBLE_EQ(l.scenario.plant.earth.omega_radps, 0.0);
   EXPECT_EQ(
       ErrorOf(kMinimal, {"vehicle.mass_kg=-1"}),

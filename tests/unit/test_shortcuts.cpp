@@ -33,7 +33,7 @@ TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
   const io::LoadedScenario l = io::LoadScenario(kFull, {});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (const auto& stage : l.scenario.plant.slv.stages) {
+  for (const auto& stage : std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages) {
     ASSERT_TRUE(stage.aero.shared_axes) << "the SLV deck's tables share their axes";
     vehicle::AeroTables separate = stage.aero;
     separate.shared_axes = false;
@@ -57,7 +57,7 @@ TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
 
 TEST(Shortcuts, AirframeDerivativesWithSharedAxesAreThoseOfASearchPerTable) {
   const io::LoadedScenario l = io::LoadScenario(kFull, {});
-  const auto& slv = l.scenario.plant.slv;
+  const auto& slv = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const auto& stage : slv.stages) {
@@ -71,12 +71,12 @@ TEST(Shortcuts, AirframeDerivativesWithSharedAxesAreThoseOfASearchPerTable) {
           300.0 * mach * Eigen::Vector3d(1.0, 0.1 * u(rng), 0.1 * u(rng)).normalized(), 0.2, 300.0);
       if (i % 50 == 0) air.mach = std::round(mach);
       const double alpha_deg = i % 7 == 0 ? 0.0 : 25.0 * u(rng);  // beyond the limit too
-      const auto a = gnc::ComputeAirframeDerivatives(slv, stage, mass, air, 4e5, alpha_deg);
-      const auto b = gnc::ComputeAirframeDerivatives(slv, separate, mass, air, 4e5, alpha_deg);
+      const auto a = vehicle::ComputeAirframeDerivatives(slv, stage, mass, air, 4e5, alpha_deg);
+      const auto b = vehicle::ComputeAirframeDerivatives(slv, separate, mass, air, 4e5, alpha_deg);
       for (const auto field :
-           {&gnc::AirframeDerivatives::cla_per_deg, &gnc::AirframeDerivatives::cma_per_deg,
-            &gnc::AirframeDerivatives::dla, &gnc::AirframeDerivatives::dma,
-            &gnc::AirframeDerivatives::dmq, &gnc::AirframeDerivatives::load_limit_mps2}) {
+           {&vehicle::AirframeDerivatives::cla_per_deg, &vehicle::AirframeDerivatives::cma_per_deg,
+            &vehicle::AirframeDerivatives::dla, &vehicle::AirframeDerivatives::dma,
+            &vehicle::AirframeDerivatives::dmq, &vehicle::AirframeDerivatives::load_limit_mps2}) {
         EXPECT_SAME(a.*field, b.*field);
       }
     }
@@ -124,10 +124,10 @@ TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
   sim.RunToEnd();
   const dynamics::PlantParams& p = l.scenario.plant;
   dynamics::PlantInputs u;
-  u.stage = 0;
-  u.burning = true;
-  u.eta_cmd_rad = 0.01;
-  u.zeta_cmd_rad = -0.004;
+  u.vehicle.stage = 0;
+  u.vehicle.burning = true;
+  u.vehicle.pitch_cmd_rad = 0.01;
+  u.vehicle.yaw_cmd_rad = -0.004;
   u.v_gust_B_mps = Eigen::Vector3d(0.1, -0.3, 0.2);
   const double t = sim.time().Seconds();
   // Evaluated under an old RCS moment, then given the new one, as the tasks and the step do.

@@ -31,7 +31,7 @@ void RocketEquation(int n) {
                    "earth.rotating=false", "initial.alt_m=1e8", "flight.control=none",
                    "flight.ignite_stage=" + std::to_string(n), "sequence=[]",
                    "simulation.end_time_s=120", "simulation.stop_at_ground=false"});
-  const auto& stage = l.scenario.plant.slv.stages[n - 1];
+  const auto& stage = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages[n - 1];
   sim::VehicleSim sim(l.scenario, nullptr);
   const double v0 = sim.state().v_BI_I().norm();
   sim.RunToEnd();
@@ -56,7 +56,7 @@ TEST(Slv, RocketEquationStage3) { RocketEquation(3); }
 
 TEST(Slv, BurnTimesFromTheDeck) {
   const io::LoadedScenario l = io::LoadScenario(kBallistic, {});
-  const auto& s = l.scenario.plant.slv.stages;
+  const auto& s = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages;
   // MODELS.md 10.4: 31175/514.1, 9552/189.1, 3291/44.77 s.
   EXPECT_NEAR(s[0].BurnTime(), 60.64, 0.005);
   EXPECT_NEAR(s[1].BurnTime(), 50.51, 0.005);
@@ -73,7 +73,7 @@ TEST(Slv, BurnTimesFromTheDeck) {
 // its centre of pressure lies ahead of the centre of mass and the autopilot must stabilise it.
 TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
   const io::LoadedScenario l = io::LoadScenario(kBallistic, {});
-  const auto& slv = l.scenario.plant.slv;
+  const auto& slv = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params;
   const auto& stage = slv.stages[0];
   vehicle::AirData air;
   air.mach = 0.8;
@@ -82,7 +82,7 @@ TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
   air.qbar_pa = 20000.0;
   for (const double fuel : {0.0, stage.fuel_mass_kg}) {
     const auto mass = vehicle::StageMassProperties(stage, fuel);
-    const auto d = gnc::ComputeAirframeDerivatives(slv, stage, mass, air, 1.4e6, 5.0);
+    const auto d = vehicle::ComputeAirframeDerivatives(slv, stage, mass, air, 1.4e6, 5.0);
     EXPECT_NEAR(d.cla_per_deg, 0.0483833, 1e-6);
     const double cma = 0.0576167 - 0.0483833 * (8.6435 - mass.xcg_m) / 2.032;
     EXPECT_NEAR(d.cma_per_deg, cma, 1e-6);
@@ -93,7 +93,7 @@ TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
 
 TEST(Slv, MassPropertiesInterpolateInFuelExpended) {
   const io::LoadedScenario l = io::LoadScenario(kBallistic, {});
-  const auto& st = l.scenario.plant.slv.stages[0];
+  const auto& st = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages[0];
   const auto half = vehicle::StageMassProperties(st, 0.5 * st.fuel_mass_kg);
   EXPECT_DOUBLE_EQ(half.mass_kg, 48984.0 - 31175.0 / 2);
   EXPECT_DOUBLE_EQ(half.xcg_m, (10.53 + 6.76) / 2);

@@ -1,0 +1,89 @@
+// The vehicle models the plant can fly, as types (STYLE.md: "a vehicle model is a type, owning
+// its parameters, extra states, loads and discontinuities"). PlantParams holds one of them in a
+// std::variant; the plant and the simulation dispatch with std::visit (no virtual call, no
+// allocation). Adding a model is one file pair in dynamics/ and one alternative in VehicleModel.
+//
+// A model type M has:
+//   - its parameters as members (built once per run, immutable);
+//   - M::Eval, what an evaluation adds for it (PlantEval::model holds it; a distinct type per
+//     model) and M::kAirDataAnglesInDerivatives (whether its derivatives read alpha, beta, phi');
+//   - Loads(s, u, e): mass properties, aerodynamic loads, the loads without the RCS moment, its
+//     Eval; Derivatives(e, s, u, dx): the angular acceleration (its inertia model) and the
+//     derivative of its states, the segment [ContinuousState::kModel, + kModelSize) which it
+//     interprets (zero where unused); Project(s): the projection of its states after a step;
+//   - its discontinuities: StageCount, StageRcsLimits(stage), StartStage(s) (ignition, between
+//     steps), BurnoutTime(t, s, c) (an instant inside a step, where the step is split) and
+//     Burnout(s, c) (the state at that instant);
+//   - what the rest of the simulation reads of it: FuelExpendedKg, FuelRemainingKg,
+//     ControlDerivatives (the autopilot's airframe derivatives; nullopt without controls),
+//     Telemetry (recorded columns), StateParts (names of its states, for messages).
+#pragma once
+
+#include <optional>
+#include <span>
+#include <variant>
+
+#include "dynamics/model_types.hpp"
+#include "dynamics/rigid_body_model.hpp"
+#include "dynamics/slv_model.hpp"
+
+namespace rocket6::dynamics {
+
+/// The vehicle model of a run with its parameters.
+using VehicleModel = std::variant<RigidBodyModel, SlvModel>;
+
+namespace detail {
+template <class Variant>
+struct ModelEvalOf;
+template <class... M>
+struct ModelEvalOf<std::variant<M...>> {
+  using type = std::variant<typename M::Eval...>;
+};
+}  // namespace detail
+
+/// What an evaluation adds for the model flown: M::Eval of each alternative of VehicleModel.
+using ModelEval = detail::ModelEvalOf<VehicleModel>::type;
+
+/// Number of stages of the model (0 for a model without stages).
+inline int StageCount(const VehicleModel& m) {
+  return std::visit([](const auto& v) { return v.StageCount(); }, m);
+}
+
+/// RCS moment limits of stage `stage` (0-based, < StageCount).
+inline RcsMomentLimits StageRcsLimits(const VehicleModel& m, int stage) {
+  return std::visit([&](const auto& v) { return v.StageRcsLimits(stage); }, m);
+}
+
+/// The model's states at a stage's ignition.
+inline void StartStage(const VehicleModel& m, ContinuousState& s) {
+  std::visit([&](const auto& v) { v.StartStage(s); }, m);
+}
+
+/// The instant of burn-out of the burning stage from t_s on, nullopt without a motor burning.
+inline std::optional<double> BurnoutTime(const VehicleModel& m, double t_s,
+                                         const ContinuousState& s, const VehicleCommands& c) {
+  return std::visit([&](const auto& v) { return v.BurnoutTime(t_s, s, c); }, m);
+}
+
+/// The state at burn-out.
+inline void Burnout(const VehicleModel& m, ContinuousState& s, const VehicleCommands& c) {
+  std::visit([&](const auto& v) { v.Burnout(s, c); }, m);
+}
+
+/// Fuel expended by the active stage (kg); 0 for a model without fuel.
+inline double FuelExpendedKg(const VehicleModel& m, const ContinuousState& s) {
+  return std::visit([&](const auto& v) { return v.FuelExpendedKg(s); }, m);
+}
+
+/// Fuel left in the active stage (kg); 0 for a model without fuel.
+inline double FuelRemainingKg(const VehicleModel& m, const ContinuousState& s,
+                              const VehicleCommands& c) {
+  return std::visit([&](const auto& v) { return v.FuelRemainingKg(s, c); }, m);
+}
+
+/// Names of the model's own states (within its segment), for messages.
+inline std::span<const StatePart> ModelStateParts(const VehicleModel& m) {
+  return std::visit([](const auto& v) { return v.StateParts(); }, m);
+}
+
+}  // namespace rocket6::dynamics

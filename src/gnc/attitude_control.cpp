@@ -1,0 +1,51 @@
+#include "gnc/attitude_control.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/constants.hpp"
+
+namespace rocket6::gnc {
+
+double WrapAngle(double a_rad) { return std::remainder(a_rad, 2.0 * core::kPi); }
+
+Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& T_CD, const Eigen::Matrix3d& T_BD) {
+  const Eigen::Matrix3d T_CB = T_CD * T_BD.transpose();
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(T_CB.transpose()));
+  return aa.angle() * aa.axis();
+}
+
+Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in) {
+  const double lead = in.lead_time_s;
+  const Eigen::Vector3d& w = in.w_BI_B;
+  const Eigen::Matrix3d& T_BD = in.T_BD;
+  Eigen::Vector3d err = Eigen::Vector3d::Zero();
+  switch (law) {
+    case RcsErrorLaw::kOff:
+      break;
+    case RcsErrorLaw::kAttitudeHold:
+      err = AttitudeError(frames::DcmFromEuler321(in.attitude_cmd), T_BD) - lead * w;
+      break;
+    case RcsErrorLaw::kRollHold:
+      err.x() = WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)) - lead * w.x();
+      break;
+    case RcsErrorLaw::kThrustDirection: {
+      // Pitch and yaw: the rotation that turns body x onto the commanded thrust direction;
+      // roll: the commanded roll angle. The rate lead acts on the body rate, as the original's:
+      // a lead on the rate relative to the turning command was tried and gave larger insertion
+      // errors (docs/deviations.md).
+      const Eigen::Vector3d& u_B = in.u_B;
+      const Eigen::Vector3d axis = Eigen::Vector3d::UnitX().cross(u_B);
+      const double angle = std::atan2(axis.norm(), u_B.x());
+      const Eigen::Vector3d rot =
+          axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized() * angle) : Eigen::Vector3d::Zero();
+      err = Eigen::Vector3d(WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)), rot.y(),
+                            rot.z()) -
+            lead * w;
+      break;
+    }
+  }
+  return err;
+}
+
+}  // namespace rocket6::gnc
