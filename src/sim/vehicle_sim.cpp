@@ -297,9 +297,11 @@ void VehicleSim::RunTasks() {
   // angles of the gust models, which are added when a gust is due.
   task_eval_ = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, task_inputs_,
                                   dynamics::EvalPurpose::kDerivatives);
-  RunNavigation(task_eval_);
+  RunNavigation(task_eval_);  // INS, GPS, star tracker
   RunGuidance();
   RunTurbulence(task_eval_);
+  // Flight control flies on the navigation solution: the INS's body rates, specific force and
+  // attitude; air data (Mach, dynamic pressure) and the local level frame are the truth.
   if (control_rate_.Due(time_)) {
     RunAutopilot(task_eval_);
     RunRcs(task_eval_);
@@ -326,9 +328,6 @@ void VehicleSim::RunTurbulence(dynamics::PlantEval& e) {
     v_gust_B_mps_ = T_BW * mil_dryden_->gust_W_mps();
   }
 }
-
-// Control flies on the navigation solution: the INS's body rates, specific force and attitude;
-// air data (Mach, dynamic pressure) and the local level frame are the truth.
 
 void VehicleSim::RunAutopilot(const dynamics::PlantEval& e) {
   control_.autopilot = {};
@@ -366,24 +365,26 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
   control_.rcs = gnc::RcsUpdate(rcs, gnc::RcsSwitchingErrors(law, in), rcs_state_);
 }
 
+const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage() {
+  // Of the inputs, an evaluation reads the stage, the burning flag, the gust and the RCS moment
+  // (the nozzle commands only enter the derivatives): the first three must be those it was made
+  // under, the RCS moment the tasks have just chosen is put in by SetRcsMoment.
+  const dynamics::PlantInputs u = Inputs();
+  if (u.vehicle.stage != task_inputs_.vehicle.stage ||
+      u.vehicle.burning != task_inputs_.vehicle.burning ||
+      u.v_gust_B_mps != task_inputs_.v_gust_B_mps) {
+    return nullptr;
+  }
+  dynamics::SetRcsMoment(task_eval_, u.m_rcs_B_Nm);
+  return &task_eval_;
+}
+
 void VehicleSim::Integrate() {
   const auto& plant = scenario_.plant;
   const double t_end = time_.Seconds() + scenario_.run.step.Seconds();
   double t = time_.Seconds();
-  // The tasks' evaluation serves as the first stage of the first (sub-)step. Of the inputs,
-  // an evaluation reads the stage, the burning flag, the gust and the RCS moment (the nozzle
-  // commands only enter the derivatives): the first three must be those it was made under,
-  // the RCS moment the tasks have just chosen is put in by SetRcsMoment.
-  const dynamics::PlantEval* at_start = nullptr;
-  {
-    const dynamics::PlantInputs u = Inputs();
-    if (u.vehicle.stage == task_inputs_.vehicle.stage &&
-        u.vehicle.burning == task_inputs_.vehicle.burning &&
-        u.v_gust_B_mps == task_inputs_.v_gust_B_mps) {
-      dynamics::SetRcsMoment(task_eval_, u.m_rcs_B_Nm);
-      at_start = &task_eval_;
-    }
-  }
+  // The tasks' evaluation serves as the first stage of the first (sub-)step, where it can.
+  const dynamics::PlantEval* at_start = TaskEvalAsFirstStage();
   // Discontinuities inside the step (burn-out, cut-off) split it at their exact instants, so
   // burn and cut-off times are not rounded to the step.
   while (true) {
@@ -418,18 +419,18 @@ void VehicleSim::Burnout(double t_s) {
 
 void VehicleSim::Step() {
   if (Done()) return;
-  CheckEvents();
+  CheckEvents();  // 1. events
   if (Done()) return;
-  RunTasks();
+  RunTasks();  // 2.-5. navigation, guidance, turbulence, flight control
   const dynamics::ContinuousState last_good = state_;
-  Integrate();
+  Integrate();  // 6. one step, split at burn-out and cut-off
   time_ += scenario_.run.step;
   ++steps_;
   if (!state_.x.allFinite()) {
     Fail(last_good);
     return;
   }
-  RecordIfDue();
+  RecordIfDue();  // 7. recording
 }
 
 void VehicleSim::Fail(const dynamics::ContinuousState& last_good) {

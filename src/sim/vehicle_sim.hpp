@@ -124,6 +124,9 @@ class VehicleSim {
   void RunAutopilot(const dynamics::PlantEval& e);
   void RunRcs(const dynamics::PlantEval& e);
   Eigen::Vector3d SensedDv() const;
+  /// The tasks' evaluation made ready as the first stage of the integration step, or null when
+  /// the inputs it was made under have changed since.
+  const dynamics::PlantEval* TaskEvalAsFirstStage();
   void Integrate();
   void Burnout(double t_s);
   void Cutoff(double t_s);
