@@ -19,6 +19,8 @@ add_executable(rocket6_unit_tests
   unit/test_turbulence.cpp
   unit/test_actuator.cpp
   unit/test_rcs.cpp
+  unit/test_attitude_control.cpp
+  unit/test_sequencer.cpp
   unit/test_tables.cpp
   unit/test_dispersion.cpp
   unit/test_mc_statistics.cpp

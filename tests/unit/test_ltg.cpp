@@ -284,6 +284,29 @@ TEST(Kepler, CircularOrbitQuarterPeriod) {
   EXPECT_NEAR((full.r_m - s.r_m).norm(), 0.0, 1e-3);
 }
 
+// Osculating elements against the closed forms (Vallado, 4th ed., sec. 2.5): a state at perigee
+// of an ellipse of perigee radius rp and eccentricity e has speed sqrt(gm (1 + e) / rp); its
+// apogee radius is rp (1 + e) / (1 - e). The plane through the x axis tilted by i about it has
+// inclination i. Relative tolerance 1e-12 (a few ulps through the energy).
+TEST(Kepler, OsculatingOrbitOfAPerigeeState) {
+  const double rp = 6.6e6, e = 0.3, incl = 0.6;
+  const double vp = std::sqrt(kGm * (1 + e) / rp);
+  const Eigen::Vector3d r(rp, 0, 0);
+  const Eigen::Vector3d v = vp * Eigen::Vector3d(0, std::cos(incl), std::sin(incl));
+  const OsculatingElements o = OsculatingOrbit(r, v, kGm);
+  EXPECT_NEAR(o.eccentricity, e, 1e-12);
+  EXPECT_NEAR(o.semi_major_axis_m, rp / (1 - e), 1e-12 * rp);
+  EXPECT_NEAR(o.perigee_radius_m, rp, 1e-12 * rp);
+  EXPECT_NEAR(o.apogee_radius_m, rp * (1 + e) / (1 - e), 1e-12 * rp);
+  EXPECT_NEAR(o.inclination_rad, incl, 1e-12);
+  // A circular equatorial orbit: e = 0 (clamped, never NaN), both apsides at r.
+  const OsculatingElements c = OsculatingOrbit(r, {0, std::sqrt(kGm / rp), 0}, kGm);
+  EXPECT_NEAR(c.eccentricity, 0.0, 1e-7);
+  EXPECT_NEAR(c.perigee_radius_m, rp, 1e-6 * rp);
+  EXPECT_NEAR(c.apogee_radius_m, rp, 1e-6 * rp);
+  EXPECT_EQ(c.inclination_rad, 0.0);
+}
+
 // An ellipse: Kepler's equation solved by hand for the time from perigee to a true anomaly.
 TEST(Kepler, EllipseMatchesKeplersEquation) {
   const double rp = 6.6e6, e = 0.3;

@@ -7,9 +7,10 @@
 #include <vector>
 
 #include "core/constants.hpp"
-#include "gnc/autopilot.hpp"
+#include "dynamics/slv_model.hpp"
 #include "io/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
+#include "vehicle/slv.hpp"
 
 namespace rocket6 {
 namespace {
@@ -21,6 +22,42 @@ class Buffer : public sim::Recorder {
   void Record(const sim::Observation& o) override { rows.push_back(o); }
   std::vector<sim::Observation> rows;
 };
+
+// The SLV model's own states and discontinuities, by hand: burn-out (fuel - expended) / flow
+// after t with the motor burning, none without; the state at burn-out and at ignition; nothing
+// outside the model's segment touched. Exact: the same expressions.
+TEST(SlvModel, BurnoutAndIgnitionActOnItsSegment) {
+  dynamics::SlvModel m;
+  m.params.stages.resize(1);
+  m.params.stages[0].fuel_mass_kg = 1000.0;
+  m.params.stages[0].fuel_flow_kgps = 8.0;
+  dynamics::ContinuousState s;
+  s.x.setConstant(0.5);
+  s.x[dynamics::SlvModel::kFuel] = 400.0;
+  const dynamics::ContinuousState before = s;
+  dynamics::VehicleCommands c;
+  c.burning = true;
+  EXPECT_EQ(*m.BurnoutTime(5.0, s, c), 5.0 + 600.0 / 8.0);
+  EXPECT_EQ(m.FuelRemainingKg(s, c), 600.0);
+  c.burning = false;
+  EXPECT_FALSE(m.BurnoutTime(5.0, s, c).has_value());
+  m.Burnout(s, c);
+  EXPECT_EQ(m.FuelExpendedKg(s), 1000.0);
+  EXPECT_EQ(m.FuelRemainingKg(s, c), 0.0);
+  m.StartStage(s);
+  EXPECT_EQ(m.FuelExpendedKg(s), 0.0);
+  EXPECT_EQ(dynamics::SlvModel::EtaRad(s), 0.0);
+  EXPECT_EQ(dynamics::SlvModel::ZetaRad(s), 0.0);
+  EXPECT_EQ(s.x.segment<4>(dynamics::SlvModel::kNozzle).squaredNorm(), 0.0);
+  for (int i = 0; i < dynamics::kStateSize; ++i) {
+    const bool in_model =
+        i >= dynamics::ContinuousState::kModel &&
+        i < dynamics::ContinuousState::kModel + dynamics::ContinuousState::kModelSize;
+    if (!in_model) {
+      EXPECT_EQ(s.x[i], before.x[i]) << "state element " << i;
+    }
+  }
+}
 
 // Stage `n` (1-based) burning in vacuum, without gravity, far from Earth, attitude fixed:
 // the speed gained must be Isp g0 ln(m0 / m1) (Tsiolkovsky), and burn-out must come at
