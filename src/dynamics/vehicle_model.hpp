@@ -19,6 +19,7 @@
 //     Telemetry (recorded columns), StateParts (names of its states, for messages).
 #pragma once
 
+#include <concepts>
 #include <optional>
 #include <span>
 #include <variant>
@@ -28,6 +29,31 @@
 #include "dynamics/slv_model.hpp"
 
 namespace rocket6::dynamics {
+
+struct PlantEval;    // dynamics/plant.hpp
+struct PlantInputs;  // dynamics/plant.hpp
+
+/// The interface of the file comment, checked at compile time for every alternative.
+template <class M>
+concept VehicleModelType = requires(const M m, const ContinuousState& cs, ContinuousState& s,
+                                    const PlantInputs& u, PlantEval& e, const PlantEval& ce,
+                                    StateVector& dx, const VehicleCommands& c, double t) {
+  typename M::Eval;
+  { M::kAirDataAnglesInDerivatives } -> std::convertible_to<bool>;
+  m.Loads(cs, u, e);
+  m.Derivatives(ce, cs, u, dx);
+  m.Project(s);
+  { m.StageCount() } -> std::same_as<int>;
+  { m.StageRcsLimits(0) } -> std::same_as<RcsMomentLimits>;
+  m.StartStage(s);
+  { m.BurnoutTime(t, cs, c) } -> std::same_as<std::optional<double>>;
+  m.Burnout(s, c);
+  { m.FuelExpendedKg(cs) } -> std::same_as<double>;
+  { m.FuelRemainingKg(cs, c) } -> std::same_as<double>;
+  { m.ControlDerivatives(ce, u, t) } -> std::same_as<std::optional<vehicle::AirframeDerivatives>>;
+  { m.Telemetry(ce, cs, u) } -> std::same_as<VehicleTelemetry>;
+  { m.StateParts() } -> std::same_as<std::span<const StatePart>>;
+};
 
 /// The vehicle model of a run with its parameters.
 using VehicleModel = std::variant<RigidBodyModel, SlvModel>;
@@ -43,6 +69,15 @@ struct ModelEvalOf<std::variant<M...>> {
 
 /// What an evaluation adds for the model flown: M::Eval of each alternative of VehicleModel.
 using ModelEval = detail::ModelEvalOf<VehicleModel>::type;
+
+namespace detail {
+template <class Variant>
+constexpr bool kAllModels = false;
+template <class... M>
+constexpr bool kAllModels<std::variant<M...>> = (VehicleModelType<M> && ...);
+}  // namespace detail
+static_assert(detail::kAllModels<VehicleModel>, "a vehicle model lacks part of the interface");
+static_assert(std::variant_size_v<ModelEval> == std::variant_size_v<VehicleModel>);
 
 /// Number of stages of the model (0 for a model without stages).
 inline int StageCount(const VehicleModel& m) {
