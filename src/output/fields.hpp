@@ -1,5 +1,6 @@
-// The one table of the numbers a run yields and the names each output gives them: runs.csv's
-// result columns and summary.json's "insertion" are both written from it.
+// The tables of the numbers a run yields and the names each output gives them: the
+// trajectory's columns (trajectory.csv, summary.json's "final"), and the result of a run
+// (runs.csv's result columns, summary.json's "insertion"). Every output is written from these.
 #pragma once
 
 #include <array>
@@ -8,6 +9,16 @@
 #include "output/run_record.hpp"
 
 namespace rocket6::output {
+
+/// One trajectory column: its name (with unit) and where its value sits in an Observation.
+struct Column {
+  const char* name;
+  double sim::Observation::*value;
+};
+
+/// The trajectory.csv columns in order. The first sixteen names are a published contract
+/// (see README): outside tools rely on them.
+extern const std::array<Column, 83> kTrajectoryColumns;
 
 /// One number of a run's result.
 struct ResultField {

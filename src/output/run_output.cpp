@@ -61,7 +61,7 @@ CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& file)
   f_ = std::fopen(file.c_str(), "w");
   if (f_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", file));
   std::vector<const char*> names;
-  for (const auto& c : sim::kTrajectoryColumns) names.push_back(c.name);
+  for (const auto& c : kTrajectoryColumns) names.push_back(c.name);
   fmt::print(f_, "{}\n", fmt::join(names, ","));
   writer_ = std::thread([this] { WriteRows(); });
 }
@@ -89,7 +89,7 @@ void CsvTrajectoryWriter::WriteRows() {
   // 12 significant digits: better than a millimetre in position and 1e-9 deg in latitude.
   // std::to_chars writes what printf's %.12g does, in half the time of a format string.
   constexpr std::size_t kMaxField = 24;  // "-1.23456789012e-308," and room to spare
-  std::array<char, std::tuple_size_v<decltype(sim::kTrajectoryColumns)> * kMaxField + 1> row;
+  std::array<char, std::tuple_size_v<decltype(kTrajectoryColumns)> * kMaxField + 1> row;
   while (true) {
     std::size_t first, n;
     {
@@ -103,7 +103,7 @@ void CsvTrajectoryWriter::WriteRows() {
     for (std::size_t k = 0; k < n; ++k) {
       const sim::Observation& o = queue_[(first + k) % kQueueSize];
       char* out = row.data();
-      for (const auto& c : sim::kTrajectoryColumns) {
+      for (const auto& c : kTrajectoryColumns) {
         out = std::to_chars(out, out + kMaxField, o.*(c.value), std::chars_format::general, 12).ptr;
         *out++ = ',';
       }
@@ -203,7 +203,7 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   j["rcs_switch_count"] = {{"roll", sw[0]}, {"pitch", sw[1]}, {"yaw", sw[2]}};
   const sim::Observation o = sim.Observe();
   nlohmann::json fin;
-  for (const auto& c : sim::kTrajectoryColumns) fin[c.name] = o.*(c.value);
+  for (const auto& c : kTrajectoryColumns) fin[c.name] = o.*(c.value);
   const auto& s = sim.state();
   fin["r_BI_I_m"] = {s.r_BI_I().x(), s.r_BI_I().y(), s.r_BI_I().z()};
   fin["v_BI_I_mps"] = {s.v_BI_I().x(), s.v_BI_I().y(), s.v_BI_I().z()};

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "output/fields.hpp"
 #include "output/run_record.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -33,7 +34,7 @@ class OutputDirectory {
   bool committed_ = false;
 };
 
-/// Writes trajectory.csv: the header of sim::kTrajectoryColumns, then one row per sample.
+/// Writes trajectory.csv: the header of kTrajectoryColumns, then one row per sample.
 /// The rows are formatted and written by a thread of the writer's own, so that a run's
 /// simulation does not wait for its text output: Record copies the sample into a bounded
 /// queue (allocated once; it waits only when the queue is full) and returns.

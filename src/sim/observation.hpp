@@ -38,16 +38,6 @@ struct Observation {
   double star_fixes = 0;
 };
 
-/// One output column: its name (with unit) and where its value sits in an Observation.
-struct Column {
-  const char* name;
-  double Observation::*value;
-};
-
-/// The trajectory.csv columns in order. The first sixteen names are a published contract
-/// (see README): outside tools rely on them.
-extern const std::array<Column, 83> kTrajectoryColumns;
-
 /// The observation of the state s at time t_s under the held inputs u. rcs: thruster
 /// states (roll, pitch, yaw) of the RCS task.
 Observation Observe(double t_s, const dynamics::ContinuousState& s, const dynamics::PlantParams& p,
