@@ -132,6 +132,14 @@ guidance:                   # linear tangent guidance of stages 2 and 3 (mguide 
   ignition_delay_s: 0.1     # delay_ignition
   min_accel_mps2: 3.0       # amin
   turn_rate_limit_radps: 0.01   # lamd_limit
+  # The attitude control holds the thrust direction within a cone about the air-relative
+  # velocity while the air matters (docs/deviations.md 34); guidance's solution is its own.
+  aero_steering_limit:
+    qbar_alpha_max_kpa_deg: 150   # q-bar x angle, while q-bar >= qbar_high_pa
+    alpha_max_deg: 18             # and the angle itself
+    qbar_high_pa: 1000
+    alpha_max_low_deg: 27         # down to release_qbar_pa (inside the aero tables' 30 deg)
+    release_qbar_pa: 100
 
 navigation:                 # mins 1, mgps 1, mstar 1: the deck's sensor errors
   ins:
@@ -187,9 +195,10 @@ navigation:                 # mins 1, mgps 1, mstar 1: the deck's sensor errors
 sequence:
   - name: pitch_program     # TVC with the acceleration autopilot, RCS holds roll
     when: {time_s: 10.0}
-    set: {control: tvc_acceleration, normal_accel_cmd_g: -0.32}
-  - name: stage1_burnout
+    set: {control: tvc_acceleration, normal_accel_cmd_g: -0.38}   # docs/deviations.md 24
+  - name: stage1_burnout    # the RCS holds the attitude through the coast (deviation 34)
     when: {burnout: true}
+    set: {control: rcs_attitude, hold_attitude: true}
   - name: stage2_ignition   # spent stage dropped; LTG steers, RCS turns the vehicle
     when: {after_previous_s: 1.0}
     set: {ignite_stage: 2, control: rcs_thrust_direction, hold_attitude: true,

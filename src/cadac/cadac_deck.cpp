@@ -964,6 +964,13 @@ class Translator {
     w.Line(2, fmt::format("min_accel_mps2: {}", s.Yaml("amin", 3)), s.Line("amin"), "amin");
     w.Line(2, fmt::format("turn_rate_limit_radps: {}", s.Yaml("lamd_limit", 0.01)),
            s.Line("lamd_limit"), "lamd_limit");
+    // docs/deviations.md 34: not in the original; the native scenarios' values.
+    w.Comment(2,
+              "rocket6 ADDS the attitude control's cone about the air-relative velocity "
+              "(docs/deviations.md 34)");
+    w.Line(2,
+           "aero_steering_limit: {qbar_alpha_max_kpa_deg: 150, alpha_max_deg: 18, "
+           "qbar_high_pa: 1000, alpha_max_low_deg: 27, release_qbar_pa: 100}");
     if (s.Has("gain_ltg")) {
       w.Comment(2, fmt::format("deck {}: gain_ltg is not used: rocket6's LTG turns the vehicle "
                                "with RCS, not through acceleration commands",
@@ -1191,13 +1198,13 @@ class Translator {
         double ancomx = s.Get("ancomx", 0);
         if (ancomx == -0.15 && guided) {
           // docs/deviations.md 24: with the deck's -0.15 g rocket6's SLV climbs too steeply
-          // and reaches no cut-off; the native scenarios fly -0.32 g.
+          // and reaches no cut-off; the native scenarios fly -0.38 g.
           notes.push_back(
-              "the deck's ancomx -0.15 g is REPLACED by -0.32 g, as in scenarios/"
+              "the deck's ancomx -0.15 g is REPLACED by -0.38 g, as in scenarios/"
               "slv_insertion*.yaml: with -0.15 g rocket6's SLV climbs too steeply and reaches "
               "no cut-off (docs/deviations.md 24)");
-          Warn(s.Line("ancomx"), "ancomx -0.15 replaced by -0.32 (docs/deviations.md 24)");
-          ancomx = -0.32;
+          Warn(s.Line("ancomx"), "ancomx -0.15 replaced by -0.38 (docs/deviations.md 24)");
+          ancomx = -0.38;
         }
         set.push_back(fmt::format("normal_accel_cmd_g: {}", Num(ancomx)));
         if (set_here.count("alcomx")) {
@@ -1260,6 +1267,14 @@ class Translator {
                        n == "spi" || n == "fuel_flow_rate" || n == "xcg_0" || n == "xcg_1")) {
           p_.Fail(ev.line, n, fmt::format("{} changes only with a new stage (vmass0 ...)", n));
         }
+      }
+      if (guided && stage == 1 && when == "{burnout: true}" && set.empty()) {
+        // docs/deviations.md 34: the statically unstable vehicle is held by the RCS through
+        // the coast to stage-2 ignition, as in scenarios/slv_insertion*.yaml.
+        notes.push_back(
+            "rocket6 ADDS: the RCS holds the attitude through the coast (docs/deviations.md 34)");
+        set.push_back("control: rcs_attitude");
+        set.push_back("hold_attitude: true");
       }
       if (name.empty()) {
         if (when == "{time_s: " + Num(ev.value) + "}" && control == "tvc_acceleration") {

@@ -1,6 +1,7 @@
 #include "gnc/attitude_control.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "core/constants.hpp"
@@ -13,6 +14,27 @@ Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& T_CD, const Eigen::Matrix3d
   const Eigen::Matrix3d T_CB = T_CD * T_BD.transpose();
   const Eigen::AngleAxisd aa(Eigen::Matrix3d(T_CB.transpose()));
   return aa.angle() * aa.axis();
+}
+
+double AllowedAeroAngle(const AeroSteeringLimit& limit, double qbar_pa) {
+  if (!limit.enabled || qbar_pa <= limit.release_qbar_pa) return core::kPi;
+  if (qbar_pa < limit.qbar_high_pa) return limit.alpha_max_low_rad;
+  return std::min(limit.alpha_max_rad, limit.qbar_alpha_max_pa_rad / qbar_pa);
+}
+
+Eigen::Vector3d LimitAngleToward(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                                 double max_angle_rad) {
+  const double v_norm = v.norm();
+  if (!(v_norm > 0.0) || max_angle_rad >= core::kPi) return u;
+  const Eigen::Vector3d w = v / v_norm;
+  const double angle = std::atan2(w.cross(u).norm(), w.dot(u));
+  if (angle <= max_angle_rad) return u;
+  // The unit vector normal to w in the plane of w and u, toward u (any normal when u is
+  // opposite to w).
+  Eigen::Vector3d n = u - w.dot(u) * w;
+  if (!(n.norm() > 1e-12)) n = w.unitOrthogonal();
+  n.normalize();
+  return std::cos(max_angle_rad) * w + std::sin(max_angle_rad) * n;
 }
 
 Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in) {

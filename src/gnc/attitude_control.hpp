@@ -18,6 +18,35 @@ double WrapAngle(double a_rad);
 /// singular.
 Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& T_CD, const Eigen::Matrix3d& T_BD);
 
+/// A limit on the angle between the thrust direction the RCS turns the vehicle to and the
+/// air-relative velocity, while the air still matters: the slv2 and slv1 airframes are
+/// statically unstable, and a vacuum-optimal steering command tens of degrees off the
+/// velocity at stage-2 ignition (q-bar 8-27 kPa) makes the aerodynamic moment exceed the RCS's
+/// (docs/deviations.md 34). Guidance's own solution is not changed; only the direction the
+/// attitude control flies to is held inside the cone, which falls as q-bar falls.
+/// The cone has two tiers: while q-bar >= qbar_high_pa (where the air can overpower the RCS)
+/// the angle is at most min(alpha_max, qbar_alpha_max / q-bar); below it, down to the release
+/// q-bar, at most alpha_max_low (inside the aero tables, whose coefficients are held beyond
+/// their last alpha); below the release q-bar the command is guidance's own.
+struct AeroSteeringLimit {
+  bool enabled = false;
+  double qbar_alpha_max_pa_rad = 0.0;  ///< largest q-bar x angle above qbar_high_pa (Pa rad)
+  double alpha_max_rad = 0.0;          ///< largest angle above qbar_high_pa
+  double qbar_high_pa = 0.0;
+  double alpha_max_low_rad = 0.0;  ///< largest angle from release_qbar_pa to qbar_high_pa
+  double release_qbar_pa = 0.0;    ///< at and below this q-bar the command is guidance's
+};
+
+/// The largest angle (rad) between thrust direction and air-relative velocity the limit
+/// allows at dynamic pressure qbar_pa; pi (no limit) at or below the release q-bar or when
+/// the limit is off.
+double AllowedAeroAngle(const AeroSteeringLimit& limit, double qbar_pa);
+
+/// The unit direction u turned, in the plane of u and v, toward v until the angle between
+/// them is at most max_angle_rad; u itself when it is within already or v is zero.
+Eigen::Vector3d LimitAngleToward(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                                 double max_angle_rad);
+
 /// Which switching-error law the RCS flies.
 enum class RcsErrorLaw {
   kOff,              ///< no error on any axis (the triggers release)

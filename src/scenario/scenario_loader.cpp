@@ -403,7 +403,7 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
 void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
-             "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s"});
+             "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit"});
     r.Finish();
     return;
   }
@@ -451,6 +451,26 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
                                      Range{0, 10, true, false, "rad/s"});
   l.settle_cycles = static_cast<int>(r.Integer("settle_cycles", l.settle_cycles, 0, 10000));
   l.freeze_tgo_s = r.Number("freeze_tgo_s", l.freeze_tgo_s, Between(0, 1000, "s"));
+  if (r.Has("aero_steering_limit")) {
+    // The attitude control's cone about the air-relative velocity (gnc/attitude_control.hpp).
+    MapReader a = r.Map("aero_steering_limit");
+    auto& lim = g.aero_limit;
+    lim.enabled = true;
+    lim.qbar_alpha_max_pa_rad =
+        a.Number("qbar_alpha_max_kpa_deg", 150.0, Range{0.0, 1e5, true, false, "kPa deg"}) * 1e3 *
+        kDegToRad;
+    lim.alpha_max_rad =
+        a.Number("alpha_max_deg", 18.0, Range{0.0, 90.0, true, false, "deg"}) * kDegToRad;
+    lim.qbar_high_pa = a.Number("qbar_high_pa", 1000.0, Between(0.0, 1e6, "Pa"));
+    lim.alpha_max_low_rad =
+        a.Number("alpha_max_low_deg", 27.0, Range{0.0, 90.0, true, false, "deg"}) * kDegToRad;
+    lim.release_qbar_pa = a.Number("release_qbar_pa", 100.0, Between(0.0, 1e6, "Pa"));
+    if (lim.release_qbar_pa > lim.qbar_high_pa) {
+      a.Fail("release_qbar_pa", fmt::format("{} Pa is above qbar_high_pa = {} Pa",
+                                            lim.release_qbar_pa, lim.qbar_high_pa));
+    }
+    a.Finish();
+  }
   r.Finish();
 }
 

@@ -9,6 +9,7 @@
 #include "dynamics/plant.hpp"
 #include "env/turbulence.hpp"
 #include "frames/rotations.hpp"
+#include "gnc/attitude_control.hpp"
 #include "gnc/autopilot.hpp"
 #include "gnc/gps.hpp"
 #include "gnc/ins.hpp"
@@ -56,6 +57,9 @@ struct GuidanceParams {
   bool configured = false;
   core::SimTime period = core::SimTime::FromMicroseconds(10000);
   gnc::LtgParams ltg;
+  /// The attitude control's limit on the thrust direction's angle from the air-relative
+  /// velocity (guidance.aero_steering_limit).
+  gnc::AeroSteeringLimit aero_limit;
 };
 
 /// Navigation: the INS, corrected by the GPS filter and the star tracker. Guidance, the

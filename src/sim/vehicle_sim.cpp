@@ -354,8 +354,14 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
   in.attitude_cmd = mode_.attitude_cmd;
   in.lead_time_s = mode_.rcs_lead_time_s;
   if (law == gnc::RcsErrorLaw::kThrustDirection) {
-    // The steering law evaluated at this tick.
+    // The steering law evaluated at this tick, held inside the aerodynamic cone (the air data
+    // are the truth, as for the autopilot).
     in.u_B = nav_.T_BI * gnc::SteeringLaw(*steering_, (time_ - guidance_start_).Seconds());
+    const gnc::AeroSteeringLimit& limit = scenario_.guidance.aero_limit;
+    if (limit.enabled) {
+      in.u_B = gnc::LimitAngleToward(in.u_B, e.air_data.v_BA_B,
+                                     gnc::AllowedAeroAngle(limit, e.air_data.qbar_pa));
+    }
   }
   gnc::RcsParams rcs;
   rcs.trigger = mode_.rcs_trigger;

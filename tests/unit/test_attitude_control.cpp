@@ -76,5 +76,41 @@ TEST(AttitudeControl, ThrustDirectionTurnsBodyXOntoTheCommand) {
   ExpectNear(RcsSwitchingErrors(RcsErrorLaw::kThrustDirection, in), -0.5 * in.w_BI_B);
 }
 
+// The cone about the air-relative velocity: a direction outside it is turned, in the plane of
+// the two, onto its edge (closed form: angle(result, v) = limit, result in span(u, v), unit);
+// one inside is left alone.
+TEST(AeroSteeringLimit, TurnsADirectionOntoTheConeInTheirPlane) {
+  const double deg = std::numbers::pi / 180.0;
+  const Eigen::Vector3d v(200.0, 30.0, -40.0);
+  const Eigen::Vector3d u = Eigen::Vector3d(0.2, -1.0, 0.7).normalized();
+  const Eigen::Vector3d r = LimitAngleToward(u, v, 15.0 * deg);
+  EXPECT_NEAR(r.norm(), 1.0, 1e-15);
+  EXPECT_NEAR(std::acos(r.dot(v.normalized())), 15.0 * deg, 1e-12);
+  EXPECT_NEAR(r.dot(u.cross(v).normalized()), 0.0, 1e-15);  // in the plane of u and v
+  EXPECT_GT(r.dot(u), v.normalized().dot(u));               // on u's side of v
+  const Eigen::Vector3d inside = (v.normalized() + 0.1 * Eigen::Vector3d::UnitZ()).normalized();
+  EXPECT_EQ(LimitAngleToward(inside, v, 15.0 * deg), inside);
+  // Opposite to v: any edge of the cone.
+  const Eigen::Vector3d back = LimitAngleToward(-v.normalized(), v, 15.0 * deg);
+  EXPECT_NEAR(std::acos(back.dot(v.normalized())), 15.0 * deg, 1e-12);
+  EXPECT_EQ(LimitAngleToward(u, Eigen::Vector3d::Zero(), 15.0 * deg), u);  // no air speed
+}
+
+TEST(AeroSteeringLimit, AllowedAngleByDynamicPressure) {
+  const double deg = std::numbers::pi / 180.0;
+  AeroSteeringLimit l;
+  EXPECT_EQ(AllowedAeroAngle(l, 5e4), std::numbers::pi);  // off
+  l.enabled = true;
+  l.qbar_alpha_max_pa_rad = 150e3 * deg;
+  l.alpha_max_rad = 18.0 * deg;
+  l.qbar_high_pa = 1000.0;
+  l.alpha_max_low_rad = 27.0 * deg;
+  l.release_qbar_pa = 100.0;
+  EXPECT_DOUBLE_EQ(AllowedAeroAngle(l, 30e3), 5.0 * deg);    // 150 kPa deg / 30 kPa
+  EXPECT_DOUBLE_EQ(AllowedAeroAngle(l, 5e3), 18.0 * deg);    // the angle limit
+  EXPECT_DOUBLE_EQ(AllowedAeroAngle(l, 999.0), 27.0 * deg);  // the low tier
+  EXPECT_EQ(AllowedAeroAngle(l, 100.0), std::numbers::pi);   // released
+}
+
 }  // namespace
 }  // namespace rocket6::gnc

@@ -105,7 +105,7 @@ TEST(CadacInputDeck, InsertionDeckAsShippedFliesItsNativeTwin) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
   const CadacDeck imported = ImportCadacDeck(deck, Options());
   const std::string& yaml = imported.vehicles.at(0).yaml;
-  EXPECT_NE(yaml.find("ancomx -0.15 g is REPLACED by -0.32 g"), std::string::npos);
+  EXPECT_NE(yaml.find("ancomx -0.15 g is REPLACED by -0.38 g"), std::string::npos);
   EXPECT_NE(yaml.find("docs/deviations.md 24"), std::string::npos);
   EXPECT_NE(yaml.find("docs/deviations.md 23"), std::string::npos);
   EXPECT_NE(yaml.find("model: us76"), std::string::npos);
