@@ -100,13 +100,7 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
   c.resume = opt.resume;
   c.trace_runs = opt.traces;
   c.show_progress = !opt.quiet;
-  if (!loaded.vehicles[0].translation.empty()) {
-    // A deck's campaign keeps the scenario it flies beside its results.
-    std::filesystem::create_directories(c.out_dir);
-    rocket6::config::WriteTextFile(
-        (std::filesystem::path(c.out_dir) / "imported_scenario.yaml").string(),
-        loaded.vehicles[0].translation);
-  }
+  c.spec.translation = loaded.vehicles[0].translation;
   const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
   if (!opt.quiet) rocket6::mc::PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
   return 0;
@@ -134,19 +128,15 @@ int Run(const RunOptions& opt) {
     return Campaign(mc, loaded);
   }
   // Without --mc-run and --seed, the dispersed values take their means.
-  std::optional<uint64_t> run_seed;
-  if (replay) {
-    run_seed =
-        rocket6::runner::RunSeed(opt.seed.value_or(loaded.master_seed), opt.mc_run.value_or(0));
-  }
+  const std::optional<uint64_t> run_seed =
+      rocket6::runner::ReplaySeed(loaded, opt.mc_run, opt.seed);
   std::vector<rocket6::scenario::LoadedScenario> runs;
   for (const auto& v : loaded.vehicles) runs.push_back(v.scenario.Sample(run_seed));
   int status = 0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const auto& vehicle = loaded.vehicles[k];
     rocket6::runner::RunDirectory out;
-    out.dir = runs.size() == 1 ? out_dir : (std::filesystem::path(out_dir) / vehicle.name).string();
-    out.translation = vehicle.translation;
+    out.dir = rocket6::runner::VehicleDirectory(loaded, k, out_dir);
+    out.translation = loaded.vehicles[k].translation;
     out.mc_run = opt.mc_run;
     out.master_seed = opt.seed;
     const rocket6::runner::Flight f = rocket6::runner::FlyToDirectory(std::move(runs[k]), out);
@@ -173,17 +163,9 @@ int ImportCadac(const ImportOptions& opt) {
                                     "not a CADAC input deck (expected a .asc file or one whose "
                                     "first word is TITLE)");
   }
-  const std::filesystem::path out(opt.out);
-  const std::size_t n = loaded.vehicles.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    std::filesystem::path file = out;
-    if (n > 1) {
-      file = out.parent_path() /
-             fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
-    }
-    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-    rocket6::config::WriteTextFile(file.string(), loaded.vehicles[k].translation);
-    fmt::print("rocket6: wrote {} (vehicle {} of {})\n", file.string(), k + 1, opt.deck);
+  const std::vector<std::string> files = rocket6::runner::WriteTranslations(loaded, opt.out);
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    fmt::print("rocket6: wrote {} (vehicle {} of {})\n", files[k], k + 1, opt.deck);
   }
   if (loaded.monte_runs > 1) {
     fmt::print("rocket6: the deck asks for MONTE {} {}: rocket6 mc SCENARIO --runs {}\n",

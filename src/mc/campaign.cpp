@@ -281,6 +281,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
   nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads);
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");
+  if (!spec.translation.empty()) {
+    config::WriteFileAtomically((dir / "imported_scenario.yaml").string(), spec.translation);
+  }
   config::WriteFileAtomically((dir / "scenario_effective.yaml").string(),
                               scenario::EmitYaml(nominal.effective));
 

@@ -19,6 +19,8 @@ struct CampaignSpec {
   const scenario::ScenarioTemplate* scenario = nullptr;  ///< outlives the campaign
   std::string scenario_file;           ///< the scenario's file, for campaign.json and messages
   std::vector<std::string> overrides;  ///< its --set options, for campaign.json and --resume
+  /// A deck's translation, kept beside the results as imported_scenario.yaml; may be empty.
+  std::string translation;
   uint64_t master_seed = 1;
   int64_t runs = 0;
 };

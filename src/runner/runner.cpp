@@ -1,5 +1,7 @@
 #include "runner/runner.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -43,6 +45,34 @@ Loaded Load(const Source& source) {
 
 uint64_t RunSeed(uint64_t master_seed, int64_t index) {
   return core::MixSeed(master_seed, static_cast<uint64_t>(index));
+}
+
+std::optional<uint64_t> ReplaySeed(const Loaded& loaded, std::optional<int64_t> mc_run,
+                                   std::optional<uint64_t> master_seed) {
+  if (!mc_run && !master_seed) return std::nullopt;
+  return RunSeed(master_seed.value_or(loaded.master_seed), mc_run.value_or(0));
+}
+
+std::string VehicleDirectory(const Loaded& loaded, std::size_t k, const std::string& dir) {
+  if (loaded.vehicles.size() == 1) return dir;
+  return (fs::path(dir) / loaded.vehicles.at(k).name).string();
+}
+
+std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file) {
+  const fs::path out(file);
+  const std::size_t n = loaded.vehicles.size();
+  std::vector<std::string> written;
+  for (std::size_t k = 0; k < n; ++k) {
+    fs::path f = out;
+    if (n > 1) {
+      f = out.parent_path() /
+          fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
+    }
+    if (f.has_parent_path()) fs::create_directories(f.parent_path());
+    config::WriteTextFile(f.string(), loaded.vehicles[k].translation);
+    written.push_back(f.string());
+  }
+  return written;
 }
 
 Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder) {

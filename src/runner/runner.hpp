@@ -51,6 +51,21 @@ Loaded Load(const Source& source);
 /// The seed of run `index` of a campaign of master seed `master_seed`.
 uint64_t RunSeed(uint64_t master_seed, int64_t index);
 
+/// The run seed of a replayed campaign run: run `mc_run` (default 0) of master seed
+/// `master_seed` (default: the source's), or none (every distribution at its mean) when
+/// neither is given.
+std::optional<uint64_t> ReplaySeed(const Loaded& loaded, std::optional<int64_t> mc_run,
+                                   std::optional<uint64_t> master_seed);
+
+/// Where vehicle k of a source writes its run: `dir` itself for a single vehicle, else
+/// dir/<vehicle name>.
+std::string VehicleDirectory(const Loaded& loaded, std::size_t k, const std::string& dir);
+
+/// Writes the scenario text of each vehicle of a translated deck: to `file` for one vehicle,
+/// to FILE_1.yaml, FILE_2.yaml, ... beside it for several (directories created). Returns the
+/// files written, in vehicle order.
+std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file);
+
 /// One run flown to its end: the run as sampled, its simulation, and its wall time.
 struct Flight {
   std::unique_ptr<const scenario::LoadedScenario> run;  ///< the simulation refers to it
