@@ -27,6 +27,7 @@ add_executable(rocket6_unit_tests
   unit/test_cadac_deck.cpp
   unit/test_shortcuts.cpp
   unit/test_runner.cpp
+  unit/test_envelope.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
