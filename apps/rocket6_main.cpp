@@ -23,6 +23,8 @@ namespace {
 
 constexpr int kExitInputError = 2;
 constexpr int kExitRunFailed = 3;
+// run's target_not_reached (4) and envelope_exceeded (5): output::ExitStatusOf.
+constexpr int kExitSomeRunsNotCompleted = 6;  ///< mc: a run's status was not completed
 
 // A message as one line: a line break or other control character from the input (a quoted
 // key may hold one) is shown escaped, so that every error is exactly one line.
@@ -109,6 +111,12 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
   }
   const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
   if (!opt.quiet) rocket6::mc::PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
+  const auto not_completed = r.statistics["failed"].get<int64_t>();
+  if (not_completed > 0) {
+    fmt::print(stderr, "rocket6 mc: {} of {} runs did not complete (statistics.json by_status)\n",
+               not_completed, r.runs);
+    return kExitSomeRunsNotCompleted;
+  }
   return 0;
 }
 
@@ -151,10 +159,19 @@ int Run(const RunOptions& opt) {
     out.master_seed = opt.seed;
     const rocket6::runner::Flight f = rocket6::runner::FlyToDirectory(std::move(runs[k]), out);
     if (!opt.quiet) rocket6::runner::PrintRunSummary(stdout, f, out.dir);
+    for (const auto& w : f.sim->warnings()) fmt::print(stderr, "rocket6: warning: {}\n", w);
+    // One line for an outcome other than completed. With several vehicles the exit status is
+    // failed (3) if any failed, else the highest of the others (4 target_not_reached,
+    // 5 envelope_exceeded).
+    const rocket6::output::RunOutcome o = f.record.outcome;
     if (f.sim->status() == rocket6::sim::RunStatus::kFailed) {
       fmt::print(stderr, "rocket6: run failed: {}\n", f.sim->failure_reason());
-      status = kExitRunFailed;
+    } else if (o != rocket6::output::RunOutcome::kCompleted) {
+      fmt::print(stderr, "rocket6: {}: {}\n", rocket6::output::OutcomeName(o), f.record.reason);
     }
+    const int code = rocket6::output::ExitStatusOf(o);
+    if (status != kExitRunFailed && code > status) status = code;
+    if (code == kExitRunFailed) status = kExitRunFailed;
   }
   return status;
 }
@@ -216,7 +233,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "rocket6: six-degree-of-freedom simulation of a three-stage solid booster's ascent to "
       "orbit.\nExit status: 0 success, 2 bad input (one message naming file:line:column and key), "
-      "3 run failed, 1 other error."};
+      "3 run failed (non-finite state), 4 target not reached (no cut-off), 5 envelope exceeded, "
+      "6 (mc) some runs did not complete, 1 other error."};
   app.require_subcommand(1);
 
   RunOptions run;

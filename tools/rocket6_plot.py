@@ -5,7 +5,8 @@ Run with Debian's /usr/bin/python3 (it sees python3-matplotlib). Reads RUN_DIR/t
 and, when present, the event times of RUN_DIR/summary.json (drawn as dotted lines).
 
 A campaign directory of 'rocket6 mc' (it holds runs.csv) gets instead, as the paper's Fig. 10,
-DIR/insertion_errors.png: speed error against radius ("range") error of the completed runs with
+DIR/insertion_errors.png: speed error against radius ("range") error of the runs that reached an
+insertion (completed or envelope_exceeded, the runs statistics.json summarizes) with
 the 50 % error ellipse of statistics.json, and the histogram of flight path angle error; and
 DIR/traces.png: altitude and inertial speed against time of the runs kept in DIR/traces/.
 """
@@ -92,10 +93,12 @@ def plot_campaign(run_dir):
     if os.path.isfile(campaign_path):
         with open(campaign_path) as f:
             name = json.load(f).get("scenario_name", name)
-    done = [r for r in rows if r["status"] == "completed"]
+    # The runs statistics.json's insertion statistics are over (insertion_statistics_over).
+    inserted = stats.get("insertion_statistics_over", ["completed", "envelope_exceeded"])
+    done = [r for r in rows if r["status"] in inserted]
     failed = len(rows) - len(done)
     if not done:
-        print(f"rocket6 plot: {run_dir}: no completed run to plot", file=sys.stderr)
+        print(f"rocket6 plot: {run_dir}: no run with an insertion to plot", file=sys.stderr)
         return 2
     dr = [float(r["radius_error_m"]) for r in done]
     dv = [float(r["speed_error_mps"]) for r in done]
@@ -127,7 +130,7 @@ def plot_campaign(run_dir):
     ax2.set_ylabel("runs")
     ax2.set_title(f"flight path angle {label('flight_path_angle_error_deg', 'deg')}", fontsize=10)
     ax2.grid(True, linewidth=0.3)
-    failed_text = f", {failed} failed" if failed else ""
+    failed_text = f", {failed} without an insertion" if failed else ""
     fig.suptitle(f"{name}: insertion errors at BECO, {len(rows)} runs{failed_text}", fontsize=12)
     fig.tight_layout()
     out = os.path.join(run_dir, "insertion_errors.png")

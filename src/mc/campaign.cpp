@@ -181,17 +181,40 @@ nlohmann::json CampaignStatistics(const RunTable& table) {
   nlohmann::json j;
   const int status = table.Column("status");
   ROCKET6_CHECK(status >= 0);
+  // The insertion statistics are over the runs that reached an insertion: completed, and
+  // envelope_exceeded (inserted, but outside the envelope: by_status and envelope say how many).
   std::vector<std::size_t> completed;
+  int64_t completed_count = 0;
   std::map<std::string, int64_t> by_status;
+  const int exceeded = table.Column("envelope_exceeded");
+  std::map<std::string, int64_t> by_limit;
+  int64_t outside = 0;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::string& s = table.rows[i][static_cast<std::size_t>(status)];
     ++by_status[s];
-    if (s == output::OutcomeName(output::RunOutcome::kCompleted)) completed.push_back(i);
+    const bool ok = s == output::OutcomeName(output::RunOutcome::kCompleted);
+    completed_count += ok ? 1 : 0;
+    if (ok || s == output::OutcomeName(output::RunOutcome::kEnvelopeExceeded)) {
+      completed.push_back(i);
+    }
+    if (exceeded >= 0) {
+      const std::string& names = table.rows[i][static_cast<std::size_t>(exceeded)];
+      if (!names.empty()) ++outside;
+      std::size_t start = 0;
+      while (start < names.size()) {
+        const std::size_t end = std::min(names.find(';', start), names.size());
+        ++by_limit[names.substr(start, end - start)];
+        start = end + 1;
+      }
+    }
   }
   j["runs"] = table.rows.size();
-  j["completed"] = completed.size();
-  j["failed"] = table.rows.size() - completed.size();
+  j["completed"] = completed_count;
+  j["failed"] = static_cast<int64_t>(table.rows.size()) - completed_count;
   j["by_status"] = by_status;
+  j["insertion_statistics_over"] = {"completed", "envelope_exceeded"};
+  // Runs that left the envelope (whatever their status), in all and per limit.
+  j["envelope_exceeded"] = {{"runs", outside}, {"by_limit", by_limit}};
   nlohmann::json metrics = nlohmann::json::object();
   std::vector<std::string> names(std::begin(kMetrics), std::end(kMetrics));
   // Navigation errors at insertion, when the runs have them.
@@ -366,8 +389,12 @@ void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const Campai
   fmt::print(out,
              "rocket6 mc: {} runs of {} (master seed {}), {} flown now on {} threads in {:.1f} s\n",
              r.runs, spec.scenario_file, spec.master_seed, r.ran, r.threads, r.wall_time_s);
-  fmt::print(out, "  completed {}, failed {}\n", st["completed"].get<int64_t>(),
+  fmt::print(out, "  completed {}, not completed {}:", st["completed"].get<int64_t>(),
              st["failed"].get<int64_t>());
+  for (const auto& [status, n] : st["by_status"].items()) {
+    fmt::print(out, " {} {}", status, n.get<int64_t>());
+  }
+  fmt::print(out, "; outside the envelope {}\n", st["envelope_exceeded"]["runs"].get<int64_t>());
   for (const char* name : kMetrics) {
     const auto& m = st["metrics"][name];
     if (m["mean"].is_null()) continue;

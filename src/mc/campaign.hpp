@@ -57,10 +57,10 @@ CampaignResult RunCampaign(const CampaignOptions& options);
 void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const CampaignResult& result,
                           const std::string& out_dir);
 
-/// statistics.json: over the completed runs, count, mean, sigma (n - 1), min, max,
-/// percentiles 5/50/95 and 95 % confidence intervals of mean and sigma of the BECO time and
-/// each insertion error; the 50 % error ellipse of (radius error, speed error); the number
-/// of runs that did not complete, by status.
+/// statistics.json: over the runs that reached an insertion (completed, envelope_exceeded),
+/// count, mean, sigma (n - 1), min, max, percentiles 5/50/95 and 95 % confidence intervals of
+/// mean and sigma of the BECO time and each insertion error; the 50 % error ellipse of (radius
+/// error, speed error); every run by status; the runs outside the envelope, in all and per limit.
 nlohmann::json CampaignStatistics(const RunTable& table);
 
 }  // namespace rocket6::mc

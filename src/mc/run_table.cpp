@@ -26,7 +26,7 @@ std::string CleanReason(std::string s) {
 }  // namespace
 
 std::vector<std::string> RunTableColumns(const std::vector<std::string>& dispersed_keys) {
-  std::vector<std::string> c = {"run", "seed", "status", "reason"};
+  std::vector<std::string> c = {"run", "seed", "status", "reason", "envelope_exceeded"};
   for (const auto& f : output::kResultFields) {
     if (f.runs_column != nullptr) c.emplace_back(f.runs_column);
   }
@@ -40,8 +40,9 @@ std::string RunTableHeader(const std::vector<std::string>& dispersed_keys) {
 
 std::string RunTableRow(const output::RunRecord& r,
                         const std::vector<std::string>& dispersed_keys) {
-  std::vector<std::string> cells = {fmt::format("{}", r.index), fmt::format("{}", r.seed),
-                                    output::OutcomeName(r.outcome), CleanReason(r.reason)};
+  std::vector<std::string> cells = {
+      fmt::format("{}", r.index), fmt::format("{}", r.seed), output::OutcomeName(r.outcome),
+      CleanReason(r.reason), r.envelope ? output::ExceededNames(*r.envelope) : std::string()};
   for (const auto& f : output::kResultFields) {
     if (f.runs_column != nullptr) cells.push_back(Format(f.value(r)));
   }

@@ -10,7 +10,8 @@
 
 namespace rocket6::mc {
 
-/// The runs.csv columns: run, seed, status, reason, the result columns (output::kResultFields
+/// The runs.csv columns: run, seed, status, reason, envelope_exceeded (the exceeded limits'
+/// names joined by ';'), the result columns (output::kResultFields
 /// with a runs.csv column), then one column per
 /// dispersed key path, in the order given.
 std::vector<std::string> RunTableColumns(const std::vector<std::string>& dispersed_keys);

@@ -14,7 +14,25 @@ std::optional<double> Final(const RunRecord& r) {
   return r.*kField;
 }
 
+template <double sim::Insertion::*kField>
+std::optional<double> Shortfall(const RunRecord& r) {
+  if (!r.shortfall) return std::nullopt;
+  return (*r.shortfall).*kField;
+}
+
+template <sim::EnvelopePeak sim::EnvelopeReport::*kPeak>
+std::optional<double> Peak(const RunRecord& r) {
+  if (!r.envelope) return std::nullopt;
+  return ((*r.envelope).*kPeak).value;
+}
+
+std::optional<double> AlphaOutsideTables(const RunRecord& r) {
+  if (!r.envelope) return std::nullopt;
+  return r.envelope->alpha_outside_tables_s;
+}
+
 using In = sim::Insertion;
+using Env = sim::EnvelopeReport;
 using sim::Observation;
 
 }  // namespace
@@ -105,7 +123,7 @@ const std::array<Column, 83> kTrajectoryColumns = {{
     {"star_fixes", &Observation::star_fixes},
 }};
 
-const std::array<ResultField, 20> kResultFields = {{
+const std::array<ResultField, 32> kResultFields = {{
     {"beco_time_s", "beco_time_s", Insertion<&In::time_s>},
     {nullptr, "radius_m", Insertion<&In::radius_m>},
     {nullptr, "inertial_speed_mps", Insertion<&In::inertial_speed_mps>},
@@ -132,6 +150,22 @@ const std::array<ResultField, 20> kResultFields = {{
     {"nav_tilt_error_mrad", "navigation.tilt_error_mrad", Insertion<&In::nav_tilt_error_mrad>},
     {nullptr, "navigation.gps_position_sigma_m", Insertion<&In::gps_position_sigma_m>},
     {nullptr, "navigation.gps_velocity_sigma_mps", Insertion<&In::gps_velocity_sigma_mps>},
+    // target_not_reached: what was still missing at the last stage's burn-out (desired minus
+    // achieved).
+    {"shortfall_radius_m", nullptr, Shortfall<&In::radius_error_m>},
+    {"shortfall_speed_mps", nullptr, Shortfall<&In::speed_error_mps>},
+    {"shortfall_flight_path_angle_deg", nullptr, Shortfall<&In::flight_path_angle_error_deg>},
+    // The flight envelope's peaks over the whole run (summary.json's "envelope" has them with
+    // their times).
+    {"max_alpha_total_deg", nullptr, Peak<&Env::alpha_total_deg>},
+    {"max_alpha_total_high_qbar_deg", nullptr, Peak<&Env::alpha_total_high_qbar_deg>},
+    {"max_beta_deg", nullptr, Peak<&Env::beta_deg>},
+    {"max_qbar_alpha_kpa_deg", nullptr, Peak<&Env::qbar_alpha_kpadeg>},
+    {"max_normal_load_g", nullptr, Peak<&Env::normal_load_g>},
+    {"max_lateral_load_g", nullptr, Peak<&Env::lateral_load_g>},
+    {"max_body_rate_degps", nullptr, Peak<&Env::body_rate_degps>},
+    {"max_qbar_pa", nullptr, Peak<&Env::qbar_pa>},
+    {"alpha_outside_tables_s", nullptr, AlphaOutsideTables},
 }};
 
 }  // namespace rocket6::output

@@ -30,6 +30,6 @@ struct ResultField {
 };
 
 /// In runs.csv's column order (summary.json's keys are sorted by name).
-extern const std::array<ResultField, 20> kResultFields;
+extern const std::array<ResultField, 32> kResultFields;
 
 }  // namespace rocket6::output

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "output/fields.hpp"
 
 namespace rocket6::output {
@@ -150,21 +151,60 @@ long PeakResidentKib() {
   return kib;
 }
 
+namespace {
+
+nlohmann::json PeakJson(const sim::EnvelopePeak& p) {
+  return {{"value", p.value}, {"time_s", p.time_s}};
+}
+
+nlohmann::json OptionalJson(const std::optional<double>& v, double scale) {
+  return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json EnvelopeJson(const sim::EnvelopeLimits& l, const sim::EnvelopeReport& e) {
+  nlohmann::json j;
+  j["max"] = {{"alpha_total_deg", PeakJson(e.alpha_total_deg)},
+              {"alpha_total_high_qbar_deg", PeakJson(e.alpha_total_high_qbar_deg)},
+              {"beta_deg", PeakJson(e.beta_deg)},
+              {"qbar_alpha_kpa_deg", PeakJson(e.qbar_alpha_kpadeg)},
+              {"normal_load_g", PeakJson(e.normal_load_g)},
+              {"lateral_load_g", PeakJson(e.lateral_load_g)},
+              {"body_rate_degps", PeakJson(e.body_rate_degps)},
+              {"qbar_pa", PeakJson(e.qbar_pa)}};
+  j["alpha_outside_tables_s"] = e.alpha_outside_tables_s;
+  j["table_lookups_outside_data"] = {{"alpha_steps", e.alpha_outside_table_steps},
+                                     {"alpha_s", e.alpha_outside_table_any_qbar_s},
+                                     {"mach_steps", e.mach_outside_table_steps},
+                                     {"mach_s", e.mach_outside_table_s}};
+  j["limits"] = {
+      {"alpha_limit_deg", OptionalJson(l.alpha_total_max_rad, core::kRadToDeg)},
+      {"alpha_limit_min_qbar_pa", l.alpha_qbar_threshold_pa},
+      {"qbar_alpha_limit_kpa_deg", OptionalJson(l.qbar_alpha_max_parad, 1e-3 * core::kRadToDeg)},
+      {"load_limit_g", OptionalJson(l.load_factor_max_g, 1.0)},
+      {"body_rate_limit_degps", OptionalJson(l.body_rate_max_radps, core::kRadToDeg)},
+      {"table_range_min_qbar_pa", l.table_qbar_threshold_pa}};
+  j["exceeded"] = nlohmann::json::array();
+  for (const auto& x : e.exceeded) {
+    j["exceeded"].push_back({{"limit", sim::EnvelopeLimitName(x.limit)},
+                             {"first_time_s", x.first_time_s},
+                             {"worst", x.worst},
+                             {"limit_value", x.limit_value}});
+  }
+  return j;
+}
+
 nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim& sim,
                            const RunRecord& record, double wall_time_s) {
   nlohmann::json j;
   j["scenario"] = scenario.name;
-  switch (sim.status()) {
-    case sim::RunStatus::kCompleted:
-      j["status"] = "completed";
-      break;
-    case sim::RunStatus::kFailed:
-      j["status"] = "failed";
-      j["failure_reason"] = sim.failure_reason();
-      break;
-    case sim::RunStatus::kRunning:
-      j["status"] = "running";
-      break;
+  // The run's outcome (RunRecord: failed, target_not_reached, envelope_exceeded, completed).
+  j["status"] = OutcomeName(record.outcome);
+  if (sim.status() == sim::RunStatus::kFailed) {
+    j["failure_reason"] = sim.failure_reason();
+  } else if (!record.reason.empty()) {
+    j["reason"] = record.reason;
   }
   j["wall_time_s"] = wall_time_s;
   j["peak_rss_kib"] = PeakResidentKib();
@@ -172,8 +212,11 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   j["step_s"] = scenario.run.step.Seconds();
   j["events"] = nlohmann::json::array();
   for (const auto& e : sim.events()) {
-    j["events"].push_back({{"name", e.name}, {"time_s", e.time_s}});
+    nlohmann::json ev = {{"name", e.name}, {"time_s", e.time_s}};
+    if (e.fuel_left_kg) ev["fuel_left_kg"] = *e.fuel_left_kg;
+    j["events"].push_back(ev);
   }
+  j["warnings"] = sim.warnings();
   if (record.insertion) {
     nlohmann::json in = nlohmann::json::object();
     nlohmann::json nav = nlohmann::json::object();
@@ -191,7 +234,20 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
     j["insertion"] = in;
   } else if (scenario.guidance.configured) {
     j["insertion"] = nullptr;  // guidance never cut the engine off
+    if (const auto& sf = record.shortfall) {
+      // What was still missing at the last stage's burn-out: desired minus achieved.
+      j["shortfall"] = {{"time_s", sf->time_s},
+                        {"radius_m", sf->radius_error_m},
+                        {"inertial_speed_mps", sf->speed_error_mps},
+                        {"flight_path_angle_deg", sf->flight_path_angle_error_deg},
+                        {"achieved_radius_m", sf->radius_m},
+                        {"achieved_inertial_speed_mps", sf->inertial_speed_mps},
+                        {"achieved_flight_path_angle_deg", sf->flight_path_angle_deg}};
+    } else {
+      j["shortfall"] = nullptr;
+    }
   }
+  if (record.envelope) j["envelope"] = EnvelopeJson(scenario.envelope, *record.envelope);
   // Navigation over the run: the sensors' work and the INS error at the end.
   j["navigation"] = {{"ins", scenario.navigation.ins.ideal ? "ideal" : "errors"},
                      {"gps_updates", sim.gps() ? sim.gps()->updates() : 0},

@@ -65,6 +65,11 @@ class CsvTrajectoryWriter : public sim::Recorder {
   std::thread writer_;
 };
 
+/// summary.json's "envelope": peaks with their times (output units: deg, kPa deg, g, deg/s,
+/// Pa), the time outside the aero tables, the table look-ups outside their data, the limits
+/// (null where not checked) and the limits exceeded.
+nlohmann::json EnvelopeJson(const sim::EnvelopeLimits& limits, const sim::EnvelopeReport& e);
+
 /// summary.json content: status, events, the insertion (of `record`, kResultFields), the
 /// final state, wall time.
 nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim& sim,

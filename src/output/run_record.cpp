@@ -10,8 +10,10 @@ const char* OutcomeName(RunOutcome o) {
   switch (o) {
     case RunOutcome::kCompleted:
       return "completed";
-    case RunOutcome::kNoBeco:
-      return "no_beco";
+    case RunOutcome::kTargetNotReached:
+      return "target_not_reached";
+    case RunOutcome::kEnvelopeExceeded:
+      return "envelope_exceeded";
     case RunOutcome::kFailed:
       return "failed";
     case RunOutcome::kInvalidDraw:
@@ -22,8 +24,53 @@ const char* OutcomeName(RunOutcome o) {
   return "error";
 }
 
+int ExitStatusOf(RunOutcome o) {
+  switch (o) {
+    case RunOutcome::kCompleted:
+      return 0;
+    case RunOutcome::kFailed:
+      return 3;
+    case RunOutcome::kTargetNotReached:
+      return 4;
+    case RunOutcome::kEnvelopeExceeded:
+      return 5;
+    case RunOutcome::kInvalidDraw:
+      return 2;
+    case RunOutcome::kError:
+      return 1;
+  }
+  return 1;
+}
+
+std::string ExceededNames(const sim::EnvelopeReport& e) {
+  std::string s;
+  for (const auto& x : e.exceeded) {
+    if (!s.empty()) s += ';';
+    s += sim::EnvelopeLimitName(x.limit);
+  }
+  return s;
+}
+
+namespace {
+
+// The envelope's verdict on a run that otherwise completed.
+void CheckEnvelope(const sim::EnvelopeReport& e, RunRecord& r) {
+  if (e.exceeded.empty()) return;
+  r.outcome = RunOutcome::kEnvelopeExceeded;
+  std::string why;
+  for (const auto& x : e.exceeded) {
+    if (!why.empty()) why += "; ";
+    why += fmt::format("{} {:.4g} > {:.4g} first at t = {:.3f} s", sim::EnvelopeLimitName(x.limit),
+                       x.worst, x.limit_value, x.first_time_s);
+  }
+  r.reason = "left the flight envelope: " + why;
+}
+
+}  // namespace
+
 void RecordOutcome(const sim::Scenario& scenario, const sim::VehicleSim& sim, RunRecord& r) {
   const sim::Observation o = sim.Observe();
+  r.envelope = sim.envelope().Report();
   r.final_radius_m = o.dbi_m;
   r.final_speed_mps = o.dvbi_mps;
   r.final_fpa_deg = o.fpa_inertial_deg;
@@ -41,14 +88,24 @@ void RecordOutcome(const sim::Scenario& scenario, const sim::VehicleSim& sim, Ru
                         std::isfinite(in->flight_path_angle_error_deg);
     r.outcome = finite ? RunOutcome::kCompleted : RunOutcome::kFailed;
     if (!finite) r.reason = "non-finite insertion errors";
+    if (finite) CheckEnvelope(*r.envelope, r);
     return;
   }
   if (scenario.guidance.configured) {
-    r.outcome = RunOutcome::kNoBeco;
-    r.reason = fmt::format("no boost engine cut-off by the end of the run at t = {} s", o.time_s);
+    r.outcome = RunOutcome::kTargetNotReached;
+    r.shortfall = sim.last_burnout();
+    if (const auto& s = r.shortfall) {
+      r.reason = fmt::format(
+          "no boost engine cut-off: at the last stage's burn-out (t = {:.3f} s) still missing "
+          "radius {:.1f} m, speed {:.2f} m/s, flight path angle {:.4f} deg",
+          s->time_s, s->radius_error_m, s->speed_error_mps, s->flight_path_angle_error_deg);
+    } else {
+      r.reason = fmt::format("no boost engine cut-off by the end of the run at t = {} s", o.time_s);
+    }
     return;
   }
   r.outcome = RunOutcome::kCompleted;
+  CheckEnvelope(*r.envelope, r);
 }
 
 }  // namespace rocket6::output

@@ -11,6 +11,19 @@ void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& di
   const auto o = sim.Observe();
   fmt::print(out, "rocket6: {} — {}\n", s.name,
              sim.status() == sim::RunStatus::kCompleted ? "completed" : "FAILED");
+  const output::RunRecord& rec = flight.record;
+  if (rec.envelope) {
+    const auto& e = *rec.envelope;
+    fmt::print(out,
+               "  envelope: alpha {:.2f} deg at {:.2f} s (q-bar >= {:g} Pa: {:.2f} deg at {:.2f} "
+               "s), q-bar alpha {:.1f} kPa deg at {:.2f} s, normal load {:.2f} g at {:.2f} s, "
+               "body rate {:.2f} deg/s at {:.2f} s\n",
+               e.alpha_total_deg.value, e.alpha_total_deg.time_s,
+               s.envelope.alpha_qbar_threshold_pa, e.alpha_total_high_qbar_deg.value,
+               e.alpha_total_high_qbar_deg.time_s, e.qbar_alpha_kpadeg.value,
+               e.qbar_alpha_kpadeg.time_s, e.normal_load_g.value, e.normal_load_g.time_s,
+               e.body_rate_degps.value, e.body_rate_degps.time_s);
+  }
   for (const auto& e : sim.events())
     fmt::print(out, "  event {:<18} t = {:10.4f} s\n", e.name, e.time_s);
   fmt::print(out, "  final: t {:.3f} s  alt {:.3f} m  lat {:.8f} deg  lon {:.8f} deg\n", o.time_s,

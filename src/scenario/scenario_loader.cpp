@@ -679,6 +679,45 @@ void ReadSequence(MapReader& top, sim::Scenario& s) {
   }
 }
 
+// The flight envelope the run is checked against (sim/envelope.hpp). The alpha and load
+// limits default to the vehicle's (the deck's alplimx and alimitx); the others are not in the
+// deck: docs/scenarios.md says where their defaults come from.
+void ReadEnvelope(MapReader r, sim::Scenario& s) {
+  sim::EnvelopeLimits& e = s.envelope;
+  const auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle);
+  // The SLV is checked against every limit by default; a model without stages (the rigid
+  // bodies of the NESC check cases, a tumbling brick among them) only against the limits given.
+  r.Known({"alpha_limit_deg", "qbar_alpha_limit_kpa_deg", "load_limit_g", "body_rate_limit_degps"});
+  const auto limit = [&](const char* key, double slv_default, const Range& range) {
+    std::optional<double> v;
+    if (slv != nullptr || r.Has(key)) v = r.Number(key, slv_default, range);
+    return v;
+  };
+  const double alpha_default = slv != nullptr ? slv->params.alpha_limit_rad * core::kRadToDeg : 0;
+  if (const auto v = limit("alpha_limit_deg", alpha_default, Range{0.0, 180.0, true, false, "deg"}))
+    e.alpha_total_max_rad = *v * kDegToRad;
+  e.alpha_qbar_threshold_pa =
+      r.Number("alpha_limit_min_qbar_pa", e.alpha_qbar_threshold_pa, Between(0.0, 1e9, "Pa"));
+  if (const auto v =
+          limit("qbar_alpha_limit_kpa_deg", 1000.0, Range{0.0, 1e9, true, false, "kPa deg"}))
+    e.qbar_alpha_max_parad = *v * 1e3 * kDegToRad;
+  const double load_default = slv != nullptr ? slv->params.load_limit_g : 0.0;
+  e.load_factor_max_g = limit("load_limit_g", load_default, Range{0.0, 1e4, true, false, "g"});
+  if (const auto v = limit("body_rate_limit_degps", 30.0, Range{0.0, 1e6, true, false, "deg/s"}))
+    e.body_rate_max_radps = *v * kDegToRad;
+  e.table_qbar_threshold_pa =
+      r.Number("table_range_min_qbar_pa", e.table_qbar_threshold_pa, Between(0.0, 1e9, "Pa"));
+  r.Finish();
+  if (slv != nullptr) {
+    for (const auto& st : slv->params.stages) {
+      const auto& alpha = st.aero.cn0.x2();
+      const auto& mach = st.aero.cn0.x1();
+      e.aero_range_by_stage.push_back(
+          {alpha.front() * kDegToRad, alpha.back() * kDegToRad, mach.front(), mach.back()});
+    }
+  }
+}
+
 void ReadFlight(MapReader r, sim::Scenario& s) {
   sim::FlightMode& m = s.initial_mode;
   m.rcs_trigger = s.control.rcs_trigger;
@@ -721,6 +760,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadControl(top.Map("control"), s.control, s.run);
   ReadGuidance(top.Map("guidance"), s.guidance, s);
   ReadNavigation(top.Map("navigation"), s.navigation, s.run);
+  ReadEnvelope(top.Map("envelope"), s);
   ReadFlight(top.Map("flight"), s);
   ReadSequence(top, s);
   top.Finish();

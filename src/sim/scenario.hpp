@@ -15,6 +15,7 @@
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "gnc/star_tracker.hpp"
+#include "sim/envelope.hpp"
 #include "sim/sequencer.hpp"
 
 namespace rocket6::sim {
@@ -87,6 +88,7 @@ struct Scenario {
   GuidanceParams guidance;
   NavigationParams navigation;
   TurbulenceParams turbulence;
+  EnvelopeLimits envelope;          ///< what the run is checked against (sim/envelope.hpp)
   FlightMode initial_mode;          ///< mode at t = 0
   std::vector<EventSpec> sequence;  ///< events, tested strictly in order
 };

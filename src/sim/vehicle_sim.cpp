@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -42,6 +43,7 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
       state_(InitialState(scenario)),
       mode_(scenario.initial_mode),
       guidance_rate_{scenario.guidance.period, core::SimTime{0}},
+      envelope_(scenario.envelope),
       ins_(scenario.navigation.ins, scenario.plant.earth, scenario.run.seed) {
   if (scenario.navigation.gps.enabled) {
     gnc::GpsParams gps = scenario.navigation.gps;
@@ -162,6 +164,17 @@ void VehicleSim::RecordIfDue() {
 
 void VehicleSim::ApplyAction(const EventAction& a) {
   const bool guidance_starts = a.start_guidance && !mode_.guidance_on;
+  if (a.ignite_stage && mode_.engine_on && !mode_.burned_out) {
+    // The sequence separates a stage whose motor still burns (a fixed timer shorter than the
+    // burn): the fuel left goes with it. An anomaly, so the strings it allocates do not matter.
+    const double fuel_kg = dynamics::FuelRemainingKg(scenario_.plant.vehicle, state_, Commands());
+    const std::string name = fmt::format("stage{}_dropped_burning", mode_.stage + 1);
+    events_.push_back({name, time_.Seconds(), fuel_kg});
+    warnings_.push_back(fmt::format(
+        "stage {} dropped at t = {:.4f} s while its motor still burned, {:.1f} kg of fuel left "
+        "(stage {} lit)",
+        mode_.stage + 1, time_.Seconds(), fuel_kg, *a.ignite_stage));
+  }
   ApplyToMode(a, scenario_.plant.vehicle, mode_);
   // The effects on the simulation's own state.
   if (a.ignite_stage) {
@@ -258,6 +271,10 @@ void VehicleSim::Cutoff(double t_s) {
   mode_.beco = true;
   cutoff_time_s_.reset();
   events_.push_back({"beco", t_s});
+  insertion_ = StateAgainstTarget(t_s);
+}
+
+Insertion VehicleSim::StateAgainstTarget(double t_s) const {
   const auto& plant = scenario_.plant;
   const auto& target = scenario_.guidance.ltg.target;
   const dynamics::PlantEval e = dynamics::Evaluate(t_s, state_, plant, Inputs());
@@ -288,7 +305,7 @@ void VehicleSim::Cutoff(double t_s) {
     in.gps_position_sigma_m = sig.head<3>().norm();
     in.gps_velocity_sigma_mps = sig.segment<3>(3).norm();
   }
-  insertion_ = in;
+  return in;
 }
 
 void VehicleSim::RunTasks() {
@@ -297,6 +314,7 @@ void VehicleSim::RunTasks() {
   // angles of the gust models, which are added when a gust is due.
   task_eval_ = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, task_inputs_,
                                   dynamics::EvalPurpose::kDerivatives);
+  WatchEnvelope();
   RunNavigation(task_eval_);  // INS, GPS, star tracker
   RunGuidance();
   RunTurbulence(task_eval_);
@@ -306,6 +324,24 @@ void VehicleSim::RunTasks() {
     RunAutopilot(task_eval_);
     RunRcs(task_eval_);
   }
+}
+
+void VehicleSim::WatchEnvelope() {
+  // On the tasks' evaluation of the step's start: the envelope costs no evaluation of its own.
+  // Sideslip from the air-relative velocity, which the SLV's evaluation leaves as NaN.
+  const vehicle::AirData& a = task_eval_.air_data;
+  EnvelopeSample in;
+  in.t_s = time_.Seconds();
+  in.dt_s = scenario_.run.step.Seconds();
+  in.stage = mode_.stage;
+  in.qbar_pa = a.qbar_pa;
+  in.mach = a.mach;
+  in.alpha_total_rad = a.alpha_total_rad;
+  in.beta_rad =
+      a.airspeed_mps > 0.0 ? std::asin(std::clamp(a.v_BA_B.y() / a.airspeed_mps, -1.0, 1.0)) : 0.0;
+  in.f_sp_B_mps2 = task_eval_.f_sp_B;
+  in.w_BI_B_radps = state_.w_BI_B();
+  envelope_.Update(in);
 }
 
 void VehicleSim::RunTurbulence(dynamics::PlantEval& e) {
@@ -415,6 +451,11 @@ void VehicleSim::Burnout(double t_s) {
   dynamics::Burnout(scenario_.plant.vehicle, state_, Commands());
   mode_.burned_out = true;
   events_.push_back({fmt::format("burnout_stage{}", mode_.stage + 1), t_s});
+  // The last stage burned out without a cut-off: what guidance still missed, for the outputs.
+  if (scenario_.guidance.configured && !mode_.beco &&
+      mode_.stage + 1 == dynamics::StageCount(scenario_.plant.vehicle)) {
+    last_burnout_ = StateAgainstTarget(t_s);
+  }
 }
 
 void VehicleSim::Step() {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/sim_time.hpp"
@@ -16,6 +17,7 @@
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "gnc/star_tracker.hpp"
+#include "sim/envelope.hpp"
 #include "sim/observation.hpp"
 #include "sim/scenario.hpp"
 
@@ -25,8 +27,12 @@ namespace rocket6::sim {
 /// found inside a step (burn-out) carry their exact time; sequence events carry the step
 /// boundary at which their actions took effect.
 struct Event {
+  Event(std::string name_in, double time_s_in, std::optional<double> fuel_left_kg_in = {})
+      : name(std::move(name_in)), time_s(time_s_in), fuel_left_kg(fuel_left_kg_in) {}
   std::string name;
   double time_s = 0.0;
+  /// The fuel the active stage still had (kg), for a stage dropped while its motor burned.
+  std::optional<double> fuel_left_kg;
 };
 
 enum class RunStatus { kRunning, kCompleted, kFailed };
@@ -103,6 +109,9 @@ class VehicleSim {
   const dynamics::ContinuousState& state() const { return state_; }
   const FlightMode& mode() const { return mode_; }
   const std::vector<Event>& events() const { return events_; }
+  /// What the run did that a user should know of (a stage dropped while burning), one line
+  /// each; the command line prints them on stderr.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// The insertion, once guidance has cut the engine off.
   const std::optional<Insertion>& insertion() const { return insertion_; }
   /// RCS thruster switchings per axis (roll, pitch, yaw) since the start.
@@ -111,6 +120,11 @@ class VehicleSim {
   /// The navigation solution guidance and control fly on (the truth with an ideal INS).
   const gnc::NavSolution& nav() const { return nav_; }
   const gnc::Ins& ins() const { return ins_; }
+  /// The flight envelope over the run so far (checked at every step's start).
+  const EnvelopeMonitor& envelope() const { return envelope_; }
+  /// The shortfall at the last stage's burn-out (desired minus achieved, as Insertion's errors),
+  /// once that stage has burned out without a cut-off.
+  const std::optional<Insertion>& last_burnout() const { return last_burnout_; }
   const std::optional<gnc::GpsReceiver>& gps() const { return gps_; }
   const std::optional<gnc::StarTracker>& star_tracker() const { return star_; }
 
@@ -132,6 +146,9 @@ class VehicleSim {
   void Cutoff(double t_s);
   void Fail(const dynamics::ContinuousState& last_good);
   void RecordIfDue();
+  void WatchEnvelope();
+  /// The state against the guidance target at t_s (an insertion when at cut-off).
+  Insertion StateAgainstTarget(double t_s) const;
   /// What the mode and the autopilot command the vehicle model.
   dynamics::VehicleCommands Commands() const;
   dynamics::PlantInputs Inputs() const;
@@ -162,6 +179,8 @@ class VehicleSim {
   std::optional<gnc::LtgOutput> steering_;  ///< guidance's steering law, held
   std::optional<double> cutoff_time_s_;     ///< scheduled cut-off inside a coming step
   std::optional<Insertion> insertion_;
+  std::optional<Insertion> last_burnout_;
+  EnvelopeMonitor envelope_;
   gnc::Ins ins_;
   std::optional<gnc::GpsReceiver> gps_;
   std::optional<gnc::StarTracker> star_;
@@ -171,6 +190,7 @@ class VehicleSim {
   RunStatus status_ = RunStatus::kRunning;
   std::string failure_reason_;
   std::vector<Event> events_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace rocket6::sim

@@ -21,6 +21,13 @@ trap 'rm -rf "$tmp"' EXIT
 out="$tmp/digests.txt"
 : > "$out"
 
+# A run's or campaign's exit status that reports its outcome (3 failed, 4 target not reached,
+# 5 envelope exceeded, 6 some campaign runs did not complete): the outputs are compared all
+# the same. 1 and 2 (error, bad input) still stop the check.
+outcome() {
+  local status=$?
+  [ "$status" -ge 3 ] && [ "$status" -le 6 ]
+}
 # name file: one digest line.
 digest() {
   printf '%s %s\n' "$1" "$(sha256sum < "$2" | cut -d' ' -f1)" >> "$out"
@@ -48,18 +55,18 @@ for s in "$src"/scenarios/*.yaml "$src"/scenarios/nesc/*.yaml; do
 done
 # The fast setting, which takes other paths (Heun, the first stage reused).
 "$rocket6" run "$src/scenarios/slv_insertion.yaml" --step 0.005 --integrator heun \
-  --out "$tmp/run" --quiet
+  --out "$tmp/run" --quiet 2> /dev/null || outcome
 run_digests "scenarios/slv_insertion.yaml@fast" "$tmp/run"
 rm -rf "$tmp/run"
 
 # A campaign run replayed alone (its draws in summary.json).
 "$rocket6" run "$src/scenarios/slv_insertion_mc.yaml" --mc-run 3 --seed 1234 --out "$tmp/run" \
-  --quiet
+  --quiet 2> /dev/null || outcome
 run_digests "scenarios/slv_insertion_mc.yaml@run3" "$tmp/run"
 rm -rf "$tmp/run"
 
 "$rocket6" mc "$src/scenarios/slv_insertion_mc.yaml" --runs 20 --seed 1234 --out "$tmp/mc" \
-  --quiet
+  --quiet 2> /dev/null || outcome
 campaign_digests "scenarios/slv_insertion_mc.yaml@mc20" "$tmp/mc"
 
 skipped=""
@@ -72,7 +79,7 @@ if [ -d "$decks" ]; then
   # The original's input deck as a 20-run campaign (its MONTE line set to 20 runs).
   mkdir -p "$tmp/deck"
   sed 's/^MONTE 1 1234/MONTE 20 1234/' "$decks/input_insertion.asc" > "$tmp/deck/input_insertion.asc"
-  "$rocket6" run "$tmp/deck/input_insertion.asc" --out "$tmp/deckmc" --quiet 2> /dev/null
+  "$rocket6" run "$tmp/deck/input_insertion.asc" --out "$tmp/deckmc" --quiet 2> /dev/null || outcome
   campaign_digests "rocket6g/input_insertion.asc@MONTE20" "$tmp/deckmc"
 else
   skipped=" (the original's decks left out: no $decks)"

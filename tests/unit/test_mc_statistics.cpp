@@ -132,7 +132,15 @@ TEST(CampaignStatistics, CountsFailedRunsAndSummarizesCompletedOnes) {
   for (int k = 0; k < 5; ++k) {
     output::RunRecord r;
     r.index = k;
-    r.outcome = k == 2 ? output::RunOutcome::kNoBeco : output::RunOutcome::kCompleted;
+    r.outcome = k == 2 ? output::RunOutcome::kTargetNotReached : output::RunOutcome::kCompleted;
+    if (k == 3) {
+      // Inserted, but outside the envelope: counted apart, its insertion in the statistics.
+      r.outcome = output::RunOutcome::kEnvelopeExceeded;
+      sim::EnvelopeReport e;
+      e.exceeded.push_back({sim::EnvelopeLimit::kAlphaTotal, 62.0, 39.9, 20.0});
+      e.exceeded.push_back({sim::EnvelopeLimit::kBodyRate, 61.8, 34.9, 30.0});
+      r.envelope = e;
+    }
     if (k != 2) {
       sim::Insertion in;
       in.radius_error_m = k;
@@ -144,9 +152,15 @@ TEST(CampaignStatistics, CountsFailedRunsAndSummarizesCompletedOnes) {
   }
   const nlohmann::json j = CampaignStatistics(ParseRunTable(text));
   EXPECT_EQ(j["runs"], 5);
-  EXPECT_EQ(j["completed"], 4);
-  EXPECT_EQ(j["failed"], 1);
-  EXPECT_EQ(j["by_status"]["no_beco"], 1);
+  EXPECT_EQ(j["completed"], 3);
+  EXPECT_EQ(j["failed"], 2);
+  EXPECT_EQ(j["by_status"]["target_not_reached"], 1);
+  EXPECT_EQ(j["by_status"]["envelope_exceeded"], 1);
+  EXPECT_EQ(j["by_status"]["completed"], 3);
+  EXPECT_EQ(j["envelope_exceeded"]["runs"], 1);
+  EXPECT_EQ(j["envelope_exceeded"]["by_limit"]["alpha_total"], 1);
+  EXPECT_EQ(j["envelope_exceeded"]["by_limit"]["body_rate"], 1);
+  EXPECT_EQ(j["envelope_exceeded"]["by_limit"].size(), 2u);
   EXPECT_DOUBLE_EQ(j["metrics"]["radius_error_m"]["mean"].get<double>(), (0 + 1 + 3 + 4) / 4.0);
   EXPECT_EQ(j["metrics"]["radius_error_m"]["count"], 4);
   EXPECT_EQ(j["error_ellipse_50"]["points"], 4);
