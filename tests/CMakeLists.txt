@@ -97,6 +97,10 @@ if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
   gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
 
+add_test(NAME cli_outcomes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outcomes.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})

@@ -400,6 +400,18 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
   r.Finish();
 }
 
+// A target radius below the semi-minor axis is below the Earth's surface everywhere: no
+// ascent reaches it, so it is refused before flight.
+void CheckTargetAboveSurface(const MapReader& t, const gnc::LtgTarget& target,
+                             const frames::EarthParams& earth) {
+  const double b_m = earth.semi_major_axis_m * (1.0 - earth.flattening);
+  if (target.radius_m < b_m) {
+    t.Fail("radius_m", fmt::format("{} m is below the Earth's surface (its smallest radius, the "
+                                   "semi-minor axis, is {:.1f} m): no ascent reaches it",
+                                   target.radius_m, b_m));
+  }
+}
+
 void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
@@ -425,6 +437,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
     l.target.flight_path_angle_rad =
         t.RequiredNumber("flight_path_angle_deg", Range{-89.0, 89.0, false, false, "deg"}) *
         kDegToRad;
+    CheckTargetAboveSurface(t, l.target, s.plant.earth);
     t.Finish();
   }
   double previous_epoch = 0.0;

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# How a run ends, end to end: the flight envelope's limits (each made to be exceeded alone),
+# unreachable targets, a stage dropped while burning, and the exit statuses of run and mc
+# (README "Exit status"). Usage: outcomes.sh ROCKET6_BINARY SOURCE_DIR
+set -u
+bin="$1"
+src="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+check() {  # check "description" command...
+  local what="$1"
+  shift
+  if "$@"; then
+    passes=$((passes + 1))
+  else
+    echo "FAILED: $what"
+    failures=$((failures + 1))
+  fi
+}
+json() {  # json FILE PYTHON-EXPRESSION-OF-j: prints its value
+  python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+ideal="$src/scenarios/slv_insertion_ideal.yaml"
+# Every envelope limit out of reach: what the shipped ascent does apart from the envelope.
+relax=(--set envelope.alpha_limit_deg=180 --set envelope.qbar_alpha_limit_kpa_deg=1e6
+  --set envelope.body_rate_limit_degps=1e5 --set envelope.load_limit_g=100
+  --set envelope.table_range_min_qbar_pa=1e9)
+
+"$bin" run "$ideal" --out "$work/relaxed" --quiet "${relax[@]}" 2> "$work/relaxed.err"
+check "ideal run inside a relaxed envelope exits 0" test $? -eq 0
+check "... status completed" test "$(json "$work/relaxed/summary.json" 'j["status"]')" = completed
+check "... nothing exceeded" test "$(json "$work/relaxed/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
+check "... no stderr" test ! -s "$work/relaxed.err"
+
+# Each limit alone: the relaxed envelope with that one limit tightened (or at its default).
+one_limit() {  # one_limit NAME --set KEY=VALUE
+  local name="$1"
+  shift
+  "$bin" run "$ideal" --out "$work/$name" --quiet "${relax[@]}" "$@" 2> "$work/$name.err"
+  local code=$?
+  check "$name exceeded: exit 5" test $code -eq 5
+  check "$name exceeded: status" test "$(json "$work/$name/summary.json" 'j["status"]')" = envelope_exceeded
+  check "$name exceeded: listed" test "$(json "$work/$name/summary.json" '";".join(x["limit"] for x in j["envelope"]["exceeded"])')" = "$name"
+  check "$name exceeded: one console line" grep -q "^rocket6: envelope_exceeded: left the flight envelope: $name " "$work/$name.err"
+  check "$name exceeded: worst above the limit" test "$(json "$work/$name/summary.json" 'int(j["envelope"]["exceeded"][0]["worst"] > j["envelope"]["exceeded"][0]["limit_value"])')" = 1
+}
+one_limit alpha_total --set envelope.alpha_limit_deg=20
+one_limit qbar_alpha --set envelope.qbar_alpha_limit_kpa_deg=500
+one_limit normal_load_factor --set envelope.load_limit_g=0.3
+one_limit body_rate --set envelope.body_rate_limit_degps=30
+one_limit aero_table_alpha_range --set envelope.table_range_min_qbar_pa=100
+# The lateral load factor of the ideal ascent peaks at 0.022 g, its normal one at 0.43 g.
+"$bin" run "$ideal" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.01 \
+  2> /dev/null
+check "lateral load factor listed" grep -q '"lateral_load_factor"' "$work/lateral/summary.json"
+# The shipped ideal ascent at the default limits: outside (alpha 39.9 deg at 65.4 s, issue 14).
+"$bin" run "$ideal" --out "$work/default" --quiet 2> /dev/null
+check "ideal run at the default limits exits 5" test $? -eq 5
+check "... peak alpha at q-bar >= 1 kPa near 39.9 deg" test "$(json "$work/default/summary.json" 'int(abs(j["envelope"]["max"]["alpha_total_high_qbar_deg"]["value"] - 39.86) < 0.05)')" = 1
+
+# Unreachable targets: no cut-off; the shortfall at the last stage's burn-out; exit 4.
+unreachable() {  # unreachable NAME KEY=VALUE SHORTFALL-KEY
+  local name="$1"
+  "$bin" run "$ideal" --out "$work/$name" --quiet --set "$2" 2> "$work/$name.err"
+  local code=$?
+  check "$name: exit 4" test $code -eq 4
+  check "$name: status" test "$(json "$work/$name/summary.json" 'j["status"]')" = target_not_reached
+  check "$name: insertion null" test "$(json "$work/$name/summary.json" 'j["insertion"]')" = None
+  check "$name: shortfall at burn-out of stage 3" test "$(json "$work/$name/summary.json" 'int(j["shortfall"]["time_s"] > 100)')" = 1
+  check "$name: $3 still missing" test "$(json "$work/$name/summary.json" "int(abs(j['shortfall']['$3']) > 0)")" = 1
+  check "$name: one console line" grep -q '^rocket6: target_not_reached: no boost engine cut-off: at the last stage' "$work/$name.err"
+}
+unreachable speed_8000 guidance.target.inertial_speed_mps=8000 inertial_speed_mps
+unreachable radius_6700km guidance.target.radius_m=6700000 radius_m
+unreachable fpa_30 guidance.target.flight_path_angle_deg=30 flight_path_angle_deg
+# At 8000 m/s the envelope is exceeded too (the hand-over turn at the default limits):
+# target_not_reached wins, and the envelope still lists what it exceeded.
+check "speed 8000: envelope still listed" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"]) > 0')" = True
+check "speed 8000: > 1000 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 1000)')" = 1
+
+# Impossible targets are refused before flight (exit 2, one line naming the key).
+"$bin" run "$ideal" --out "$work/below" --quiet --set guidance.target.radius_m=6000000 2> "$work/below.err"
+check "radius below the surface: exit 2" test $? -eq 2
+check "... one line naming the key" test "$(wc -l < "$work/below.err")" -eq 1
+check "... names guidance.target.radius_m" grep -q "guidance.target.radius_m: 6000000 m is below the Earth's surface" "$work/below.err"
+check "... nothing written" test ! -e "$work/below"
+"$bin" run "$ideal" --out "$work/fpa95" --quiet --set guidance.target.flight_path_angle_deg=95 2> "$work/fpa95.err"
+check "fpa 95 deg: exit 2" test $? -eq 2
+check "... names the key" grep -q "guidance.target.flight_path_angle_deg: value 95 out of range" "$work/fpa95.err"
+
+# Stage 2's fuel flow 2 % lower: its burn (51.54 s) outlasts the 51.5 s stage-3 timer.
+"$bin" run "$ideal" --out "$work/drop" --quiet "${relax[@]}" \
+  --set 'vehicle.stages[1].fuel_flow_kgps=185.318' 2> "$work/drop.err"
+check "stage dropped burning: run ends (exit 0 or 4)" test $? -le 4
+check "... event in summary.json" test "$(json "$work/drop/summary.json" '[e["name"] for e in j["events"] if "fuel_left_kg" in e]')" = "['stage2_dropped_burning']"
+check "... with the fuel left (about 8 kg)" test "$(json "$work/drop/summary.json" 'int(4 < [e["fuel_left_kg"] for e in j["events"] if "fuel_left_kg" in e][0] < 12)')" = 1
+check "... warning on stderr" grep -q '^rocket6: warning: stage 2 dropped at t = .* while its motor still burned' "$work/drop.err"
+check "... warning in summary.json" test "$(json "$work/drop/summary.json" 'len(j["warnings"])')" = 1
+"$bin" run "$ideal" --out "$work/nodrop" --quiet "${relax[@]}" 2> /dev/null
+check "nominal fuel flow: no such event" test "$(json "$work/nodrop/summary.json" 'len(j["warnings"])')" = 0
+
+# Monte Carlo: every status counted, exit 6 when a run did not complete, 0 when all did.
+"$bin" mc "$ideal" --runs 2 --out "$work/mc_bad" --quiet --set guidance.target.inertial_speed_mps=8000 \
+  2> "$work/mc_bad.err"
+check "mc with runs not completed: exit 6" test $? -eq 6
+check "... by_status counts them" test "$(json "$work/mc_bad/statistics.json" 'j["by_status"]["target_not_reached"]')" = 2
+check "... runs.csv status names" test "$(cut -d, -f3 "$work/mc_bad/runs.csv" | tail -n +2 | sort -u)" = target_not_reached
+check "... envelope counted by limit" test "$(json "$work/mc_bad/statistics.json" 'j["envelope_exceeded"]["by_limit"]["alpha_total"]')" = 2
+check "... one console line" grep -q '^rocket6 mc: 2 of 2 runs did not complete' "$work/mc_bad.err"
+"$bin" mc "$ideal" --runs 2 --out "$work/mc_good" --quiet "${relax[@]}" 2> /dev/null
+check "mc with every run completed: exit 0" test $? -eq 0
+check "... runs.csv has the envelope columns" grep -q ',max_alpha_total_deg,.*,alpha_outside_tables_s' "$work/mc_good/runs.csv"
+check "... nothing outside the envelope" test "$(json "$work/mc_good/statistics.json" 'j["envelope_exceeded"]["runs"]')" = 0
+
+echo "outcomes: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
