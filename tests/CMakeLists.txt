@@ -28,6 +28,7 @@ add_executable(rocket6_unit_tests
   unit/test_shortcuts.cpp
   unit/test_runner.cpp
   unit/test_envelope_goal.cpp
+  unit/test_envelope.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
@@ -96,6 +97,10 @@ if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
   set_target_properties(rocket6_no_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
   gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+add_test(NAME cli_outcomes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outcomes.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
 
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
