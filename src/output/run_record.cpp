@@ -87,8 +87,23 @@ void RecordOutcome(const sim::Scenario& scenario, const sim::VehicleSim& sim, Ru
     const bool finite = std::isfinite(in->radius_error_m) && std::isfinite(in->speed_error_mps) &&
                         std::isfinite(in->flight_path_angle_error_deg);
     r.outcome = finite ? RunOutcome::kCompleted : RunOutcome::kFailed;
-    if (!finite) r.reason = "non-finite insertion errors";
-    if (finite) CheckEnvelope(*r.envelope, r);
+    if (!finite) {
+      r.reason = "non-finite insertion errors";
+      return;
+    }
+    // A cut-off outside the tolerance (guidance ran out of fuel or time) missed the target.
+    const auto& tol = scenario.guidance.tolerance;
+    if (std::abs(in->radius_error_m) > tol.radius_m ||
+        std::abs(in->speed_error_mps) > tol.speed_mps ||
+        std::abs(in->flight_path_angle_error_deg) > tol.flight_path_angle_deg) {
+      r.outcome = RunOutcome::kTargetNotReached;
+      r.reason = fmt::format(
+          "cut-off at t = {:.3f} s outside the guidance tolerance: still missing radius {:.1f} m, "
+          "speed {:.2f} m/s, flight path angle {:.4f} deg",
+          in->time_s, in->radius_error_m, in->speed_error_mps, in->flight_path_angle_error_deg);
+      return;
+    }
+    CheckEnvelope(*r.envelope, r);
     return;
   }
   if (scenario.guidance.configured) {

@@ -415,7 +415,8 @@ void CheckTargetAboveSurface(const MapReader& t, const gnc::LtgTarget& target,
 void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
-             "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit"});
+             "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit",
+             "tolerance"});
     r.Finish();
     return;
   }
@@ -464,6 +465,15 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
                                      Range{0, 10, true, false, "rad/s"});
   l.settle_cycles = static_cast<int>(r.Integer("settle_cycles", l.settle_cycles, 0, 10000));
   l.freeze_tgo_s = r.Number("freeze_tgo_s", l.freeze_tgo_s, Between(0, 1000, "s"));
+  {
+    MapReader tol = r.Map("tolerance");
+    auto& x = g.tolerance;
+    x.radius_m = tol.Number("radius_m", x.radius_m, Range{0.0, 1e7, true, false, "m"});
+    x.speed_mps = tol.Number("speed_mps", x.speed_mps, Range{0.0, 1e4, true, false, "m/s"});
+    x.flight_path_angle_deg = tol.Number("flight_path_angle_deg", x.flight_path_angle_deg,
+                                         Range{0.0, 90.0, true, false, "deg"});
+    tol.Finish();
+  }
   if (r.Has("aero_steering_limit")) {
     // The attitude control's cone about the air-relative velocity (gnc/attitude_control.hpp).
     MapReader a = r.Map("aero_steering_limit");

@@ -61,6 +61,13 @@ struct GuidanceParams {
   /// The attitude control's limit on the thrust direction's angle from the air-relative
   /// velocity (guidance.aero_steering_limit).
   gnc::AeroSteeringLimit aero_limit;
+  /// A cut-off farther from the target than this has not reached it (guidance.tolerance):
+  /// LTG may cut off at the end of its fuel with the target still far away.
+  struct Tolerance {
+    double radius_m = 1000.0;
+    double speed_mps = 10.0;
+    double flight_path_angle_deg = 0.1;
+  } tolerance;
 };
 
 /// Navigation: the INS, corrected by the GPS filter and the star tracker. Guidance, the

@@ -47,19 +47,26 @@ one_limit() {  # one_limit NAME --set KEY=VALUE
   check "$name exceeded: one console line" grep -q "^rocket6: envelope_exceeded: left the flight envelope: $name " "$work/$name.err"
   check "$name exceeded: worst above the limit" test "$(json "$work/$name/summary.json" 'int(j["envelope"]["exceeded"][0]["worst"] > j["envelope"]["exceeded"][0]["limit_value"])')" = 1
 }
-one_limit alpha_total --set envelope.alpha_limit_deg=20
+# The shipped ideal ascent peaks at 17.5 deg while q-bar >= 1 kPa, 9.6 deg/s, and stays
+# inside the aero tables' 30 deg (docs/deviations.md 34); with the cone about the air-relative
+# velocity opened up it reaches 31 deg at 64 s.
+one_limit alpha_total --set envelope.alpha_limit_deg=15
 one_limit qbar_alpha --set envelope.qbar_alpha_limit_kpa_deg=500
 one_limit normal_load_factor --set envelope.load_limit_g=0.3
-one_limit body_rate --set envelope.body_rate_limit_degps=30
-one_limit aero_table_alpha_range --set envelope.table_range_min_qbar_pa=100
-# The lateral load factor of the ideal ascent peaks at 0.022 g, its normal one at 0.43 g.
-"$bin" run "$ideal" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.01 \
+one_limit body_rate --set envelope.body_rate_limit_degps=5
+one_limit aero_table_alpha_range --set envelope.table_range_min_qbar_pa=100 \
+  --set guidance.aero_steering_limit.alpha_max_deg=90 \
+  --set guidance.aero_steering_limit.alpha_max_low_deg=90 \
+  --set guidance.aero_steering_limit.qbar_alpha_max_kpa_deg=1e5
+# The lateral load factor of the ideal ascent peaks at 0.0085 g, its normal one at 0.45 g.
+"$bin" run "$ideal" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.005 \
   2> /dev/null
 check "lateral load factor listed" grep -q '"lateral_load_factor"' "$work/lateral/summary.json"
-# The shipped ideal ascent at the default limits: outside (alpha 39.9 deg at 65.4 s, issue 14).
+# The shipped ideal ascent at the default limits: inside (it was at 39.9 deg alpha at 65.4 s
+# before deviation 34).
 "$bin" run "$ideal" --out "$work/default" --quiet 2> /dev/null
-check "ideal run at the default limits exits 5" test $? -eq 5
-check "... peak alpha at q-bar >= 1 kPa near 39.9 deg" test "$(json "$work/default/summary.json" 'int(abs(j["envelope"]["max"]["alpha_total_high_qbar_deg"]["value"] - 39.86) < 0.05)')" = 1
+check "ideal run at the default limits exits 0" test $? -eq 0
+check "... peak alpha at q-bar >= 1 kPa below 20 deg" test "$(json "$work/default/summary.json" 'int(j["envelope"]["max"]["alpha_total_high_qbar_deg"]["value"] < 20)')" = 1
 
 # Unreachable targets: no cut-off; the shortfall at the last stage's burn-out; exit 4.
 unreachable() {  # unreachable NAME KEY=VALUE SHORTFALL-KEY
@@ -74,11 +81,20 @@ unreachable() {  # unreachable NAME KEY=VALUE SHORTFALL-KEY
   check "$name: one console line" grep -q '^rocket6: target_not_reached: no boost engine cut-off: at the last stage' "$work/$name.err"
 }
 unreachable speed_8000 guidance.target.inertial_speed_mps=8000 inertial_speed_mps
-unreachable radius_6700km guidance.target.radius_m=6700000 radius_m
 unreachable fpa_30 guidance.target.flight_path_angle_deg=30 flight_path_angle_deg
-# At 8000 m/s the envelope is exceeded too (the hand-over turn at the default limits):
-# target_not_reached wins, and the envelope still lists what it exceeded.
-check "speed 8000: envelope still listed" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"]) > 0')" = True
+# At 8000 m/s the vehicle stays inside the envelope all the same.
+check "speed 8000: envelope not exceeded" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
+# A radius 230 km too high: LTG cuts off when stage 3's fuel is nearly gone, 161 km short;
+# outside the guidance tolerance that is no insertion either.
+"$bin" run "$ideal" --out "$work/radius" --quiet --set guidance.target.radius_m=6700000 \
+  2> "$work/radius.err"
+check "radius 6700 km: exit 4" test $? -eq 4
+check "... status" test "$(json "$work/radius/summary.json" 'j["status"]')" = target_not_reached
+check "... the cut-off's errors kept" test "$(json "$work/radius/summary.json" 'int(j["insertion"]["radius_error_m"] > 1e5)')" = 1
+check "... one console line" grep -q '^rocket6: target_not_reached: cut-off at t = .* outside the guidance tolerance' "$work/radius.err"
+"$bin" run "$ideal" --out "$work/tol" --quiet --set guidance.target.radius_m=6700000 \
+  --set guidance.tolerance.radius_m=2e5 2> /dev/null
+check "... within a wider tolerance: exit 0" test $? -eq 0
 check "speed 8000: > 1000 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 1000)')" = 1
 
 # Impossible targets are refused before flight (exit 2, one line naming the key).
@@ -108,7 +124,7 @@ check "nominal fuel flow: no such event" test "$(json "$work/nodrop/summary.json
 check "mc with runs not completed: exit 6" test $? -eq 6
 check "... by_status counts them" test "$(json "$work/mc_bad/statistics.json" 'j["by_status"]["target_not_reached"]')" = 2
 check "... runs.csv status names" test "$(cut -d, -f3 "$work/mc_bad/runs.csv" | tail -n +2 | sort -u)" = target_not_reached
-check "... envelope counted by limit" test "$(json "$work/mc_bad/statistics.json" 'j["envelope_exceeded"]["by_limit"]["alpha_total"]')" = 2
+check "... none outside the envelope" test "$(json "$work/mc_bad/statistics.json" 'j["envelope_exceeded"]["runs"]')" = 0
 check "... one console line" grep -q '^rocket6 mc: 2 of 2 runs did not complete' "$work/mc_bad.err"
 "$bin" mc "$ideal" --runs 2 --out "$work/mc_good" --quiet "${relax[@]}" 2> /dev/null
 check "mc with every run completed: exit 0" test $? -eq 0
