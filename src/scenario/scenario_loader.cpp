@@ -112,7 +112,7 @@ void ReadWind(MapReader r, env::WindParams& w, DataFiles& files) {
   } else {
     w.model = env::WindModel::kNone;
   }
-  w.smoothing_time_s = r.Number("smoothing_time_s", 0.0, Between(0, 1e4, "s"));
+  w.smoothing_time_s = r.Number("smoothing_time_s", w.smoothing_time_s, Between(0, 1e4, "s"));
   w.weather.smoothing_time_s = w.smoothing_time_s;
   r.Finish();
 }
@@ -151,16 +151,16 @@ void ReadTurbulence(MapReader r, sim::TurbulenceParams& t, const sim::RunParams&
     t.model = sim::TurbulenceModel::kDryden;
     t.dryden.sigma_mps = r.Number("sigma_mps", t.dryden.sigma_mps, NonNegative("m/s"));
     t.dryden.length_m = r.Number("length_m", t.dryden.length_m, Positive("m"));
-    t.dryden.stationary_start = r.Bool("stationary_start", true);
-    t.dryden.rate = period(0.01);
+    t.dryden.stationary_start = r.Bool("stationary_start", t.dryden.stationary_start);
+    t.dryden.rate = period(t.dryden.rate.period.Seconds());
   } else if (model == "mil_dryden") {
     t.model = sim::TurbulenceModel::kMilDryden;
     t.mil.wind_at_20ft_mps =
         r.Number("wind_at_20ft_mps", t.mil.wind_at_20ft_mps, Between(0, 100, "m/s"));
     const double sigma_high = r.Number("sigma_high_mps", 1.0, Between(0, 100, "m/s"));
     t.mil.sigma_high_mps = core::Table1D({0.0}, {sigma_high});
-    t.mil.stationary_start = r.Bool("stationary_start", true);
-    t.mil.rate = period(0.01);
+    t.mil.stationary_start = r.Bool("stationary_start", t.mil.stationary_start);
+    t.mil.rate = period(t.mil.rate.period.Seconds());
   } else {
     t.model = sim::TurbulenceModel::kNone;
   }
@@ -168,7 +168,8 @@ void ReadTurbulence(MapReader r, sim::TurbulenceParams& t, const sim::RunParams&
 }
 
 void ReadRun(MapReader r, sim::RunParams& run) {
-  run.step = ReadDuration(r, "step_s", 0.001, Range{0.0, 1.0, true, false, "s"}, false);
+  run.step =
+      ReadDuration(r, "step_s", run.step.Seconds(), Range{0.0, 1.0, true, false, "s"}, false);
   run.integrator = r.Choice("integrator", "rk4", {"rk4", "heun"}) == "heun"
                        ? dynamics::Integrator::kHeun
                        : dynamics::Integrator::kRk4;
@@ -183,8 +184,8 @@ void ReadRun(MapReader r, sim::RunParams& run) {
     r.Fail("end_time_s", fmt::format("{} s is not a whole multiple of step_s = {} s",
                                      SecondsText(run.end_time), SecondsText(run.step)));
   }
-  run.stop_at_ground = r.Bool("stop_at_ground", true);
-  run.seed = r.Unsigned64("seed", 1);
+  run.stop_at_ground = r.Bool("stop_at_ground", run.stop_at_ground);
+  run.seed = r.Unsigned64("seed", run.seed);
   r.Finish();
 }
 
@@ -195,8 +196,7 @@ void ReadInitial(MapReader r, sim::InitialParams& ini) {
   ini.lat_rad = r.RequiredNumber("lat_deg", Between(-90, 90, "deg")) * kDegToRad;
   ini.lon_rad = r.RequiredNumber("lon_deg", Between(-360, 360, "deg")) * kDegToRad;
   ini.alt_m = r.RequiredNumber("alt_m", Between(-1e4, 1e9, "m"));
-  ini.v_BE_D_mps =
-      r.Vector3("velocity_ned_mps", Eigen::Vector3d::Zero(), Between(-1e5, 1e5, "m/s"));
+  ini.v_BE_D_mps = r.Vector3("velocity_ned_mps", ini.v_BE_D_mps, Between(-1e5, 1e5, "m/s"));
   ini.euler_BD.psi_rad = r.Number("psi_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
   ini.euler_BD.theta_rad = r.Number("theta_deg", 0.0, Between(-90, 90, "deg")) * kDegToRad;
   ini.euler_BD.phi_rad = r.Number("phi_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
@@ -235,13 +235,14 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
   {
     MapReader t = r.Map("tvc");
     slv.tvc.natural_frequency_radps =
-        t.Number("natural_frequency_radps", 100.0, Range{0.0, 1e4, true, false, "rad/s"});
-    slv.tvc.damping = t.Number("damping", 0.7, Between(0.0, 10.0, "-"));
+        t.Number("natural_frequency_radps", slv.tvc.natural_frequency_radps,
+                 Range{0.0, 1e4, true, false, "rad/s"});
+    slv.tvc.damping = t.Number("damping", slv.tvc.damping, Between(0.0, 10.0, "-"));
     slv.tvc.position_limit_rad =
         t.Number("limit_deg", 10.0, Range{0.0, 45.0, true, false, "deg"}) * kDegToRad;
     slv.tvc.rate_limit_radps =
         t.Number("rate_limit_degps", 200.0, Range{0.0, 1e4, true, false, "deg/s"}) * kDegToRad;
-    slv.tvc_gain = t.Number("gain", 1.0, Between(0.0, 10.0, "-"));
+    slv.tvc_gain = t.Number("gain", slv.tvc_gain, Between(0.0, 10.0, "-"));
     t.Finish();
   }
   std::vector<MapReader> stages = r.MapList("stages");
@@ -262,7 +263,8 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
     }
     p.isp_s = st.RequiredNumber("isp_s", Range{0.0, 1e4, true, false, "s"});
     p.fuel_flow_kgps = st.RequiredNumber("fuel_flow_kgps", Range{0.0, 1e6, true, false, "kg/s"});
-    p.nozzle_exit_area_m2 = st.Number("nozzle_exit_area_m2", 0.0, Between(0.0, 100.0, "m^2"));
+    p.nozzle_exit_area_m2 =
+        st.Number("nozzle_exit_area_m2", p.nozzle_exit_area_m2, Between(0.0, 100.0, "m^2"));
     const Range station = Between(0.0, 1000.0, "m");
     p.xcg_full_m = st.RequiredNumber("xcg_full_m", station);
     p.xcg_empty_m = st.RequiredNumber("xcg_empty_m", station);
@@ -272,9 +274,10 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
     p.trans_moi_full_kgm2 = st.RequiredNumber("trans_moi_full_kgm2", moi);
     p.trans_moi_empty_kgm2 = st.RequiredNumber("trans_moi_empty_kgm2", moi);
     p.xcg_ref_m = st.RequiredNumber("xcg_ref_m", station);
-    p.rcs_roll_moment_max_nm = st.Number("rcs_roll_moment_max_nm", 0.0, Between(0, 1e8, "N m"));
-    p.rcs_pitch_yaw_moment_max_nm =
-        st.Number("rcs_pitch_yaw_moment_max_nm", 0.0, Between(0, 1e8, "N m"));
+    p.rcs_roll_moment_max_nm =
+        st.Number("rcs_roll_moment_max_nm", p.rcs_roll_moment_max_nm, Between(0, 1e8, "N m"));
+    p.rcs_pitch_yaw_moment_max_nm = st.Number(
+        "rcs_pitch_yaw_moment_max_nm", p.rcs_pitch_yaw_moment_max_nm, Between(0, 1e8, "N m"));
     st.Finish();
     slv.stages.push_back(std::move(p));
   }
@@ -324,20 +327,20 @@ void ReadRigidBody(MapReader& r, dynamics::RigidBodyModel& p) {
   {
     MapReader a = r.Map("aero");
     auto& c = p.aero;
-    c.ref_area_m2 = a.Number("ref_area_m2", 0.0, Between(0, 1e4, "m^2"));
-    c.span_m = a.Number("span_m", 0.0, Between(0, 1e3, "m"));
-    c.chord_m = a.Number("chord_m", 0.0, Between(0, 1e3, "m"));
+    c.ref_area_m2 = a.Number("ref_area_m2", c.ref_area_m2, Between(0, 1e4, "m^2"));
+    c.span_m = a.Number("span_m", c.span_m, Between(0, 1e3, "m"));
+    c.chord_m = a.Number("chord_m", c.chord_m, Between(0, 1e3, "m"));
     const Range coef = Between(-100, 100, "-");
     const Range damp = Between(-1e3, 1e3, "per rad");
-    c.cd = a.Number("cd", 0.0, coef);
-    c.cl = a.Number("cl", 0.0, coef);
-    c.cy = a.Number("cy", 0.0, coef);
-    c.c_roll = a.Number("c_roll", 0.0, coef);
-    c.c_pitch = a.Number("c_pitch", 0.0, coef);
-    c.c_yaw = a.Number("c_yaw", 0.0, coef);
-    c.clp = a.Number("clp", 0.0, damp);
-    c.cmq = a.Number("cmq", 0.0, damp);
-    c.cnr = a.Number("cnr", 0.0, damp);
+    c.cd = a.Number("cd", c.cd, coef);
+    c.cl = a.Number("cl", c.cl, coef);
+    c.cy = a.Number("cy", c.cy, coef);
+    c.c_roll = a.Number("c_roll", c.c_roll, coef);
+    c.c_pitch = a.Number("c_pitch", c.c_pitch, coef);
+    c.c_yaw = a.Number("c_yaw", c.c_yaw, coef);
+    c.clp = a.Number("clp", c.clp, damp);
+    c.cmq = a.Number("cmq", c.cmq, damp);
+    c.cnr = a.Number("cnr", c.cnr, damp);
     a.Finish();
   }
 }
@@ -367,7 +370,8 @@ frames::Euler321 ToEuler(const Eigen::Vector3d& psi_theta_phi_deg) {
 }
 
 void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) {
-  c.period = ReadDuration(r, "period_s", 0.001, Range{0.0, 10.0, true, false, "s"}, false);
+  c.period =
+      ReadDuration(r, "period_s", c.period.Seconds(), Range{0.0, 10.0, true, false, "s"}, false);
   if (c.period.us % run.step.us != 0) {
     r.Fail("period_s", fmt::format("{} s is not a whole multiple of simulation.step_s = {} s",
                                    SecondsText(c.period), SecondsText(run.step)));
@@ -375,12 +379,13 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
   {
     MapReader a = r.Map("autopilot");
     auto& p = c.autopilot;
-    p.zeta_pitch = a.Number("zeta_pitch", 1.0, Range{0.0, 10.0, true, false, "-"});
-    p.zeta_yaw = a.Number("zeta_yaw", 1.0, Range{0.0, 10.0, true, false, "-"});
-    p.freq_factor_pitch = a.Number("freq_factor_pitch", 0.5, Between(-0.9, 10.0, "-"));
-    p.freq_factor_yaw = a.Number("freq_factor_yaw", 0.5, Between(-0.9, 10.0, "-"));
-    p.gain_pitch = a.Number("gain_pitch", 0.0, Between(-100, 100, "rad per m/s^2"));
-    p.gain_yaw = a.Number("gain_yaw", 0.0, Between(-100, 100, "rad per m/s^2"));
+    p.zeta_pitch = a.Number("zeta_pitch", p.zeta_pitch, Range{0.0, 10.0, true, false, "-"});
+    p.zeta_yaw = a.Number("zeta_yaw", p.zeta_yaw, Range{0.0, 10.0, true, false, "-"});
+    p.freq_factor_pitch =
+        a.Number("freq_factor_pitch", p.freq_factor_pitch, Between(-0.9, 10.0, "-"));
+    p.freq_factor_yaw = a.Number("freq_factor_yaw", p.freq_factor_yaw, Between(-0.9, 10.0, "-"));
+    p.gain_pitch = a.Number("gain_pitch", p.gain_pitch, Between(-100, 100, "rad per m/s^2"));
+    p.gain_yaw = a.Number("gain_yaw", p.gain_yaw, Between(-100, 100, "rad per m/s^2"));
     p.delta_limit_rad =
         a.Number("delta_limit_deg", 10.0, Range{0.0, 45.0, true, false, "deg"}) * kDegToRad;
     a.Finish();
@@ -394,7 +399,7 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
     if (c.rcs_trigger.hysteresis_rad > c.rcs_trigger.dead_zone_rad) {
       q.Fail("hysteresis_deg", "must not exceed dead_zone_deg");
     }
-    c.rcs_lead_time_s = q.Number("lead_time_s", 1.0, Between(0.0, 100.0, "s"));
+    c.rcs_lead_time_s = q.Number("lead_time_s", c.rcs_lead_time_s, Between(0.0, 100.0, "s"));
     q.Finish();
   }
   r.Finish();
@@ -408,7 +413,8 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
     return;
   }
   g.configured = true;
-  g.period = ReadDuration(r, "period_s", 0.01, Range{0.0, 10.0, true, false, "s"}, false);
+  g.period =
+      ReadDuration(r, "period_s", g.period.Seconds(), Range{0.0, 10.0, true, false, "s"}, false);
   if (g.period.us % s.run.step.us != 0) {
     r.Fail("period_s", fmt::format("{} s is not a whole multiple of simulation.step_s = {} s",
                                    SecondsText(g.period), SecondsText(s.run.step)));
@@ -487,11 +493,10 @@ SimTime ReadTaskTime(MapReader& r, const std::string& key, double default_s, con
 
 void ReadInstruments(MapReader r, gnc::InstrumentSigmas& s, const char* bias_key,
                      const char* bias_unit, const char* walk_key, const char* walk_unit) {
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  s.misalignment_rad = r.Vector3("misalignment_rad", zero, Between(0, 0.1, "rad"));
-  s.scale_factor = r.Vector3("scale_factor", zero, Between(0, 0.1, ""));
-  s.bias = r.Vector3(bias_key, zero, Between(0, 1e3, bias_unit));
-  s.random_walk = r.Vector3(walk_key, zero, Between(0, 1e3, walk_unit));
+  s.misalignment_rad = r.Vector3("misalignment_rad", s.misalignment_rad, Between(0, 0.1, "rad"));
+  s.scale_factor = r.Vector3("scale_factor", s.scale_factor, Between(0, 0.1, ""));
+  s.bias = r.Vector3(bias_key, s.bias, Between(0, 1e3, bias_unit));
+  s.random_walk = r.Vector3(walk_key, s.random_walk, Between(0, 1e3, walk_unit));
   r.Finish();
 }
 
@@ -505,14 +510,16 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
     ReadInstruments(i.Map("accel"), ins.accel, "bias_mps2", "m/s^2", "random_walk_mpsprs",
                     "m/s/sqrt(s)");
     MapReader e = i.Map("initial_sigma");
-    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-    ins.initial_position_sigma_m = e.Vector3("position_m", zero, Between(0, 1e5, "m"));
-    ins.initial_velocity_sigma_mps = e.Vector3("velocity_mps", zero, Between(0, 1e3, "m/s"));
-    ins.initial_tilt_sigma_rad = e.Vector3("tilt_rad", zero, Between(0, 0.1, "rad"));
+    ins.initial_position_sigma_m =
+        e.Vector3("position_m", ins.initial_position_sigma_m, Between(0, 1e5, "m"));
+    ins.initial_velocity_sigma_mps =
+        e.Vector3("velocity_mps", ins.initial_velocity_sigma_mps, Between(0, 1e3, "m/s"));
+    ins.initial_tilt_sigma_rad =
+        e.Vector3("tilt_rad", ins.initial_tilt_sigma_rad, Between(0, 0.1, "rad"));
     e.Finish();
     // The random-walk clock matters only when there is a random walk.
-    ins.noise_period =
-        ReadDuration(i, "noise_period_s", 0.001, Range{0.0, 1.0, true, false, "s"}, false);
+    ins.noise_period = ReadDuration(i, "noise_period_s", ins.noise_period.Seconds(),
+                                    Range{0.0, 1.0, true, false, "s"}, false);
     const bool walks = ins.gyro.random_walk.squaredNorm() + ins.accel.random_walk.squaredNorm() > 0;
     if (!ins.ideal && walks && ins.noise_period.us % run.step.us != 0) {
       i.Fail("noise_period_s",
@@ -524,12 +531,13 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
   {
     MapReader g = r.Map("gps");
     auto& p = n.gps;
-    p.enabled = g.Bool("enabled", false);
+    p.enabled = g.Bool("enabled", p.enabled);
     p.almanac_time_s = g.Number("almanac_time_s", p.almanac_time_s, Between(0, 1e7, "s"));
     p.clear_altitude_m = g.Number("clear_altitude_m", p.clear_altitude_m, Between(0, 2e7, "m"));
-    p.acquisition_time = ReadTaskTime(g, "acquisition_time_s", 10.0, Between(0, 1e5, "s"), run);
-    p.update_period =
-        ReadTaskTime(g, "update_period_s", 1.0, Range{0.0, 1e4, true, false, "s"}, run);
+    p.acquisition_time = ReadTaskTime(g, "acquisition_time_s", p.acquisition_time.Seconds(),
+                                      Between(0, 1e5, "s"), run);
+    p.update_period = ReadTaskTime(g, "update_period_s", p.update_period.Seconds(),
+                                   Range{0.0, 1e4, true, false, "s"}, run);
     const auto num = [&](const char* key, double& v, const char* unit) {
       v = g.Number(key, v, Between(0, 1e6, unit));
     };
@@ -559,10 +567,10 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
     fpos("r_pseudorange_m", p.r_pseudorange_m, "m");
     fpos("r_range_rate_mps", p.r_range_rate_mps, "m/s");
     fpos("clock_corr_time_s", p.clock_corr_time_s, "s");
-    p.factor_p = f.Number("factor_p", 0.0, Range{-1.0, 100.0, true, false, ""});
-    p.factor_q = f.Number("factor_q", 0.0, Range{-1.0, 100.0, true, false, ""});
-    p.factor_r = f.Number("factor_r", 0.0, Range{-1.0, 100.0, true, false, ""});
-    p.channel_error_states = f.Bool("channel_error_states", false);
+    p.factor_p = f.Number("factor_p", p.factor_p, Range{-1.0, 100.0, true, false, ""});
+    p.factor_q = f.Number("factor_q", p.factor_q, Range{-1.0, 100.0, true, false, ""});
+    p.factor_r = f.Number("factor_r", p.factor_r, Range{-1.0, 100.0, true, false, ""});
+    p.channel_error_states = f.Bool("channel_error_states", p.channel_error_states);
     f.Finish();
     if (p.enabled && n.ins.ideal) {
       g.Fail("enabled", "the GPS filter corrects the INS errors: set navigation.ins.mode: errors");
@@ -572,11 +580,12 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
   {
     MapReader t = r.Map("star_tracker");
     auto& p = n.star_tracker;
-    p.enabled = t.Bool("enabled", false);
+    p.enabled = t.Bool("enabled", p.enabled);
     p.min_altitude_m = t.Number("min_altitude_m", p.min_altitude_m, Between(-1e4, 1e7, "m"));
-    p.acquisition_time = ReadTaskTime(t, "acquisition_time_s", 20.0, Between(0, 1e5, "s"), run);
-    p.update_period =
-        ReadTaskTime(t, "update_period_s", 10.0, Range{0.0, 1e4, true, false, "s"}, run);
+    p.acquisition_time = ReadTaskTime(t, "acquisition_time_s", p.acquisition_time.Seconds(),
+                                      Between(0, 1e5, "s"), run);
+    p.update_period = ReadTaskTime(t, "update_period_s", p.update_period.Seconds(),
+                                   Range{0.0, 1e4, true, false, "s"}, run);
     p.min_elevation_rad = t.Number("min_elevation_deg", 1.0, Between(-90, 90, "deg")) * kDegToRad;
     p.bias_sigma_rad = t.Number("bias_sigma_rad", p.bias_sigma_rad, Between(0, 0.1, "rad"));
     p.noise_sigma_rad = t.Number("noise_sigma_rad", p.noise_sigma_rad, Between(0, 0.1, "rad"));
@@ -624,7 +633,7 @@ sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
     a.attitude_cmd =
         ToEuler(r.Vector3("attitude_cmd_deg", Eigen::Vector3d::Zero(), Between(-360, 360, "deg")));
   }
-  a.hold_current_attitude = r.Bool("hold_attitude", false);
+  a.hold_current_attitude = r.Bool("hold_attitude", a.hold_current_attitude);
   if (a.hold_current_attitude && a.attitude_cmd) {
     r.Fail("hold_attitude", "give either hold_attitude or attitude_cmd_deg, not both");
   }
