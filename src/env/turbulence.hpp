@@ -115,7 +115,9 @@ struct MilDrydenParams {
   double wind_at_20ft_mps = 15.0 * 1852.0 / 3600.0;
   /// Medium/high-altitude intensity sigma_u = sigma_v = sigma_w [m/s] vs altitude [m] (e.g. a
   /// probability-of-exceedance curve of MIL-F-8785C; one breakpoint = constant).
-  core::Table1D sigma_high_mps = core::Table1D({0.0}, {1.0});
+  /// The constant intensity a scenario's sigma_high_mps defaults to [m/s].
+  static constexpr double kDefaultSigmaHighMps = 1.0;
+  core::Table1D sigma_high_mps = core::Table1D({0.0}, {kDefaultSigmaHighMps});
   double min_airspeed_mps = 1.0;  ///< floor on V in V/L [m/s] (> 0)
   bool stationary_start = true;   ///< as DrydenGustParams::stationary_start
   core::Rate rate{core::SimTime::FromMicroseconds(10000), core::SimTime{}};

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "core/constants.hpp"
 #include "frames/rotations.hpp"
 
 namespace rocket6::gnc {
@@ -29,12 +30,20 @@ Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& T_CD, const Eigen::Matrix3d
 /// q-bar, at most alpha_max_low (inside the aero tables, whose coefficients are held beyond
 /// their last alpha); below the release q-bar the command is guidance's own.
 struct AeroSteeringLimit {
+  /// Defaults in the scenario's units (guidance.aero_steering_limit.*).
+  static constexpr double kDefaultQbarAlphaMaxKpaDeg = 150.0;
+  static constexpr double kDefaultAlphaMaxDeg = 18.0;
+  static constexpr double kDefaultAlphaMaxLowDeg = 27.0;
+
   bool enabled = false;
-  double qbar_alpha_max_pa_rad = 0.0;  ///< largest q-bar x angle above qbar_high_pa (Pa rad)
-  double alpha_max_rad = 0.0;          ///< largest angle above qbar_high_pa
-  double qbar_high_pa = 0.0;
-  double alpha_max_low_rad = 0.0;  ///< largest angle from release_qbar_pa to qbar_high_pa
-  double release_qbar_pa = 0.0;    ///< at and below this q-bar the command is guidance's
+  /// Largest q-bar x angle above qbar_high_pa (Pa rad).
+  double qbar_alpha_max_pa_rad = kDefaultQbarAlphaMaxKpaDeg * 1e3 * core::kDegToRad;
+  /// Largest angle above qbar_high_pa.
+  double alpha_max_rad = kDefaultAlphaMaxDeg * core::kDegToRad;
+  double qbar_high_pa = 1000.0;
+  /// Largest angle from release_qbar_pa to qbar_high_pa.
+  double alpha_max_low_rad = kDefaultAlphaMaxLowDeg * core::kDegToRad;
+  double release_qbar_pa = 100.0;  ///< at and below this q-bar the command is guidance's
 };
 
 /// The largest angle (rad) between thrust direction and air-relative velocity the limit

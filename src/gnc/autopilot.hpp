@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "core/constants.hpp"
 #include "vehicle/airframe_derivatives.hpp"
 
 namespace rocket6::gnc {
@@ -14,7 +15,10 @@ struct AccelAutopilotParams {
   double freq_factor_yaw = 0.5;    ///< [factwacly]
   double gain_pitch = 0.0;         ///< feed-forward gain [gainp]
   double gain_yaw = 0.0;           ///< [gainy]
-  double delta_limit_rad = 0.0;    ///< nozzle command limit [delimx, drlimx]
+  /// Default of delta_limit_rad in the scenario's unit (control.autopilot.delta_limit_deg).
+  static constexpr double kDefaultDeltaLimitDeg = 10.0;
+  /// Nozzle command limit [delimx, drlimx].
+  double delta_limit_rad = kDefaultDeltaLimitDeg * core::kDegToRad;
 };
 
 /// Integrator states of the two loops.

@@ -34,8 +34,12 @@ namespace rocket6::gnc {
 
 /// Schmitt trigger of one axis. Preconditions: 0 <= hysteresis_rad <= dead_zone_rad.
 struct SchmittTriggerParams {
-  double dead_zone_rad = 0.4 * core::kDegToRad;   ///< dz [rad] (deck dead_zone 0.4 deg)
-  double hysteresis_rad = 0.1 * core::kDegToRad;  ///< hy [rad] (deck hysteresis 0.1 deg)
+  /// Defaults in the scenario's unit (control.rcs.dead_zone_deg, hysteresis_deg).
+  static constexpr double kDefaultDeadZoneDeg = 0.4;    ///< deck dead_zone
+  static constexpr double kDefaultHysteresisDeg = 0.1;  ///< deck hysteresis
+
+  double dead_zone_rad = kDefaultDeadZoneDeg * core::kDegToRad;     ///< dz [rad]
+  double hysteresis_rad = kDefaultHysteresisDeg * core::kDegToRad;  ///< hy [rad]
 };
 
 /// e_on = (dz + hy)/2 [rad].

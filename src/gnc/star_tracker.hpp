@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/random.hpp"
 #include "core/sim_time.hpp"
 
@@ -32,7 +33,9 @@ struct StarTrackerParams {
   double min_altitude_m = 30000.0;  ///< [startrack_alt]
   core::SimTime acquisition_time = core::SimTime::FromMicroseconds(20'000'000);  ///< [star_acqtime]
   core::SimTime update_period = core::SimTime::FromMicroseconds(10'000'000);     ///< [star_step]
-  double min_elevation_rad = 1.0 * 3.14159265358979323846 / 180.0;               ///< [star_el_min]
+  /// Default of min_elevation_rad in the scenario's unit (min_elevation_deg).
+  static constexpr double kDefaultMinElevationDeg = 1.0;
+  double min_elevation_rad = kDefaultMinElevationDeg * core::kDegToRad;  ///< [star_el_min]
   double bias_sigma_rad = 1e-4;   ///< [azk_bias, elk_bias] per channel and angle
   double noise_sigma_rad = 5e-5;  ///< [azk_noise, elk_noise] Gauss-Markov sigma
   double noise_tau_s = 0.02;      ///< its correlation time (1/50 s)

@@ -157,7 +157,8 @@ void ReadTurbulence(MapReader r, sim::TurbulenceParams& t, const sim::RunParams&
     t.model = sim::TurbulenceModel::kMilDryden;
     t.mil.wind_at_20ft_mps =
         r.Number("wind_at_20ft_mps", t.mil.wind_at_20ft_mps, Between(0, 100, "m/s"));
-    const double sigma_high = r.Number("sigma_high_mps", 1.0, Between(0, 100, "m/s"));
+    const double sigma_high = r.Number("sigma_high_mps", env::MilDrydenParams::kDefaultSigmaHighMps,
+                                       Between(0, 100, "m/s"));
     t.mil.sigma_high_mps = core::Table1D({0.0}, {sigma_high});
     t.mil.stationary_start = r.Bool("stationary_start", t.mil.stationary_start);
     t.mil.rate = period(t.mil.rate.period.Seconds());
@@ -173,8 +174,8 @@ void ReadRun(MapReader r, sim::RunParams& run) {
   run.integrator = r.Choice("integrator", "rk4", {"rk4", "heun"}) == "heun"
                        ? dynamics::Integrator::kHeun
                        : dynamics::Integrator::kRk4;
-  run.record_period =
-      ReadDuration(r, "record_period_s", 0.1, Range{0.0, 1e6, true, false, "s"}, false);
+  run.record_period = ReadDuration(r, "record_period_s", sim::RunParams::kDefaultRecordPeriodS,
+                                   Range{0.0, 1e6, true, false, "s"}, false);
   if (run.record_period.us % run.step.us != 0) {
     r.Fail("record_period_s", fmt::format("{} s is not a whole multiple of step_s = {} s",
                                           SecondsText(run.record_period), SecondsText(run.step)));
@@ -197,12 +198,19 @@ void ReadInitial(MapReader r, sim::InitialParams& ini) {
   ini.lon_rad = r.RequiredNumber("lon_deg", Between(-360, 360, "deg")) * kDegToRad;
   ini.alt_m = r.RequiredNumber("alt_m", Between(-1e4, 1e9, "m"));
   ini.v_BE_D_mps = r.Vector3("velocity_ned_mps", ini.v_BE_D_mps, Between(-1e5, 1e5, "m/s"));
-  ini.euler_BD.psi_rad = r.Number("psi_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
-  ini.euler_BD.theta_rad = r.Number("theta_deg", 0.0, Between(-90, 90, "deg")) * kDegToRad;
-  ini.euler_BD.phi_rad = r.Number("phi_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
-  ini.w_B_radps =
-      r.Vector3("body_rates_degps", Eigen::Vector3d::Zero(), Between(-1e5, 1e5, "deg/s")) *
+  ini.euler_BD.psi_rad =
+      r.Number("psi_deg", sim::InitialParams::kDefaultEulerDeg, Between(-360, 360, "deg")) *
       kDegToRad;
+  ini.euler_BD.theta_rad =
+      r.Number("theta_deg", sim::InitialParams::kDefaultEulerDeg, Between(-90, 90, "deg")) *
+      kDegToRad;
+  ini.euler_BD.phi_rad =
+      r.Number("phi_deg", sim::InitialParams::kDefaultEulerDeg, Between(-360, 360, "deg")) *
+      kDegToRad;
+  ini.w_B_radps = r.Vector3("body_rates_degps",
+                            Eigen::Vector3d::Constant(sim::InitialParams::kDefaultBodyRateDegps),
+                            Between(-1e5, 1e5, "deg/s")) *
+                  kDegToRad;
   const std::string frame = r.Choice("body_rates_frame", "earth", {"earth", "inertial"});
   ini.rate_frame = frame == "inertial" ? sim::RateFrame::kInertial : sim::RateFrame::kEarth;
   r.Finish();
@@ -229,9 +237,10 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
   slv.nozzle_station_m = r.RequiredNumber("nozzle_station_m", Between(0.0, 1000.0, "m"));
   slv.sea_level_pressure_pa =
       r.Number("sea_level_pressure_pa", slv.sea_level_pressure_pa, Positive("Pa"));
-  slv.alpha_limit_rad =
-      r.Number("alpha_limit_deg", 20.0, Range{3.0, 90.0, true, false, "deg"}) * kDegToRad;
-  slv.load_limit_g = r.Number("load_limit_g", 5.0, Positive("g"));
+  slv.alpha_limit_rad = r.Number("alpha_limit_deg", vehicle::SlvParams::kDefaultAlphaLimitDeg,
+                                 Range{3.0, 90.0, true, false, "deg"}) *
+                        kDegToRad;
+  slv.load_limit_g = r.Number("load_limit_g", slv.load_limit_g, Positive("g"));
   {
     MapReader t = r.Map("tvc");
     slv.tvc.natural_frequency_radps =
@@ -239,9 +248,13 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
                  Range{0.0, 1e4, true, false, "rad/s"});
     slv.tvc.damping = t.Number("damping", slv.tvc.damping, Between(0.0, 10.0, "-"));
     slv.tvc.position_limit_rad =
-        t.Number("limit_deg", 10.0, Range{0.0, 45.0, true, false, "deg"}) * kDegToRad;
+        t.Number("limit_deg", vehicle::ActuatorParams::kDefaultPositionLimitDeg,
+                 Range{0.0, 45.0, true, false, "deg"}) *
+        kDegToRad;
     slv.tvc.rate_limit_radps =
-        t.Number("rate_limit_degps", 200.0, Range{0.0, 1e4, true, false, "deg/s"}) * kDegToRad;
+        t.Number("rate_limit_degps", vehicle::ActuatorParams::kDefaultRateLimitDegps,
+                 Range{0.0, 1e4, true, false, "deg/s"}) *
+        kDegToRad;
     slv.tvc_gain = t.Number("gain", slv.tvc_gain, Between(0.0, 10.0, "-"));
     t.Finish();
   }
@@ -387,15 +400,21 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
     p.gain_pitch = a.Number("gain_pitch", p.gain_pitch, Between(-100, 100, "rad per m/s^2"));
     p.gain_yaw = a.Number("gain_yaw", p.gain_yaw, Between(-100, 100, "rad per m/s^2"));
     p.delta_limit_rad =
-        a.Number("delta_limit_deg", 10.0, Range{0.0, 45.0, true, false, "deg"}) * kDegToRad;
+        a.Number("delta_limit_deg", gnc::AccelAutopilotParams::kDefaultDeltaLimitDeg,
+                 Range{0.0, 45.0, true, false, "deg"}) *
+        kDegToRad;
     a.Finish();
   }
   {
     MapReader q = r.Map("rcs");
     c.rcs_trigger.dead_zone_rad =
-        q.Number("dead_zone_deg", 0.4, Between(0.0, 90.0, "deg")) * kDegToRad;
+        q.Number("dead_zone_deg", gnc::SchmittTriggerParams::kDefaultDeadZoneDeg,
+                 Between(0.0, 90.0, "deg")) *
+        kDegToRad;
     c.rcs_trigger.hysteresis_rad =
-        q.Number("hysteresis_deg", 0.1, Between(0.0, 90.0, "deg")) * kDegToRad;
+        q.Number("hysteresis_deg", gnc::SchmittTriggerParams::kDefaultHysteresisDeg,
+                 Between(0.0, 90.0, "deg")) *
+        kDegToRad;
     if (c.rcs_trigger.hysteresis_rad > c.rcs_trigger.dead_zone_rad) {
       q.Fail("hysteresis_deg", "must not exceed dead_zone_deg");
     }
@@ -463,14 +482,18 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
     auto& lim = g.aero_limit;
     lim.enabled = true;
     lim.qbar_alpha_max_pa_rad =
-        a.Number("qbar_alpha_max_kpa_deg", 150.0, Range{0.0, 1e5, true, false, "kPa deg"}) * 1e3 *
-        kDegToRad;
-    lim.alpha_max_rad =
-        a.Number("alpha_max_deg", 18.0, Range{0.0, 90.0, true, false, "deg"}) * kDegToRad;
-    lim.qbar_high_pa = a.Number("qbar_high_pa", 1000.0, Between(0.0, 1e6, "Pa"));
+        a.Number("qbar_alpha_max_kpa_deg", gnc::AeroSteeringLimit::kDefaultQbarAlphaMaxKpaDeg,
+                 Range{0.0, 1e5, true, false, "kPa deg"}) *
+        1e3 * kDegToRad;
+    lim.alpha_max_rad = a.Number("alpha_max_deg", gnc::AeroSteeringLimit::kDefaultAlphaMaxDeg,
+                                 Range{0.0, 90.0, true, false, "deg"}) *
+                        kDegToRad;
+    lim.qbar_high_pa = a.Number("qbar_high_pa", lim.qbar_high_pa, Between(0.0, 1e6, "Pa"));
     lim.alpha_max_low_rad =
-        a.Number("alpha_max_low_deg", 27.0, Range{0.0, 90.0, true, false, "deg"}) * kDegToRad;
-    lim.release_qbar_pa = a.Number("release_qbar_pa", 100.0, Between(0.0, 1e6, "Pa"));
+        a.Number("alpha_max_low_deg", gnc::AeroSteeringLimit::kDefaultAlphaMaxLowDeg,
+                 Range{0.0, 90.0, true, false, "deg"}) *
+        kDegToRad;
+    lim.release_qbar_pa = a.Number("release_qbar_pa", lim.release_qbar_pa, Between(0.0, 1e6, "Pa"));
     if (lim.release_qbar_pa > lim.qbar_high_pa) {
       a.Fail("release_qbar_pa", fmt::format("{} Pa is above qbar_high_pa = {} Pa",
                                             lim.release_qbar_pa, lim.qbar_high_pa));
@@ -586,7 +609,10 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
                                       Between(0, 1e5, "s"), run);
     p.update_period = ReadTaskTime(t, "update_period_s", p.update_period.Seconds(),
                                    Range{0.0, 1e4, true, false, "s"}, run);
-    p.min_elevation_rad = t.Number("min_elevation_deg", 1.0, Between(-90, 90, "deg")) * kDegToRad;
+    p.min_elevation_rad =
+        t.Number("min_elevation_deg", gnc::StarTrackerParams::kDefaultMinElevationDeg,
+                 Between(-90, 90, "deg")) *
+        kDegToRad;
     p.bias_sigma_rad = t.Number("bias_sigma_rad", p.bias_sigma_rad, Between(0, 0.1, "rad"));
     p.noise_sigma_rad = t.Number("noise_sigma_rad", p.noise_sigma_rad, Between(0, 0.1, "rad"));
     p.noise_tau_s = t.Number("noise_tau_s", p.noise_tau_s, Range{0.0, 1e6, true, false, "s"});

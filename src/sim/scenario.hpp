@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/sim_time.hpp"
 #include "dynamics/plant.hpp"
 #include "env/turbulence.hpp"
@@ -24,7 +25,11 @@ namespace rocket6::sim {
 struct RunParams {
   core::SimTime step = core::SimTime::FromMicroseconds(1000);
   dynamics::Integrator integrator = dynamics::Integrator::kRk4;
-  core::SimTime record_period = core::SimTime::FromMicroseconds(100000);
+  /// Default of record_period in seconds (simulation.record_period_s): 100000 us * 1e-6 is not
+  /// the double nearest 0.1, so the reader takes this rather than record_period.Seconds().
+  static constexpr double kDefaultRecordPeriodS = 0.1;
+  core::SimTime record_period =
+      core::SimTime::FromMicroseconds(static_cast<int64_t>(kDefaultRecordPeriodS * 1e6 + 0.5));
   core::SimTime end_time = core::SimTime::FromMicroseconds(0);
   bool stop_at_ground = true;  ///< end the run when the altitude first falls below zero
   uint64_t seed = 1;           ///< run seed: every random source derives its stream from it
@@ -39,8 +44,16 @@ struct InitialParams {
   double lon_rad = 0.0;
   double alt_m = 0.0;
   Eigen::Vector3d v_BE_D_mps = Eigen::Vector3d::Zero();  ///< velocity wrt Earth, NED
-  frames::Euler321 euler_BD;                             ///< body wrt NED
-  Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();   ///< body rates, body axes
+  /// Default of each Euler angle in the scenario's unit (initial.psi_deg, theta_deg, phi_deg).
+  static constexpr double kDefaultEulerDeg = 0.0;
+  /// Body wrt NED.
+  frames::Euler321 euler_BD = {.psi_rad = kDefaultEulerDeg * core::kDegToRad,
+                               .theta_rad = kDefaultEulerDeg * core::kDegToRad,
+                               .phi_rad = kDefaultEulerDeg * core::kDegToRad};
+  /// Default of each body rate in the scenario's unit (initial.body_rates_degps).
+  static constexpr double kDefaultBodyRateDegps = 0.0;
+  /// Body rates, body axes.
+  Eigen::Vector3d w_B_radps = Eigen::Vector3d::Constant(kDefaultBodyRateDegps * core::kDegToRad);
   RateFrame rate_frame = RateFrame::kEarth;
 };
 

@@ -9,10 +9,14 @@ namespace rocket6::vehicle {
 /// One actuator axis. Deck values of the SLV nozzle: wntvc 100 rad/s, zettvc 0.7,
 /// tvclimx 10 deg, dtvclimx 200 deg/s.
 struct ActuatorParams {
-  double natural_frequency_radps = 100.0;              ///< omega_n [rad/s] (> 0)
-  double damping = 0.7;                                ///< zeta [-] (>= 0)
-  double position_limit_rad = 10.0 * core::kDegToRad;  ///< |x| <= this [rad] (> 0)
-  double rate_limit_radps = 200.0 * core::kDegToRad;   ///< |x'| <= this [rad/s] (> 0)
+  /// Defaults of the limits in the scenario's units (vehicle.tvc.limit_deg, rate_limit_degps).
+  static constexpr double kDefaultPositionLimitDeg = 10.0;
+  static constexpr double kDefaultRateLimitDegps = 200.0;
+
+  double natural_frequency_radps = 100.0;  ///< omega_n [rad/s] (> 0)
+  double damping = 0.7;                    ///< zeta [-] (>= 0)
+  double position_limit_rad = kDefaultPositionLimitDeg * core::kDegToRad;  ///< |x| <= this (> 0)
+  double rate_limit_radps = kDefaultRateLimitDegps * core::kDegToRad;      ///< |x'| <= this (> 0)
 };
 
 /// Continuous state of one axis, carried by the plant integrator.

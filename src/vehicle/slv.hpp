@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/table.hpp"
 #include "vehicle/actuator.hpp"
 #include "vehicle/air_data.hpp"
@@ -58,10 +59,13 @@ struct SlvParams {
   double ref_length_m = 0.0;      ///< reference diameter
   double nozzle_station_m = 0.0;  ///< first-stage nozzle gimbal from the nose (parm)
   double sea_level_pressure_pa = 101325.0;
-  double alpha_limit_rad = 0.0;  ///< alplimx, for the load-factor limit
-  double load_limit_g = 0.0;     ///< alimitx, structural
-  ActuatorParams tvc;            ///< per nozzle axis
-  double tvc_gain = 1.0;         ///< gtvc
+  /// Default of alpha_limit_rad in the scenario's unit (vehicle.alpha_limit_deg).
+  static constexpr double kDefaultAlphaLimitDeg = 20.0;
+  /// alplimx, for the load-factor limit.
+  double alpha_limit_rad = kDefaultAlphaLimitDeg * core::kDegToRad;
+  double load_limit_g = 5.0;  ///< alimitx, structural
+  ActuatorParams tvc;         ///< per nozzle axis
+  double tvc_gain = 1.0;      ///< gtvc
 };
 
 /// Mass properties of the vehicle about its centre of mass, body axes.
