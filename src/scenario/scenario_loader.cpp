@@ -631,6 +631,8 @@ sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
            "attitude_cmd_deg", "rcs_roll_moment_max_nm", "rcs_pitch_yaw_moment_max_nm",
            "rcs_dead_zone_deg", "rcs_hysteresis_deg", "rcs_lead_time_s"});
   if (in_event) r.Known({"start_guidance", "end_run"});
+  // Each key below is read only when given (r.Has): an unset one leaves the mode as it is, so
+  // the defaults passed to the reader are never used and are no defaults.
   if (r.Has("rcs_dead_zone_deg")) {
     a.rcs_dead_zone_rad = r.Number("rcs_dead_zone_deg", 0.0, Between(0.0, 90.0, "deg")) * kDegToRad;
   }
@@ -684,6 +686,7 @@ void ReadSequence(MapReader& top, sim::Scenario& s) {
       if (!ev.Has("when")) ev.Fail("when", "missing required key 'when' (its condition)");
       MapReader w = ev.Map("when");
       int conditions = 0;
+      // Read only when given: the defaults passed below are never used.
       if (w.Has("time_s")) {
         spec.kind = sim::ConditionKind::kTime;
         spec.value_s = w.Number("time_s", 0.0, Between(0.0, 1e7, "s"));
