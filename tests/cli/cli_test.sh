@@ -1,23 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of the rocket6 command line: outputs, --set, bad input and exit codes.
 # Usage: cli_test.sh ROCKET6_BINARY SOURCE_DIR
-set -u
-bin="$1"
-src="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-check() {  # check "description" command...
-  local what="$1"
-  shift
-  if "$@"; then
-    passes=$((passes + 1))
-  else
-    echo "FAILED: $what"
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/check_lib.sh"
 
 scenario="$src/scenarios/nesc/atmos_06_sphere_drag.yaml"
 

@@ -2,23 +2,7 @@
 # How a run ends, end to end: the flight envelope's limits (each made to be exceeded alone),
 # unreachable targets, a stage dropped while burning, and the exit statuses of run and mc
 # (README "Exit status"). Usage: outcomes.sh ROCKET6_BINARY SOURCE_DIR
-set -u
-bin="$1"
-src="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-check() {  # check "description" command...
-  local what="$1"
-  shift
-  if "$@"; then
-    passes=$((passes + 1))
-  else
-    echo "FAILED: $what"
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/check_lib.sh"
 json() {  # json FILE PYTHON-EXPRESSION-OF-j: prints its value
   python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"
 }

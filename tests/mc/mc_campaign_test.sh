@@ -3,23 +3,7 @@
 # killed (SIGKILL) midway then resumed; a run replayed alone with --mc-run gives its campaign
 # row; bad dispersions and foreign campaigns are refused; plot draws the campaign figures.
 # Usage: mc_campaign_test.sh ROCKET6_BINARY SOURCE_DIR
-set -u
-bin="$1"
-src="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-check() {  # check "description" command...
-  local what="$1"
-  shift
-  if "$@"; then
-    passes=$((passes + 1))
-  else
-    echo "FAILED: $what"
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/../cli/check_lib.sh"
 
 # The dispersed insertion (about 1 s of CPU a run); 6 runs keep the test near 30 s on 2 cores.
 # Sanitizer builds run it smaller and coarser (MC_TEST_RUNS, MC_TEST_EXTRA: extra options such
