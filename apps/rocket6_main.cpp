@@ -51,6 +51,7 @@ struct RunOptions {
   std::optional<int64_t> mc_run;  ///< replay this run of a campaign
   std::optional<uint64_t> seed;   ///< the campaign's master seed
   bool lenient = false;           ///< a CADAC deck's unknown variables are warnings
+  std::string physics = "original";  ///< a CADAC deck's: the original's or rocket6's
 };
 
 struct McOptions {
@@ -63,14 +64,16 @@ struct McOptions {
   std::vector<std::string> sets;
   int64_t traces = 5;
   bool quiet = false;
+  std::string physics = "original";  ///< a CADAC deck's: the original's or rocket6's
 };
 
 rocket6::runner::Source SourceOf(const std::string& file, const std::vector<std::string>& sets,
-                                 bool lenient) {
+                                 bool lenient, const std::string& physics = "original") {
   rocket6::runner::Source s;
   s.file = file;
   s.overrides = sets;
   s.lenient = lenient;
+  s.rocket6_physics = physics == "rocket6";
   s.data_dir = ROCKET6_DATA_DIR;
   s.on_warning = [](const std::string& w) { fmt::print(stderr, "rocket6: {}\n", w); };
   return s;
@@ -115,7 +118,7 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
 }
 
 int MonteCarlo(const McOptions& opt) {
-  return Campaign(opt, rocket6::runner::Load(SourceOf(opt.scenario, opt.sets, false)));
+  return Campaign(opt, rocket6::runner::Load(SourceOf(opt.scenario, opt.sets, false, opt.physics)));
 }
 
 // run: every vehicle of the scenario or deck sampled (validated) before the first flies; several
@@ -124,7 +127,7 @@ int MonteCarlo(const McOptions& opt) {
 int Run(const RunOptions& opt) {
   const std::string out_dir = OutDir(opt.out_dir, opt.scenario, "");
   const rocket6::runner::Loaded loaded =
-      rocket6::runner::Load(SourceOf(opt.scenario, opt.sets, opt.lenient));
+      rocket6::runner::Load(SourceOf(opt.scenario, opt.sets, opt.lenient, opt.physics));
   const bool replay = opt.mc_run || opt.seed;
   if (loaded.is_deck && loaded.monte_runs > 1 && !replay) {
     McOptions mc;
@@ -133,6 +136,7 @@ int Run(const RunOptions& opt) {
     mc.runs = loaded.monte_runs;
     mc.sets = opt.sets;
     mc.quiet = opt.quiet;
+    mc.physics = opt.physics;
     return Campaign(mc, loaded);
   }
   // Without --mc-run and --seed, the dispersed values take their means.
@@ -170,11 +174,12 @@ struct ImportOptions {
   std::string deck;
   std::string out;
   bool lenient = false;
+  std::string physics = "original";
 };
 
 // import-cadac: a CADAC input deck to rocket6 scenario files, checked by loading them.
 int ImportCadac(const ImportOptions& opt) {
-  const rocket6::runner::Loaded loaded = rocket6::runner::Load(SourceOf(opt.deck, {}, opt.lenient));
+  const rocket6::runner::Loaded loaded = rocket6::runner::Load(SourceOf(opt.deck, {}, opt.lenient, opt.physics));
   if (!loaded.is_deck) {
     throw rocket6::core::InputError({opt.deck, 0, 0, ""},
                                     "not a CADAC input deck (expected a .asc file or one whose "
@@ -255,6 +260,14 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--lenient", run.lenient,
                     "For a CADAC input deck (.asc or first word TITLE, see docs/cadac_decks.md): "
                     "unknown deck variables are warnings, not errors");
+  const auto physics_option = [](CLI::App* cmd, std::string& physics) {
+    cmd->add_option("--physics", physics,
+                    "For a CADAC input deck: 'original' flies it as the original does (its own "
+                    "values, the compatibility profile rocket6g); 'rocket6' flies rocket6's own "
+                    "physics with the native scenarios' replacements (docs/cadac_decks.md)")
+        ->check(CLI::IsMember({"original", "rocket6"}));
+  };
+  physics_option(run_cmd, run.physics);
 
   ImportOptions import;
   CLI::App* import_cmd = app.add_subcommand(
@@ -265,6 +278,7 @@ int main(int argc, char** argv) {
   import_cmd->add_option("--out,-o", import.out, "Scenario file to write (YAML)")->required();
   import_cmd->add_flag("--lenient", import.lenient,
                        "Unknown deck variables are warnings, not errors");
+  physics_option(import_cmd, import.physics);
 
   McOptions mc;
   CLI::App* mc_cmd = app.add_subcommand(
@@ -291,6 +305,7 @@ int main(int argc, char** argv) {
       ->add_option("--traces", mc.traces,
                    "Keep the trajectories of the first N runs in traces/ (default 5)")
       ->check(CLI::Range(0, 100000));
+  physics_option(mc_cmd, mc.physics);
   mc_cmd->add_option("--step", mc_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
   mc_cmd->add_option("--integrator", mc_integrator, kIntegratorHelp)
       ->check(CLI::IsMember({"rk4", "heun"}));

@@ -28,6 +28,7 @@ add_executable(rocket6_unit_tests
   unit/test_shortcuts.cpp
   unit/test_runner.cpp
   unit/test_envelope_goal.cpp
+  unit/test_compatibility.cpp
   unit/test_envelope.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
@@ -105,6 +106,13 @@ add_test(NAME cli_outcomes
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
+
+# A CADAC deck flown as the original (the compatibility profile): against the original's own
+# time history of the ideal deck (../shared/reference/rocket6g/original_ideal_plot1.csv).
+add_test(NAME cadac_profile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cadac/profile.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(cadac_profile PROPERTIES ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
 
 # Behaviour identity against stored digests (tests/identity/check_identity.sh). Floating-point
 # results are those of the Release build's compiler and flags: not in the sanitizer build.

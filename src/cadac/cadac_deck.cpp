@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "cadac/deck_convert.hpp"
 #include "config/text_file.hpp"
 #include "config/yaml_reader.hpp"
 #include "core/error.hpp"
@@ -549,15 +550,15 @@ class Translator {
     warnings_.push_back(fmt::format("{}:{}: warning: {}", p_.file_, line, msg));
   }
 
-  std::string DataFile(const std::string& ref, int line, const char* keyword, const char* original,
-                       const char* ours, const char* convert) {
-    if (ref == original) return (fs::path(opt_.data_dir) / "slv" / ours).string();
+  // The deck's own AERO_DECK or WEATHER_DECK, from the deck's directory: a CADAC table deck
+  // (.asc, converted when the scenario loads: ReadTablesOrCadacDeck) or a rocket6 table file.
+  std::string DataFile(const std::string& ref, int line, const char* keyword) {
     const fs::path path = fs::path(ref).is_absolute() ? fs::path(ref) : fs::path(deck_dir_) / ref;
-    if (path.extension() == ".yaml") return fs::absolute(path).string();
-    p_.Fail(line, keyword,
-            fmt::format("{} {}: rocket6 reads its own table files; convert it with 'rocket6 {} "
-                        "{} --out FILE.yaml' and name FILE.yaml here ({} maps to data/slv/{})",
-                        keyword, ref, convert, ref, original, ours));
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+      p_.Fail(line, keyword, fmt::format("{} {}: no such file: {}", keyword, ref, path.string()));
+    }
+    return fs::absolute(path).string();
   }
 
   static std::string Config(int maero, int line, const Parser& p) {
@@ -631,16 +632,33 @@ class Translator {
       if (v_.weather_deck.empty()) {
         p_.Fail(mair_line, "mair", "matmo 2 or mwind 2 needs a WEATHER_DECK");
       }
-      weather =
-          DataFile(v_.weather_deck, v_.weather_line, "WEATHER_DECK", "weather_deck_Wallops.asc",
-                   "weather_wallops.yaml", "convert-weather-deck");
+      weather = DataFile(v_.weather_deck, v_.weather_line, "WEATHER_DECK");
+    } else if (!v_.weather_deck.empty()) {
+      // The original reads every table deck it names, used or not: a missing or bad one is an
+      // error there too.
+      const std::string unused_weather = DataFile(v_.weather_deck, v_.weather_line, "WEATHER_DECK");
+      ReadTablesOrCadacDeck(unused_weather);
     }
     if (v_.aero_deck.empty()) p_.Fail(v_.line, "AERO_DECK", "the vehicle needs an AERO_DECK");
-    const std::string aero = DataFile(v_.aero_deck, v_.aero_line, "AERO_DECK", "aero_deck_SLV.asc",
-                                      "aero_deck.yaml", "convert-aero-deck");
+    const std::string aero = DataFile(v_.aero_deck, v_.aero_line, "AERO_DECK");
 
-    w.Line(0, "earth: {shape: ellipsoid, gravity: j2, rotating: true}", 0,
-           "WGS84, J2 (docs/deviations.md 15: not the original's flattening typo)");
+    if (opt_.rocket6_physics) {
+      w.Line(0, "earth: {shape: ellipsoid, gravity: j2, rotating: true}", 0,
+             "WGS84, J2 (docs/deviations.md 15: not the original's flattening typo)");
+    } else {
+      // The original's constants (global_constants.hpp), its flattening typo included:
+      // J2 = -C20 sqrt(5) with C20 = -4.8416685e-4.
+      w.Line(0,
+             "earth: {shape: ellipsoid, gravity: j2, rotating: true, inverse_flattening: "
+             "299.8248069684418, gm_m3ps2: 3.9860044e14, j2: 0.001082629989051944, "
+             "omega_radps: 7.292115e-5}",
+             0, "the original's constants, FLATTENING 3.33528106e-3 (docs/deviations.md 15)");
+      w.Comment(0,
+                "flown as the original flies it: the compatibility profile restores the "
+                "original's ways (docs/deviations.md); for rocket6's own physics instead: "
+                "rocket6 import-cadac --physics rocket6 DECK");
+      w.Line(0, "compatibility: {profile: rocket6g}");
+    }
     w.Line(0, "atmosphere:", mair_line);
     if (matmo == 2) {
       w.Line(2, "model: table", mair_line,
@@ -964,13 +982,15 @@ class Translator {
     w.Line(2, fmt::format("min_accel_mps2: {}", s.Yaml("amin", 3)), s.Line("amin"), "amin");
     w.Line(2, fmt::format("turn_rate_limit_radps: {}", s.Yaml("lamd_limit", 0.01)),
            s.Line("lamd_limit"), "lamd_limit");
-    // docs/deviations.md 34: not in the original; the native scenarios' values.
-    w.Comment(2,
-              "rocket6 ADDS the attitude control's cone about the air-relative velocity "
-              "(docs/deviations.md 34)");
-    w.Line(2,
-           "aero_steering_limit: {qbar_alpha_max_kpa_deg: 150, alpha_max_deg: 18, "
-           "qbar_high_pa: 1000, alpha_max_low_deg: 27, release_qbar_pa: 100}");
+    if (opt_.rocket6_physics) {
+      // docs/deviations.md 34: not in the original; the native scenarios' values.
+      w.Comment(2,
+                "rocket6 ADDS the attitude control's cone about the air-relative velocity "
+                "(docs/deviations.md 34)");
+      w.Line(2,
+             "aero_steering_limit: {qbar_alpha_max_kpa_deg: 150, alpha_max_deg: 18, "
+             "qbar_high_pa: 1000, alpha_max_low_deg: 27, release_qbar_pa: 100}");
+    }
     if (s.Has("gain_ltg")) {
       w.Comment(2, fmt::format("deck {}: gain_ltg is not used: rocket6's LTG turns the vehicle "
                                "with RCS, not through acceleration commands",
@@ -1196,7 +1216,7 @@ class Translator {
       }
       if (control == "tvc_acceleration" || set_here.count("ancomx")) {
         double ancomx = s.Get("ancomx", 0);
-        if (ancomx == -0.15 && guided) {
+        if (ancomx == -0.15 && guided && opt_.rocket6_physics) {
           // docs/deviations.md 24: with the deck's -0.15 g rocket6's SLV climbs too steeply
           // and reaches no cut-off; the native scenarios fly -0.38 g.
           notes.push_back(
@@ -1228,7 +1248,8 @@ class Translator {
       if (set_here.count("rcs_tau")) {
         set.push_back(fmt::format("rcs_lead_time_s: {}", Num(s.Get("rcs_tau", 1))));
       }
-      if (control == "rcs_thrust_direction" && !set_here.count("dead_zone") &&
+      if (opt_.rocket6_physics && control == "rcs_thrust_direction" &&
+          !set_here.count("dead_zone") &&
           !set_here.count("hysteresis") && s.Get("dead_zone", 0.4) == 0.4 &&
           s.Get("hysteresis", 0.1) == 0.1) {
         // docs/deviations.md 23: a 0.4 deg pointing band is a 0.4 deg thrust-direction error
@@ -1268,7 +1289,8 @@ class Translator {
           p_.Fail(ev.line, n, fmt::format("{} changes only with a new stage (vmass0 ...)", n));
         }
       }
-      if (guided && stage == 1 && when == "{burnout: true}" && set.empty()) {
+      if (opt_.rocket6_physics && guided && stage == 1 && when == "{burnout: true}" &&
+          set.empty()) {
         // docs/deviations.md 34: the statically unstable vehicle is held by the RCS through
         // the coast to stage-2 ignition, as in scenarios/slv_insertion*.yaml.
         notes.push_back(
@@ -1378,7 +1400,8 @@ scenario::ScenarioTemplate LoadCadacTemplate(const CadacDeck& deck, std::size_t 
     // The translation names its data files by absolute paths; the deck's directory resolves
     // any other.
     const std::string dir = fs::path(deck.file).parent_path().string();
-    return scenario::ScenarioTemplate::FromText(sc.yaml, TranslationName(deck, sc), dir, overrides);
+    return scenario::ScenarioTemplate::FromText(sc.yaml, TranslationName(deck, sc), dir, overrides,
+                                                ReadTablesOrCadacDeck);
   });
 }
 

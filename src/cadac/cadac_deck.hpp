@@ -19,6 +19,11 @@ struct CadacImportOptions {
   /// which the original's AERO_DECK and WEATHER_DECK files are mapped. Absolute, so that the
   /// scenario can be written anywhere.
   std::string data_dir;
+  /// false (the default): the deck flies as the original flies it, with its own values and
+  /// the compatibility profile `rocket6g` (sim/compatibility.hpp). true: rocket6's own
+  /// physics, with the values the native scenarios fly where the deck's do not reach the
+  /// target there (docs/deviations.md 23, 24, 34), each replacement a warning.
+  bool rocket6_physics = false;
 };
 
 /// One vehicle (HYPER6 block) of a deck as a scenario.

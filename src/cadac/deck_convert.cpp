@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -228,6 +229,19 @@ std::string ConvertDeckToYaml(const CadacTableDeck& deck, DeckKind kind,
   out += "tables:\n";
   for (std::size_t i = 0; i < deck.tables.size(); ++i) WriteTable(out, deck.tables[i], *specs[i]);
   return out;
+}
+
+scenario::TableSet ReadTablesOrCadacDeck(const std::string& file) {
+  std::string ext = fs::path(file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".asc") return scenario::LoadTableFile(file);
+  const CadacTableDeck deck = ReadCadacTableDeck(file);
+  // An AERO_DECK has the SLV's tables, a WEATHER_DECK the weather's; ConvertDeckToYaml names
+  // the deck's line where one is missing or has the wrong dimension.
+  const DeckKind kind = deck.Find("ca0slv3_vs_mach") || !deck.Find("density")
+                            ? DeckKind::kSlvAero
+                            : DeckKind::kWallopsWeather;
+  return scenario::ParseTableFile(ConvertDeckToYaml(deck, kind, fs::path(file).filename().string()), file);
 }
 
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "cadac/cadac_tables.hpp"
+#include "scenario/table_files.hpp"
 
 namespace rocket6::cadac {
 
@@ -29,6 +30,12 @@ std::string ConvertDeckToYaml(const CadacTableDeck& deck, DeckKind kind,
 /// file beside it, renamed into place; nothing is written when anything fails).
 /// Returns the number of tables written. Bad input throws core::InputError; failure to write
 /// throws std::runtime_error.
+/// A table file of either format: a file named *.asc is a CADAC table deck (an AERO_DECK of
+/// the SLV's tables or a WEATHER_DECK, told apart by their table names), converted in memory
+/// as ConvertDeckToYaml does; any other is a rocket6 table file (scenario::LoadTableFile).
+/// What a scenario or a deck names as its aero deck or weather table may be either.
+scenario::TableSet ReadTablesOrCadacDeck(const std::string& file);
+
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
                             const std::string& out_file);
 

@@ -10,7 +10,7 @@ namespace rocket6::dynamics {
 env::AirState Atmosphere(const PlantParams& p, double alt_m) {
   switch (p.atmosphere) {
     case AtmosphereModel::kUs76:
-      return env::Us76(alt_m);
+      return p.us76_original_top ? env::Us76OriginalTop(alt_m) : env::Us76(alt_m);
     case AtmosphereModel::kTable:
       return env::WeatherAtmosphere(p.table_atmosphere, alt_m);
     case AtmosphereModel::kNone:
@@ -53,6 +53,10 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
       [&](const auto& model) {
         e.air_data = vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
                                              full || model.kAirDataAnglesInDerivatives);
+        if (u.airspeed_lag_mps != 0.0) {
+          vehicle::UseLaggingAirspeed(e.air_data, u.airspeed_lag_mps, e.air.density_kgpm3,
+                                      e.air.speed_of_sound_mps);
+        }
         model.Loads(s, u, e);
       },
       p.vehicle);
@@ -147,13 +151,11 @@ void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParam
   }
 }
 
-std::optional<vehicle::AirframeDerivatives> ControlDerivatives(const PlantParams& p,
-                                                               const PlantEval& e,
-                                                               const PlantInputs& u,
-                                                               double alpha_total_deg) {
-  return std::visit(
-      [&](const auto& model) { return model.ControlDerivatives(e, u, alpha_total_deg); },
-      p.vehicle);
+std::optional<vehicle::AirframeDerivatives> ControlDerivatives(
+    const PlantParams& p, const PlantEval& e, const PlantInputs& u,
+    const vehicle::AirframeDerivatives* held) {
+  return std::visit([&](const auto& model) { return model.ControlDerivatives(e, u, held); },
+                    p.vehicle);
 }
 
 VehicleTelemetry Telemetry(const PlantParams& p, const PlantEval& e, const ContinuousState& s,

@@ -22,6 +22,8 @@ enum class AtmosphereModel { kNone, kUs76, kTable };
 struct PlantParams {
   frames::EarthParams earth;
   AtmosphereModel atmosphere = AtmosphereModel::kUs76;
+  /// US76 as the original's atmosphere76: no air from 84.852 km (docs/deviations.md 3).
+  bool us76_original_top = false;
   env::WeatherAtmosphereParams table_atmosphere;
   env::WindParams wind;
   VehicleModel vehicle;  ///< the vehicle model flown, with its parameters
@@ -33,6 +35,10 @@ struct PlantInputs {
   VehicleCommands vehicle;  ///< stage, motor, control commands; the model reads what it has
   Eigen::Vector3d m_rcs_B_Nm = Eigen::Vector3d::Zero();    ///< RCS moment, body axes
   Eigen::Vector3d v_gust_B_mps = Eigen::Vector3d::Zero();  ///< turbulence, body axes
+  /// The original's air data lag one integration step behind the motion: the airspeed that
+  /// normalises the total angle of attack, Mach and dynamic pressure is this much below the
+  /// current one (docs/deviations.md 36). 0: the current airspeed (rocket6's own physics).
+  double airspeed_lag_mps = 0.0;
 };
 
 /// Quantities derived from the state at one instant: the derivative needs some of them and the
@@ -104,12 +110,12 @@ enum class Integrator { kRk4, kHeun };
 void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParams& p,
                      const PlantInputs& u, ContinuousState& s, const PlantEval* at_start = nullptr);
 
-/// The autopilot's airframe derivatives at the evaluated flight condition (e = Evaluate(..., u))
-/// and total angle of attack alpha_total_deg; nullopt for a model without controls.
-std::optional<vehicle::AirframeDerivatives> ControlDerivatives(const PlantParams& p,
-                                                               const PlantEval& e,
-                                                               const PlantInputs& u,
-                                                               double alpha_total_deg);
+/// The autopilot's airframe derivatives at the evaluated flight condition (e = Evaluate(..., u));
+/// `held` are the previous ones (nullptr at the first), for a model whose schedule keeps them
+/// in places (the original's, docs/deviations.md 8); nullopt for a model without controls.
+std::optional<vehicle::AirframeDerivatives> ControlDerivatives(
+    const PlantParams& p, const PlantEval& e, const PlantInputs& u,
+    const vehicle::AirframeDerivatives* held);
 
 /// The model-dependent recorded columns of an evaluation e = Evaluate(t_s, s, p, u).
 VehicleTelemetry Telemetry(const PlantParams& p, const PlantEval& e, const ContinuousState& s,

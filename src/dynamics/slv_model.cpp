@@ -1,5 +1,6 @@
 #include "dynamics/slv_model.hpp"
 
+#include "core/constants.hpp"
 #include "dynamics/plant.hpp"
 
 namespace rocket6::dynamics {
@@ -13,7 +14,7 @@ void SlvModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& 
   me.thrust_n =
       burning ? vehicle::StageThrust(stage, e.air.pressure_pa, slv.sea_level_pressure_pa) : 0.0;
   me.aero = vehicle::SlvAero(stage.aero, e.air_data, s.w_BI_B(), e.mass.xcg_m, stage.xcg_ref_m,
-                             slv.ref_length_m, burning);
+                             slv.ref_length_m, burning, slv.original);
   const double qs = e.air_data.qbar_pa * slv.ref_area_m2;
   const double qsd = qs * slv.ref_length_m;
   const auto& c = me.aero;
@@ -80,10 +81,13 @@ double SlvModel::FuelRemainingKg(const ContinuousState& s, const VehicleCommands
 }
 
 std::optional<vehicle::AirframeDerivatives> SlvModel::ControlDerivatives(
-    const PlantEval& e, const PlantInputs& u, double alpha_total_deg) const {
+    const PlantEval& e, const PlantInputs& u, const vehicle::AirframeDerivatives* held) const {
+  // rocket6 schedules the gains on the slopes at zero incidence (docs/deviations.md 8).
+  const double alpha_total_deg =
+      params.original.derivatives_at_alpha ? e.air_data.alpha_total_rad * core::kRadToDeg : 0.0;
   return vehicle::ComputeAirframeDerivatives(params, params.stages[u.vehicle.stage], e.mass,
                                              e.air_data, std::get<Eval>(e.model).thrust_n,
-                                             alpha_total_deg);
+                                             alpha_total_deg, held);
 }
 
 VehicleTelemetry SlvModel::Telemetry(const PlantEval& e, const ContinuousState& s,

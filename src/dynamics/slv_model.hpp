@@ -67,11 +67,12 @@ struct SlvModel {
   void Burnout(ContinuousState& s, const VehicleCommands& c) const;
   double FuelExpendedKg(const ContinuousState& s) const { return FuelExpended(s); }
   double FuelRemainingKg(const ContinuousState& s, const VehicleCommands& c) const;
-  /// The autopilot's airframe derivatives at the evaluated flight condition and total angle of
-  /// attack alpha_total_deg (vehicle::ComputeAirframeDerivatives).
-  std::optional<vehicle::AirframeDerivatives> ControlDerivatives(const PlantEval& e,
-                                                                 const PlantInputs& u,
-                                                                 double alpha_total_deg) const;
+  /// The autopilot's airframe derivatives at the evaluated flight condition
+  /// (vehicle::ComputeAirframeDerivatives): at zero total alpha, or with
+  /// params.original.derivatives_at_alpha at the current one, keeping `held`'s slopes where the
+  /// original does.
+  std::optional<vehicle::AirframeDerivatives> ControlDerivatives(
+      const PlantEval& e, const PlantInputs& u, const vehicle::AirframeDerivatives* held) const;
   VehicleTelemetry Telemetry(const PlantEval& e, const ContinuousState& s,
                              const PlantInputs& u) const;
   std::span<const StatePart> StateParts() const;

@@ -15,7 +15,8 @@
 //     steps), BurnoutTime(t, s, c) (an instant inside a step, where the step is split) and
 //     Burnout(s, c) (the state at that instant);
 //   - what the rest of the simulation reads of it: FuelExpendedKg, FuelRemainingKg,
-//     ControlDerivatives (the autopilot's airframe derivatives; nullopt without controls),
+//     ControlDerivatives (the autopilot's airframe derivatives, given the previous ones;
+//     nullopt without controls),
 //     Telemetry (recorded columns), StateParts (names of its states, for messages).
 #pragma once
 
@@ -37,7 +38,8 @@ struct PlantInputs;  // dynamics/plant.hpp
 template <class M>
 concept VehicleModelType = requires(const M m, const ContinuousState& cs, ContinuousState& s,
                                     const PlantInputs& u, PlantEval& e, const PlantEval& ce,
-                                    StateVector& dx, const VehicleCommands& c, double t) {
+                                    StateVector& dx, const VehicleCommands& c, double t,
+                                    const vehicle::AirframeDerivatives* held) {
   typename M::Eval;
   { M::kAirDataAnglesInDerivatives } -> std::convertible_to<bool>;
   m.Loads(cs, u, e);
@@ -50,7 +52,7 @@ concept VehicleModelType = requires(const M m, const ContinuousState& cs, Contin
   m.Burnout(s, c);
   { m.FuelExpendedKg(cs) } -> std::same_as<double>;
   { m.FuelRemainingKg(cs, c) } -> std::same_as<double>;
-  { m.ControlDerivatives(ce, u, t) } -> std::same_as<std::optional<vehicle::AirframeDerivatives>>;
+  { m.ControlDerivatives(ce, u, held) } -> std::same_as<std::optional<vehicle::AirframeDerivatives>>;
   { m.Telemetry(ce, cs, u) } -> std::same_as<VehicleTelemetry>;
   { m.StateParts() } -> std::same_as<std::span<const StatePart>>;
 };

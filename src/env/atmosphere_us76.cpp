@@ -415,3 +415,17 @@ AirState Us76(double alt_m) {
 }
 
 }  // namespace rocket6::env
+
+namespace rocket6::env {
+
+AirState Us76OriginalTop(double alt_m) {
+  // atmosphere76's last layer ends at 84.852 km (geometric, as its test reads it).
+  constexpr double kTopAltM = 84852.0;
+  constexpr double kTopTemperatureK = 186.946;
+  constexpr double kOriginalGasConstant = 287.053;  // RGAS of global_constants.hpp
+  if (alt_m < kTopAltM) return Us76(alt_m);
+  return AirState{0.0, 0.0, kTopTemperatureK,
+                  std::sqrt(kGamma * kOriginalGasConstant * kTopTemperatureK)};
+}
+
+}  // namespace rocket6::env

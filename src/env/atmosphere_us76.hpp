@@ -46,4 +46,9 @@ struct AirState {
 /// Thread-safe; no allocation. The first call builds a small static table (about 5 kB).
 AirState Us76(double alt_m);
 
+/// The original's atmosphere76 above its last layer (docs/deviations.md 3): from 84.852 km
+/// geometric altitude no air (density and pressure 0) at its top temperature, 186.946 K (its
+/// speed of sound, sqrt(1.4 287.053 T), for Mach); below, Us76.
+AirState Us76OriginalTop(double alt_m);
+
 }  // namespace rocket6::env

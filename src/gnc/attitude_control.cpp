@@ -46,7 +46,15 @@ Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in) {
     case RcsErrorLaw::kOff:
       break;
     case RcsErrorLaw::kAttitudeHold:
-      err = AttitudeError(frames::DcmFromEuler321(in.attitude_cmd), T_BD) - lead * w;
+      if (in.euler_angle_errors) {
+        const frames::Euler321 e = frames::Euler321FromDcm(T_BD);
+        err = Eigen::Vector3d(in.attitude_cmd.phi_rad - e.phi_rad,
+                              in.attitude_cmd.theta_rad - e.theta_rad,
+                              in.attitude_cmd.psi_rad - e.psi_rad) -
+              lead * w;
+      } else {
+        err = AttitudeError(frames::DcmFromEuler321(in.attitude_cmd), T_BD) - lead * w;
+      }
       break;
     case RcsErrorLaw::kRollHold:
       err.x() = WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)) - lead * w.x();

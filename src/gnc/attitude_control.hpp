@@ -72,6 +72,10 @@ struct RcsErrorInputs {
   /// Commanded thrust direction, body axes, unit vector (kThrustDirection only).
   Eigen::Vector3d u_B = Eigen::Vector3d::UnitX();
   double lead_time_s = 0.0;  ///< rate lead of the switching function (rcs_tau), s
+  /// kAttitudeHold as the original: the differences of commanded and actual 3-2-1 Euler
+  /// angles per axis (roll, pitch, yaw), unwrapped, instead of the rotation vector
+  /// (docs/deviations.md 11). Singular at the vertical.
+  bool euler_angle_errors = false;
 };
 
 /// RCS switching errors e = attitude error - lead * rate per body axis (rad) of the law.

@@ -19,6 +19,8 @@ struct AccelAutopilotParams {
   static constexpr double kDefaultDeltaLimitDeg = 10.0;
   /// Nozzle command limit [delimx, drlimx].
   double delta_limit_rad = kDefaultDeltaLimitDeg * core::kDegToRad;
+  /// The original's yaw gain k1 with dnb/V where the pitch law has dla/V (docs/deviations.md 9).
+  bool yaw_k1_with_dnb = false;
 };
 
 /// Integrator states of the two loops.

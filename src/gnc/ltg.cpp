@@ -44,6 +44,43 @@ void StageMoments(double vex, double tau, double tb, double m[4]) {
   for (int k = 0; k < 4; ++k, tau_k *= tau) m[k] = vex * tau_k * tail[k];
 }
 
+// The original's thrust integrals of one stage segment (guidance_ltg_igrl, after Jaggers): the
+// series in x = tb / tau, with its `a1x*(2/3)`, which is integer division and 0, in J
+// (docs/deviations.md 20). `acc` holds the sums of the segments before; t1 is the segment's
+// start (s from now), tga its end.
+struct SeriesSums {
+  double l = 0.0, s = 0.0, j = 0.0, q = 0.0, h = 0.0, p = 0.0;
+};
+void AddSeriesSegment(double vex, double tau, double tb, double l_seg, double t1, double tga,
+                      bool first, SeriesSums& acc) {
+  const double x = tb / tau;
+  const double a1 = x == 2.0 ? 1.0 / (1.0 - 0.5 * x * 1.001) : 1.0 / (1.0 - 0.5 * x);
+  const double a2 = 1.0 / (1.0 - x);
+  const double aa = vex / tau;
+  const double a1x = 4.0 * a1 - a2 - 3.0;
+  const double a2xsq = 2.0 * a2 - 4.0 * a1 + 2.0;
+  const double tb2 = tb * tb, tb3 = tb2 * tb;
+  double sa = aa * tb2 / 2.0 * (1.0 + a1x / 3.0 + a2xsq / 6.0);
+  double ja = aa * tb2 / 2.0 * (1.0 + a1x * 0.0 + a2xsq / 2.0);  // a1x*(2/3) == 0
+  double qa = aa * tb3 / 6.0 * (1.0 + a1x / 2.0 + a2xsq * 0.3);
+  double pa = aa * tb3 * tb / 12.0 * (1.0 + a1x * 0.6 + a2xsq * 0.4);
+  if (!first) {
+    pa += 2.0 * t1 * qa + t1 * t1 * sa;
+    ja += t1 * l_seg;
+    qa += t1 * sa;
+  }
+  const double ha = ja * tga - qa;
+  sa += acc.l * tb;
+  qa += acc.j * tb;
+  pa += acc.h * tb;
+  acc.s += sa;
+  acc.q += qa;
+  acc.p += pa;
+  acc.h += ha;
+  acc.l += l_seg;
+  acc.j += ja;
+}
+
 }  // namespace
 
 ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double accel_mps2,
@@ -58,6 +95,7 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
   double big[4] = {0.0, 0.0, 0.0, 0.0};
   double t0 = 0.0;     // start of the stage segment, s from now
   double l_sum = 0.0;  // velocity capability of the segments so far
+  SeriesSums series;   // p.series_integrals: the original's sums
   for (int k = i; k < n; ++k) {
     const LtgStageParams& st = p.stages[k];
     const double stage_start = k == 0 ? 0.0 : p.stages[k - 1].burnout_epoch_s;
@@ -83,6 +121,13 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
       tb = std::min(-tau * std::expm1(-l / st.exhaust_velocity_mps), 0.999 * tau);
       l = -st.exhaust_velocity_mps * std::log1p(-tb / tau);
     }
+    if (p.series_integrals) {
+      AddSeriesSegment(st.exhaust_velocity_mps, tau, tb, l, t0, t0 + tb, k == i, series);
+      t0 += tb;
+      l_sum += l;
+      if (last) break;
+      continue;
+    }
     double m[4];
     StageMoments(st.exhaust_velocity_mps, tau, tb, m);
     // Shift the stage's moments to the global time origin: s = t0 + u.
@@ -95,6 +140,15 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
     if (last) break;
   }
   out.tgo = t0;
+  if (p.series_integrals) {
+    out.l = series.l;
+    out.j = series.j;
+    out.h = series.h;
+    out.s = series.s;
+    out.q = series.q;
+    out.p = series.p;
+    return out;
+  }
   out.l = big[0];
   out.j = big[1];
   out.h = big[2];
@@ -160,7 +214,12 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
     // Range to go: its radial and cross-range parts from the target; its down-range part so
     // that the thrust's range along lambda is S (down range is not a target).
     Eigen::Vector3d r_go = st.r_d - (r_I + v_I * ti.tgo + st.r_grav) - st.r_bias;
-    r_go -= r_go.dot(st.u_z) * st.u_z;
+    if (p.oblique_range_to_go) {
+      const Eigen::Vector3d ud = st.r_d.normalized();
+      r_go = ud * r_go.dot(ud) + st.u_y * r_go.dot(st.u_y);
+    } else {
+      r_go -= r_go.dot(st.u_z) * st.u_z;
+    }
     const double lz = lambda.dot(st.u_z);
     if (std::abs(lz) > 1e-9) r_go += (ti.s - r_go.dot(lambda)) / lz * st.u_z;
     const double q_prime = ti.q - ti.s * t_lam_rel;

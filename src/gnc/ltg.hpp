@@ -32,6 +32,14 @@ struct LtgParams {
   /// With less time to go the steering parameters (lambda, lambda_dot, t_lambda) are frozen:
   /// the law is singular as tgo -> 0. Time to go and the velocity to be gained still update.
   double freeze_tgo_s = 2.0;
+  /// The original's range to go: its radial and cross-range parts taken along ud and uy and
+  /// added as if they were orthogonal, which they are not once the predicted cut-off point
+  /// lies off the current trajectory plane (docs/deviations.md 35). rocket6 removes the
+  /// down-range part by a projection instead.
+  bool oblique_range_to_go = false;
+  /// The original's thrust integrals: series in tb/tau with J's integer-division bug
+  /// (docs/deviations.md 20), instead of the exact moments.
+  bool series_integrals = false;
 };
 
 /// Guidance memory between cycles.

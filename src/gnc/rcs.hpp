@@ -40,6 +40,9 @@ struct SchmittTriggerParams {
 
   double dead_zone_rad = kDefaultDeadZoneDeg * core::kDegToRad;     ///< dz [rad]
   double hysteresis_rad = kDefaultHysteresisDeg * core::kDegToRad;  ///< hy [rad]
+  /// The original's rcs_schmitt instead of the latch (docs/deviations.md 10): see
+  /// OriginalSchmittTrigger.
+  bool original_previous_sample = false;
 };
 
 /// e_on = (dz + hy)/2 [rad].
@@ -50,6 +53,14 @@ double SchmittOffThreshold(const SchmittTriggerParams& p);
 /// The latch: next output in {-1, 0, +1} from the previous output and the current error e
 /// [rad], with the thresholds of the file comment. Pure.
 int SchmittTrigger(int previous_output, double error_rad, const SchmittTriggerParams& p);
+
+/// The original's trigger (MODELS.md 10.15, the file comment's three differences): from the
+/// previous sample e_old and the trend to the current one, with side = sign(e_old) and
+/// trend = sign(e_new - e_old) (sign(0) = +1, as the original's), the threshold is
+/// (dz side + hy trend)/2 and the output is +1 when side = +1 and e_old >= it, -1 when
+/// side = -1 and e_old <= it, else 0. No memory of the previous output. Pure.
+int OriginalSchmittTrigger(double error_rad, double previous_error_rad,
+                           const SchmittTriggerParams& p);
 
 /// Switching function of one axis, e = command - (lead_time * rate + angle) [rad]
 /// (the original's e_roll = phibdcomx - (rcs_tau ppcx + phibdcx), in rad and rad/s here).
@@ -70,6 +81,8 @@ struct RcsState {
   /// Number of output changes per axis since the start (+1 -> -1 counts once), the original's
   /// counter.
   std::array<int64_t, 3> switch_count{0, 0, 0};
+  /// The previous tick's errors, for the original's trigger (0 before the first).
+  std::array<double, 3> previous_error_rad{0.0, 0.0, 0.0};
 };
 
 /// What the RCS task produces, held by the caller until its next tick.

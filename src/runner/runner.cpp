@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cadac/cadac_deck.hpp"
+#include "cadac/deck_convert.hpp"
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -21,12 +22,15 @@ Loaded Load(const Source& source) {
   l.file = source.file;
   if (!cadac::IsCadacDeck(source.file)) {
     l.vehicles.push_back({fs::path(source.file).stem().string(),
-                          scenario::ScenarioTemplate::FromFile(source.file, source.overrides), ""});
+                          scenario::ScenarioTemplate::FromFile(source.file, source.overrides,
+                                                               cadac::ReadTablesOrCadacDeck),
+                          ""});
     l.master_seed = l.vehicles[0].scenario.nominal().scenario.run.seed;
     return l;
   }
   cadac::CadacImportOptions o;
   o.lenient = source.lenient;
+  o.rocket6_physics = source.rocket6_physics;
   o.data_dir = source.data_dir;
   const cadac::CadacDeck deck = cadac::ImportCadacDeck(source.file, o);
   if (source.on_warning) {

@@ -22,6 +22,8 @@ struct Source {
   std::string file;  ///< a YAML scenario, or an original CADAC input deck (cadac::IsCadacDeck)
   std::vector<std::string> overrides;  ///< "dotted.key=value", as --set
   bool lenient = false;                ///< a deck's unknown variables are warnings
+  /// A deck flies rocket6's own physics, not the original's (cadac::CadacImportOptions).
+  bool rocket6_physics = false;
   std::string data_dir;  ///< rocket6's data/, to which a deck's AERO_DECK and WEATHER_DECK map
   /// Called with each of a deck's translation warnings as soon as the deck is translated
   /// (before its vehicles are loaded, which may still fail); may be empty.

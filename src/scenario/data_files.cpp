@@ -4,7 +4,9 @@ namespace rocket6::scenario {
 
 const TableSet& DataFiles::Tables(const std::string& file) {
   auto& entry = tables_[file];
-  if (!entry) entry = std::make_shared<const TableSet>(LoadTableFile(file));
+  if (!entry) {
+    entry = std::make_shared<const TableSet>(reader_ ? reader_(file) : LoadTableFile(file));
+  }
   return *entry;
 }
 

@@ -2,6 +2,7 @@
 // scenario template and shared, read-only, by every run sampled from it.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,14 +16,20 @@ namespace rocket6::scenario {
 /// for already parsed (the same tree names the same files), so it opens none. A copy shares the
 /// parsed files (immutable) with the original, so a run sampled from a template copies a few
 /// pointers, not the tables.
+/// Reads one table file (LoadTableFile when empty). A front end may pass one that reads other
+/// formats too: the runner's also reads the original's CADAC table decks (.asc), converted.
+using TableReader = std::function<TableSet(const std::string& file)>;
+
 class DataFiles {
  public:
+  explicit DataFiles(TableReader reader = {}) : reader_(std::move(reader)) {}
   /// The tables of a rocket6 table file (LoadTableFile), read at the first request.
   const TableSet& Tables(const std::string& file);
   /// A numeric CSV file (config::ReadNumericCsv), read at the first request.
   const config::NumericCsv& Csv(const std::string& file);
 
  private:
+  TableReader reader_;
   std::map<std::string, std::shared_ptr<const TableSet>> tables_;
   std::map<std::string, std::shared_ptr<const config::NumericCsv>> csv_;
 };

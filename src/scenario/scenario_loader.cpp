@@ -382,6 +382,31 @@ frames::Euler321 ToEuler(const Eigen::Vector3d& psi_theta_phi_deg) {
           psi_theta_phi_deg[2] * kDegToRad};
 }
 
+// compatibility: the profile, then each switch (sim/compatibility.hpp), into the parameters of
+// the modules they change.
+void ReadCompatibility(MapReader r, sim::Scenario& s) {
+  const std::string profile = r.Choice("profile", "none", {"none", "rocket6g"});
+  sim::Compatibility c = profile == "rocket6g" ? sim::OriginalProfile() : sim::Compatibility{};
+  for (const sim::CompatibilitySwitch& sw : sim::kCompatibilitySwitches) {
+    c.*sw.flag = r.Bool(std::string(sw.key), c.*sw.flag);
+  }
+  r.Finish();
+  s.compatibility = c;
+  s.control.autopilot.yaw_k1_with_dnb = c.yaw_gain_dnb;
+  s.guidance.ltg.oblique_range_to_go = c.ltg_oblique_range_to_go;
+  s.guidance.ltg.series_integrals = c.ltg_series_integrals;
+  s.guidance.original_cutoff = c.ltg_cutoff_ten_steps;
+  if (c.ltg_cutoff_ten_steps) s.guidance.ltg.freeze_tgo_s = 0.0;
+  s.plant.us76_original_top = c.us76_vacuum_above_84852_m;
+  s.control.rcs_trigger.original_previous_sample = c.rcs_original_trigger;
+  s.control.rcs_euler_angle_errors = c.rcs_euler_angle_errors;
+  if (auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle)) {
+    slv->params.original.derivatives_at_alpha = c.autopilot_derivatives_at_alpha;
+    slv->params.original.aero_roll_dangling_else = c.aero_roll_angle_dangling_else;
+    slv->params.original.pitch_damping_rate_in_deg = c.pitch_damping_rate_in_deg;
+  }
+}
+
 void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) {
   c.period =
       ReadDuration(r, "period_s", c.period.Seconds(), Range{0.0, 10.0, true, false, "s"}, false);
@@ -840,6 +865,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadTurbulence(top.Map("turbulence"), s.turbulence, s.run);
   ReadControl(top.Map("control"), s.control, s.run);
   ReadGuidance(top.Map("guidance"), s.guidance, s);
+  ReadCompatibility(top.Map("compatibility"), s);
   ReadNavigation(top.Map("navigation"), s.navigation, s.run);
   ReadEnvelope(top.Map("envelope"), s);
   ReadFlight(top.Map("flight"), s);
@@ -853,10 +879,12 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
 
 ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::string& file,
                                             const std::string& directory,
-                                            const std::vector<std::string>& overrides) {
+                                            const std::vector<std::string>& overrides,
+                                            const TableReader& tables) {
   ScenarioTemplate t;
   t.file_ = file;
   t.directory_ = directory;
+  t.files_ = DataFiles(tables);
   ReaderContext ctx = t.Context();
   t.root_ = config::ParseScenarioText(text, file);
   config::ApplyOverrides(t.root_, overrides, ctx);
@@ -872,9 +900,10 @@ ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::
 }
 
 ScenarioTemplate ScenarioTemplate::FromFile(const std::string& file,
-                                            const std::vector<std::string>& overrides) {
+                                            const std::vector<std::string>& overrides,
+                                            const TableReader& tables) {
   return FromText(config::ReadUserFile(file, "scenario file", config::kMaxScenarioFileBytes), file,
-                  std::filesystem::path(file).parent_path().string(), overrides);
+                  std::filesystem::path(file).parent_path().string(), overrides, tables);
 }
 
 ReaderContext ScenarioTemplate::Context() const {

@@ -36,13 +36,16 @@ class ScenarioTemplate {
  public:
   /// Loads and validates a scenario file. Every problem throws core::InputError with file,
   /// line, column, key and what was expected.
+  /// `tables` reads its table files (LoadTableFile when empty).
   static ScenarioTemplate FromFile(const std::string& file,
-                                   const std::vector<std::string>& overrides);
+                                   const std::vector<std::string>& overrides,
+                                   const TableReader& tables = {});
   /// As FromFile, from text in memory: `file` names it in messages, relative data-file paths
   /// resolve in `directory`.
   static ScenarioTemplate FromText(const std::string& text, const std::string& file,
                                    const std::string& directory,
-                                   const std::vector<std::string>& overrides);
+                                   const std::vector<std::string>& overrides,
+                                   const TableReader& tables = {});
 
   /// A run: with a run seed, every distribution takes its draw from its own stream of that
   /// seed (scenario/dispersion.hpp) and the run flies with it (scenario.run.seed = run_seed,

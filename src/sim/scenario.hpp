@@ -17,6 +17,7 @@
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "gnc/star_tracker.hpp"
+#include "sim/compatibility.hpp"
 #include "sim/envelope.hpp"
 #include "sim/sequencer.hpp"
 
@@ -64,6 +65,8 @@ struct ControlParams {
   gnc::AccelAutopilotParams autopilot;
   gnc::SchmittTriggerParams rcs_trigger;
   double rcs_lead_time_s = 1.0;  ///< rate lead of the switching function (rcs_tau)
+  /// The attitude hold on Euler-angle differences, as the original (docs/deviations.md 11).
+  bool rcs_euler_angle_errors = false;
 };
 
 /// Ascent guidance (linear tangent guidance), a discrete task engaged by an event.
@@ -74,6 +77,10 @@ struct GuidanceParams {
   /// The attitude control's limit on the thrust direction's angle from the air-relative
   /// velocity (guidance.aero_steering_limit).
   gnc::AeroSteeringLimit aero_limit;
+  /// The original's cut-off: at the guidance cycle where less than ten integration steps are
+  /// to go, with the steering recomputed to the end, and no command after it (the RCS damps
+  /// the rates; docs/deviations.md 22).
+  bool original_cutoff = false;
   /// A cut-off farther from the target than this has not reached it (guidance.tolerance):
   /// LTG may cut off at the end of its fuel with the target still far away.
   struct Tolerance {
@@ -113,6 +120,9 @@ struct Scenario {
   NavigationParams navigation;
   TurbulenceParams turbulence;
   EnvelopeLimits envelope;          ///< what the run is checked against (sim/envelope.hpp)
+  /// The original's behaviours restored (sim/compatibility.hpp); each is also in the parameters
+  /// of the module it changes.
+  Compatibility compatibility;
   FlightMode initial_mode;          ///< mode at t = 0
   std::vector<EventSpec> sequence;  ///< events, tested strictly in order
 };

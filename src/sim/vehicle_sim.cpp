@@ -91,6 +91,7 @@ dynamics::PlantInputs VehicleSim::Inputs() const {
   u.vehicle = Commands();
   u.m_rcs_B_Nm = control_.rcs.m_B_Nm;
   u.v_gust_B_mps = v_gust_B_mps_;
+  u.airspeed_lag_mps = airspeed_lag_mps_;
   return u;
 }
 
@@ -261,6 +262,14 @@ void VehicleSim::RunGuidance() {
   // Cut-off before the next cycle: schedule it at its exact instant; the step that contains
   // it is split there.
   const bool burning = mode_.engine_on && !mode_.burned_out;
+  if (scenario_.guidance.original_cutoff) {
+    // The original's rule: cut-off at this cycle once less than ten integration steps are to
+    // go (docs/deviations.md 22).
+    if (burning && out.tgo_s < 10.0 * scenario_.run.step.Seconds()) {
+      cutoff_time_s_ = time_.Seconds();
+    }
+    return;
+  }
   if (burning && out.steering && out.tgo_s < scenario_.guidance.period.Seconds()) {
     cutoff_time_s_ = time_.Seconds() + std::max(out.tgo_s, 0.0);
   }
@@ -314,6 +323,12 @@ void VehicleSim::RunTasks() {
   // angles of the gust models, which are added when a gust is due.
   task_eval_ = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, task_inputs_,
                                   dynamics::EvalPurpose::kDerivatives);
+  if (scenario_.compatibility.air_data_lag_one_step) {
+    // The change of the airspeed over the last step: what the original's air data lag by.
+    const double v = task_eval_.air_data.v_BA_B.norm();
+    if (previous_airspeed_mps_) airspeed_lag_mps_ = v - *previous_airspeed_mps_;
+    previous_airspeed_mps_ = v;
+  }
   WatchEnvelope();
   RunNavigation(task_eval_);  // INS, GPS, star tracker
   RunGuidance();
@@ -369,13 +384,14 @@ void VehicleSim::RunAutopilot(const dynamics::PlantEval& e) {
   control_.autopilot = {};
   const bool burning = mode_.engine_on && !mode_.burned_out;
   if (mode_.control != FlightControl::kTvcAcceleration || !burning) return;
-  // Gains are scheduled with Mach and dynamic pressure on the slopes at zero incidence. The
-  // original took the slopes at the current alpha; in this plant that feeds the alpha
-  // excursion back into the gains and the first stage diverges to 26 deg alpha at 42-48 s
-  // (docs/deviations.md).
-  const auto d = dynamics::ControlDerivatives(scenario_.plant, e, task_inputs_, 0.0);
+  // Gains are scheduled with Mach and dynamic pressure on the slopes the vehicle model gives:
+  // the SLV's at zero incidence, or the original's at the current alpha (docs/deviations.md 8),
+  // which keep the previous slopes near the alpha limit.
+  const auto d = dynamics::ControlDerivatives(scenario_.plant, e, task_inputs_,
+                                              have_derivatives_ ? &control_.derivatives : nullptr);
   if (!d) return;  // a model without controls
   control_.derivatives = *d;
+  have_derivatives_ = true;
   control_.autopilot = gnc::AccelAutopilotStep(
       scenario_.control.autopilot, control_.derivatives, e.air_data.qbar_pa, e.v_BE_D.norm(),
       nav_.f_sp_B, nav_.w_BI_B, mode_.normal_accel_cmd_mps2, mode_.lateral_accel_cmd_mps2,
@@ -389,10 +405,13 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
   in.w_BI_B = nav_.w_BI_B;
   in.attitude_cmd = mode_.attitude_cmd;
   in.lead_time_s = mode_.rcs_lead_time_s;
+  in.euler_angle_errors = scenario_.control.rcs_euler_angle_errors;
   if (law == gnc::RcsErrorLaw::kThrustDirection) {
     // The steering law evaluated at this tick, held inside the aerodynamic cone (the air data
     // are the truth, as for the autopilot).
     in.u_B = nav_.T_BI * gnc::SteeringLaw(*steering_, (time_ - guidance_start_).Seconds());
+    // The original zeroes guidance's command after cut-off (mguide 0): the RCS damps the rates.
+    if (mode_.beco && scenario_.guidance.original_cutoff) in.u_B.setZero();
     const gnc::AeroSteeringLimit& limit = scenario_.guidance.aero_limit;
     if (limit.enabled) {
       in.u_B = gnc::LimitAngleToward(in.u_B, e.air_data.v_BA_B,

@@ -165,6 +165,10 @@ class VehicleSim {
   gnc::AccelAutopilotState autopilot_state_;
   gnc::RcsState rcs_state_;
   ControlOutputs control_;
+  bool have_derivatives_ = false;
+  /// The original's lagging air data (Compatibility::air_data_lag_one_step).
+  std::optional<double> previous_airspeed_mps_;
+  double airspeed_lag_mps_ = 0.0;  ///< control_.derivatives holds a computed set
   std::optional<env::DrydenGust> dryden_;
   std::optional<env::MilDryden> mil_dryden_;
   Eigen::Vector3d v_gust_B_mps_ = Eigen::Vector3d::Zero();

@@ -36,6 +36,16 @@ AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
   return a;
 }
 
+void UseLaggingAirspeed(AirData& a, double lag_mps, double density_kgpm3,
+                        double speed_of_sound_mps) {
+  const double v_old = a.airspeed_mps - lag_mps;
+  if (!(v_old > 0.0)) return;
+  a.airspeed_mps = v_old;
+  a.alpha_total_rad = std::acos(std::clamp(a.v_BA_B.x() / v_old, -1.0, 1.0));
+  a.mach = speed_of_sound_mps > 0.0 ? v_old / speed_of_sound_mps : 0.0;
+  a.qbar_pa = 0.5 * density_kgpm3 * v_old * v_old;
+}
+
 void AddAirDataAngles(AirData& a) {
   const Eigen::Vector3d& v = a.v_BA_B;
   a.alpha_rad = a.beta_rad = a.phi_aero_rad = 0.0;

@@ -28,6 +28,14 @@ struct AirData {
 AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
                        double speed_of_sound_mps, bool with_angles = true);
 
+/// The original's air data with its airspeed one step old (docs/deviations.md 36): the airspeed
+/// lowered by lag_mps (the change over one step) normalises the total angle of attack,
+/// acos(min(u / V_old, 1)), so that it reads 0 below a threshold while the vehicle accelerates
+/// (about 0.9 deg at 11 s of the SLV's boost), and it gives Mach and dynamic pressure.
+/// v_BA_B, alpha, beta and phi' stay those of the current velocity.
+void UseLaggingAirspeed(AirData& a, double lag_mps, double density_kgpm3,
+                        double speed_of_sound_mps);
+
 /// Fills in alpha, beta and phi' of air data computed without them: the same values as
 /// ComputeAirData with with_angles = true.
 void AddAirDataAngles(AirData& a);

@@ -32,14 +32,21 @@ void FindSharedAxes(AeroTables& t) {
 }
 
 SlvAeroCoefficients SlvAero(const AeroTables& t, const AirData& air, const Eigen::Vector3d& w_B,
-                            double xcg_m, double xcg_ref_m, double ref_length_m, bool burning) {
+                            double xcg_m, double xcg_ref_m, double ref_length_m, bool burning,
+                            const SlvOriginalWays& original) {
   SlvAeroCoefficients c;
   const double speed = air.airspeed_mps;
   c.alpha_total_rad = air.alpha_total_rad;
   c.phi_aero_rad = air.phi_aero_rad;
   const double alpha_deg = c.alpha_total_rad * core::kRadToDeg;
   const double mach = air.mach;
-  const double sphi = air.sin_phi_aero, cphi = air.cos_phi_aero;
+  double sphi = air.sin_phi_aero, cphi = air.cos_phi_aero;
+  if (original.aero_roll_dangling_else && air.v_BA_B.z() < 0.0) {
+    // The original's phi' = 180 deg for every w < 0 (docs/deviations.md 5).
+    sphi = 0.0;
+    cphi = -1.0;
+    c.phi_aero_rad = core::kPi;
+  }
 
   // The table values at this Mach and alpha: ca0, caa, ca0b, cn0, clm0, clmq.
   double ca0, caa, ca0b, cn0, clm0, clmq;
@@ -57,7 +64,8 @@ SlvAeroCoefficients SlvAero(const AeroTables& t, const AirData& air, const Eigen
   c.cn = cn0;
   // Pitch rate in the load plane, rad/s; damping per rad of q d / (2V) (the original fed deg/s,
   // MODELS.md 12 item 6).
-  const double q_load = w_B.y() * cphi - w_B.z() * sphi;
+  const double q_load =
+      (w_B.y() * cphi - w_B.z() * sphi) * (original.pitch_damping_rate_in_deg ? kRadToDeg : 1.0);
   const double damping = speed > 0.0 ? clmq * q_load * ref_length_m / (2.0 * speed) : 0.0;
   // Transfer the moment from the reference point to the centre of mass (both from the nose).
   c.cm_aeroballistic = clm0 + damping - c.cn * (xcg_ref_m - xcg_m) / ref_length_m;
@@ -90,13 +98,16 @@ Loads NozzleLoads(double thrust_n, double eta_rad, double zeta_rad, double nozzl
 
 AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const StageParams& stage,
                                                const MassProperties& mass, const AirData& air,
-                                               double thrust_n, double alpha_total_deg) {
+                                               double thrust_n, double alpha_total_deg,
+                                               const AirframeDerivatives* held) {
   AirframeDerivatives d;
   const auto& t = stage.aero;
   const double mach = air.mach;
   const double speed = air.airspeed_mps;
   const double alpha_limit_deg = slv.alpha_limit_rad * kRadToDeg;
-  const double alpha_deg = std::min(alpha_total_deg, alpha_limit_deg - 3.0);
+  const bool original = slv.original.derivatives_at_alpha;
+  const double alpha_deg =
+      original ? alpha_total_deg : std::min(alpha_total_deg, alpha_limit_deg - 3.0);
   const double hi = alpha_deg + 3.0;
   const double lo = std::max(alpha_deg - 3.0, 0.0);
   const double arm_ref = (stage.xcg_ref_m - mass.xcg_m) / slv.ref_length_m;
@@ -121,6 +132,14 @@ AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const Stage
   }
   d.cla_per_deg = (cn_hi - cn_lo) / (hi - lo);
   d.cma_per_deg = (cm_hi - cm_lo) / (hi - lo) - d.cla_per_deg * arm_ref;
+  if (original && held) {
+    // The original keeps the previous cycle's slopes once the window reaches the limit
+    // (docs/deviations.md 8); cma is then formed with the cla in use.
+    if (!(hi < alpha_limit_deg)) d.cla_per_deg = held->cla_per_deg;
+    d.cma_per_deg = alpha_deg < alpha_limit_deg
+                        ? (cm_hi - cm_lo) / (hi - lo) - d.cla_per_deg * arm_ref
+                        : held->cma_per_deg;
+  }
   d.static_margin_cal = d.cla_per_deg != 0.0 ? -d.cma_per_deg / d.cla_per_deg : 0.0;
 
   const double qs = air.qbar_pa * slv.ref_area_m2;

@@ -52,6 +52,23 @@ struct StageParams {
   double BurnTime() const { return fuel_mass_kg / fuel_flow_kgps; }
 };
 
+/// Ways of the original ROCKET6G's aerodynamics and gain schedule that the compatibility
+/// profile restores (`compatibility:` in a scenario; docs/deviations.md gives each one's
+/// number and effect). All off: rocket6's own physics.
+struct SlvOriginalWays {
+  /// Deviation 5: the aerodynamic roll angle forced to 180 deg whenever the body z component
+  /// of the air-relative velocity is negative (alpha < 0), whatever the sideslip: the side
+  /// force and yaw moment of a sideslip vanish there (MODELS.md 12 item 1).
+  bool aero_roll_dangling_else = false;
+  /// Deviation 6: the pitch damping clmq (per rad of q d / 2V) multiplied by the rate in deg/s.
+  bool pitch_damping_rate_in_deg = false;
+  /// Deviation 8: the autopilot's slopes cla, cma taken by +-3 deg about the current total
+  /// alpha (the lower point not below 0), each kept at its previous value while the window
+  /// reaches the alpha limit: cla while alpha + 3 >= alplimx, cma while alpha >= alplimx (the
+  /// original's two tests differ), cma then formed with the cla in use.
+  bool derivatives_at_alpha = false;
+};
+
 /// The Small Launch Vehicle: stages (index 0 = first stage) and shared geometry.
 struct SlvParams {
   std::vector<StageParams> stages;
@@ -66,6 +83,7 @@ struct SlvParams {
   double load_limit_g = 5.0;  ///< alimitx, structural
   ActuatorParams tvc;         ///< per nozzle axis
   double tvc_gain = 1.0;      ///< gtvc
+  SlvOriginalWays original;  ///< the original's ways restored; none by default
 };
 
 /// Mass properties of the vehicle about its centre of mass, body axes.
@@ -98,8 +116,10 @@ struct SlvAeroCoefficients {
 /// read in the aeroballistic plane (total alpha, Mach) and resolved back to body axes through
 /// the aerodynamic roll angle of the air-relative velocity (AirData).
 /// w_B: body rates (rad/s) for pitch damping, resolved into the load plane.
+/// `original` restores the original's roll angle and damping units (SlvOriginalWays).
 SlvAeroCoefficients SlvAero(const AeroTables& t, const AirData& air, const Eigen::Vector3d& w_B,
-                            double xcg_m, double xcg_ref_m, double ref_length_m, bool burning);
+                            double xcg_m, double xcg_ref_m, double ref_length_m, bool burning,
+                            const SlvOriginalWays& original = {});
 
 /// Force and moment of the thrust deflected by the nozzle angles (pitch eta, yaw zeta), about
 /// the centre of mass at xcg_m (MODELS.md 10.14): F = T [cos e cos z, cos e sin z, -sin e].
@@ -110,8 +130,11 @@ Loads NozzleLoads(double thrust_n, double eta_rad, double zeta_rad, double nozzl
 /// the aero tables of `stage` by differences of +-3 deg about the total angle of attack
 /// alpha_total_deg (one-sided below 3 deg, at most 3 deg below the alpha limit), at the Mach
 /// number and dynamic pressure of `air`. dmde is per nozzle command (the TVC gain included).
+/// With slv.original.derivatives_at_alpha the window follows the original instead (no clamp;
+/// cla and cma kept from `held`, the previous derivatives, where SlvOriginalWays says).
 AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const StageParams& stage,
                                                const MassProperties& mass, const AirData& air,
-                                               double thrust_n, double alpha_total_deg);
+                                               double thrust_n, double alpha_total_deg,
+                                               const AirframeDerivatives* held = nullptr);
 
 }  // namespace rocket6::vehicle

@@ -78,6 +78,7 @@ if [ -d "$decks" ]; then
   done
   # The original's input deck as a 20-run campaign (its MONTE line set to 20 runs).
   mkdir -p "$tmp/deck"
+  cp "$decks/aero_deck_SLV.asc" "$decks/weather_deck_Wallops.asc" "$tmp/deck/"  # it reads them
   sed 's/^MONTE 1 1234/MONTE 20 1234/' "$decks/input_insertion.asc" > "$tmp/deck/input_insertion.asc"
   "$rocket6" run "$tmp/deck/input_insertion.asc" --out "$tmp/deckmc" --quiet 2> /dev/null || outcome
   campaign_digests "rocket6g/input_insertion.asc@MONTE20" "$tmp/deckmc"

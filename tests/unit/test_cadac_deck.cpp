@@ -41,6 +41,13 @@ CadacImportOptions Options() {
   return o;
 }
 
+// A deck translated for rocket6's own physics (`--physics rocket6`) instead of the original's.
+CadacImportOptions Rocket6Physics() {
+  CadacImportOptions o = Options();
+  o.rocket6_physics = true;
+  return o;
+}
+
 std::string ReadAll(const std::string& file) {
   std::ifstream in(file);
   std::stringstream ss;
@@ -82,11 +89,11 @@ void ExpectSameInsertion(const sim::Insertion& a, const sim::Insertion& b) {
 // atmosphere and wind, Dryden turbulence), which the deck as shipped has off (mair 0,
 // MODELS.md 5.1); with that one value changed the translation is the native scenario, so the
 // insertion agrees to the last bit (tolerance 1e-9 as asked; the same seed, 1234, from MONTE).
-TEST(CadacInputDeck, InsertionDeckFliesTheNativeScenario) {
+TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesTheNativeScenario) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
   const std::string weather =
       EditedDeck(deck, "mair  0 ", "mair  212 ", "input_insertion_mair212.asc");
-  const CadacDeck imported = ImportCadacDeck(weather, Options());
+  const CadacDeck imported = ImportCadacDeck(weather, Rocket6Physics());
   ASSERT_EQ(imported.vehicles.size(), 1u);
   EXPECT_EQ(imported.monte_runs, 1);
   EXPECT_EQ(imported.monte_seed, 1234u);
@@ -101,9 +108,9 @@ TEST(CadacInputDeck, InsertionDeckFliesTheNativeScenario) {
 // The deck as shipped (no weather) flies its native twin, slv_insertion_sensors.yaml, to the
 // last bit, and the translation says where it replaces the deck's values (docs/deviations.md
 // 23 and 24).
-TEST(CadacInputDeck, InsertionDeckAsShippedFliesItsNativeTwin) {
+TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesItsNativeTwin) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
-  const CadacDeck imported = ImportCadacDeck(deck, Options());
+  const CadacDeck imported = ImportCadacDeck(deck, Rocket6Physics());
   const std::string& yaml = imported.vehicles.at(0).yaml;
   EXPECT_NE(yaml.find("ancomx -0.15 g is REPLACED by -0.38 g"), std::string::npos);
   EXPECT_NE(yaml.find("docs/deviations.md 24"), std::string::npos);
