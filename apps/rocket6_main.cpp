@@ -1,11 +1,18 @@
 // rocket6 command line: the application's edge, where errors become messages and exit codes.
 #include <fmt/format.h>
 #include <malloc.h>
+#include <pthread.h>
+
+#include <csignal>
+#include <cstring>
+#include <thread>
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -43,6 +50,20 @@ std::string OneLine(std::string_view message) {
   return out;
 }
 
+// A whole number in [0, hi] given to a command-line option, refused like the same mistake in a
+// file: a sign, text after the digits or a number beyond hi (a seed beyond 64 bits) is an
+// error naming the option, never wrapped or clamped.
+uint64_t WholeNumber(const char* option, const std::string& text, uint64_t hi) {
+  uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || v > hi) {
+    throw rocket6::core::InputError({fmt::format("{} {}", option, text), 0, 0, ""},
+                                    fmt::format("expected a whole number in [0, {}]", hi));
+  }
+  return v;
+}
+
 struct RunOptions {
   std::string scenario;
   std::string out_dir;
@@ -51,6 +72,8 @@ struct RunOptions {
   std::optional<int64_t> mc_run;  ///< replay this run of a campaign
   std::optional<uint64_t> seed;   ///< the campaign's master seed
   bool lenient = false;           ///< a CADAC deck's unknown variables are warnings
+  bool overwrite = false;         ///< write beside the user's files in --out
+  rocket6::output::InterruptCleanup* interrupt = nullptr;
 };
 
 struct McOptions {
@@ -63,7 +86,30 @@ struct McOptions {
   std::vector<std::string> sets;
   int64_t traces = 5;
   bool quiet = false;
+  rocket6::output::InterruptCleanup* interrupt = nullptr;
 };
+
+// The clean-up of an interrupted run or campaign (output::InterruptCleanup), and the thread
+// that waits for SIGINT, SIGTERM and SIGHUP: they are blocked in every thread (the mask is
+// set before any is started), so that this one takes them, removes what is unfinished, says
+// so and exits with 128 + the signal's number.
+void HandleInterrupts(rocket6::output::InterruptCleanup* cleanup) {
+  sigset_t set;
+  sigemptyset(&set);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set, cleanup] {
+    int sig = 0;
+    if (sigwait(&set, &sig) != 0) return;
+    const std::vector<std::string> lines = cleanup->CleanUp();
+    std::string text = fmt::format("rocket6: interrupted by {}",
+                                   sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP");
+    for (const auto& l : lines) text += "; " + l;
+    fmt::print(stderr, "{}\n", OneLine(text));
+    std::fflush(stderr);
+    std::_Exit(128 + sig);
+  }).detach();
+}
 
 rocket6::runner::Source SourceOf(const std::string& file, const std::vector<std::string>& sets,
                                  bool lenient) {
@@ -102,6 +148,8 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
   c.resume = opt.resume;
   c.trace_runs = opt.traces;
   c.show_progress = !opt.quiet;
+  c.inputs = loaded.inputs;
+  c.interrupt = opt.interrupt;
   c.spec.translation = loaded.vehicles[0].translation;
   const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
   if (!opt.quiet) rocket6::mc::PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
@@ -133,6 +181,7 @@ int Run(const RunOptions& opt) {
     mc.runs = loaded.monte_runs;
     mc.sets = opt.sets;
     mc.quiet = opt.quiet;
+    mc.interrupt = opt.interrupt;
     return Campaign(mc, loaded);
   }
   // Without --mc-run and --seed, the dispersed values take their means.
@@ -140,13 +189,22 @@ int Run(const RunOptions& opt) {
       rocket6::runner::ReplaySeed(loaded, opt.mc_run, opt.seed);
   std::vector<rocket6::scenario::LoadedScenario> runs;
   for (const auto& v : loaded.vehicles) runs.push_back(v.scenario.Sample(run_seed));
-  int status = 0;
+  // Every output directory is checked before the first vehicle flies.
+  std::vector<rocket6::runner::RunDirectory> dirs(runs.size());
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    rocket6::runner::RunDirectory out;
+    rocket6::runner::RunDirectory& out = dirs[k];
     out.dir = rocket6::runner::VehicleDirectory(loaded, k, out_dir);
     out.translation = loaded.vehicles[k].translation;
     out.mc_run = opt.mc_run;
     out.master_seed = opt.seed;
+    out.inputs = loaded.inputs;
+    out.overwrite = opt.overwrite;
+    out.interrupt = opt.interrupt;
+    rocket6::runner::CheckRunDirectory(out);
+  }
+  int status = 0;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const rocket6::runner::RunDirectory& out = dirs[k];
     const rocket6::runner::Flight f = rocket6::runner::FlyToDirectory(std::move(runs[k]), out);
     if (!opt.quiet) rocket6::runner::PrintRunSummary(stdout, f, out.dir);
     for (const auto& w : f.sim->warnings()) fmt::print(stderr, "rocket6: warning: {}\n", w);
@@ -174,6 +232,7 @@ struct ImportOptions {
 
 // import-cadac: a CADAC input deck to rocket6 scenario files, checked by loading them.
 int ImportCadac(const ImportOptions& opt) {
+  rocket6::config::CheckNotAnInput(opt.out, {opt.deck});  // before the deck is even read
   const rocket6::runner::Loaded loaded = rocket6::runner::Load(SourceOf(opt.deck, {}, opt.lenient));
   if (!loaded.is_deck) {
     throw rocket6::core::InputError({opt.deck, 0, 0, ""},
@@ -225,8 +284,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", run.scenario, "Scenario file (YAML; see docs/scenarios.md)")
       ->required();
   run_cmd->add_option("--out,-o", run.out_dir,
-                      "Output directory (default out/<scenario name>); replaced whole, only "
-                      "after a run has finished");
+                      "Output directory (default out/<scenario name>): new, or an earlier "
+                      "result of rocket6 run, replaced whole only after the run has finished; "
+                      "anything else is refused (see --overwrite)");
   run_cmd->add_option("--set,-s", run.sets,
                       "Override a scenario value, e.g. --set simulation.step_s=0.002 "
                       "(repeatable; value parsed as YAML, validated like the file)");
@@ -245,11 +305,19 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--integrator", run_integrator, kIntegratorHelp)
       ->check(CLI::IsMember({"rk4", "heun"}));
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
-  run_cmd->add_option("--mc-run", run.mc_run,
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "Write into an --out that holds other files (the scenario's own directory, "
+                    "notes): rocket6's files are moved in, the others kept; a file of the same "
+                    "name as an output that rocket6 did not write, or an input, is still "
+                    "refused");
+  // Seeds and run indices are read as text and checked here (WholeNumber): CLI11 wraps a
+  // negative number or one beyond 64 bits silently.
+  std::optional<std::string> run_mc_run_text, run_seed_text, mc_seed_text;
+  run_cmd->add_option("--mc-run", run_mc_run_text,
                       "Replay run K of a Monte Carlo campaign ('rocket6 mc'): the same draws and "
                       "noise, with full outputs. Without --mc-run and --seed, dispersed values "
                       "take their means");
-  run_cmd->add_option("--seed", run.seed,
+  run_cmd->add_option("--seed", run_seed_text,
                       "Master seed of the campaign to replay (default: simulation.seed); alone, "
                       "replays its run 0");
   run_cmd->add_flag("--lenient", run.lenient,
@@ -275,8 +343,8 @@ int main(int argc, char** argv) {
       ->required();
   mc_cmd->add_option("--runs,-n", mc.runs, "Number of runs")
       ->required()
-      ->check(CLI::Range(1, 100000000));
-  mc_cmd->add_option("--seed", mc.seed,
+      ->check(CLI::Range(int64_t{1}, rocket6::runner::kMaxCampaignRuns));
+  mc_cmd->add_option("--seed", mc_seed_text,
                      "Master seed; run k flies with seed MixSeed(seed, k) (default: "
                      "simulation.seed)");
   mc_cmd->add_option("--threads,-j", mc.threads, "Worker threads (default: all cores)")
@@ -326,8 +394,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitInputError;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // One line naming the option, like every other input error (CLI11's own print adds a
+    // second line).
+    fmt::print(stderr, "rocket6: error: {}\n", OneLine(e.what()));
+    return kExitInputError;
   }
   // --step and --integrator come first, so that an explicit --set of their keys has the last
   // word.
@@ -341,7 +412,21 @@ int main(int argc, char** argv) {
   with_step(run.sets, run_step, run_integrator);
   with_step(mc.sets, mc_step, mc_integrator);
 
+  // Lives until the process exits: the interrupt thread may use it at any time.
+  rocket6::output::InterruptCleanup interrupts;
   try {
+    constexpr uint64_t kMaxSeed = std::numeric_limits<uint64_t>::max();
+    if (run_seed_text) run.seed = WholeNumber("--seed", *run_seed_text, kMaxSeed);
+    if (mc_seed_text) mc.seed = WholeNumber("--seed", *mc_seed_text, kMaxSeed);
+    // A run of a campaign of at most --runs' largest count; runner::ReplaySeed checks a
+    // deck's own MONTE count.
+    if (run_mc_run_text) {
+      run.mc_run = static_cast<int64_t>(
+          WholeNumber("--mc-run", *run_mc_run_text, rocket6::runner::kMaxCampaignRuns - 1));
+    }
+    if (*run_cmd || *mc_cmd) HandleInterrupts(&interrupts);
+    run.interrupt = &interrupts;
+    mc.interrupt = &interrupts;
     if (*run_cmd) {
       // One malloc arena for the run's few threads (YAML parsing, the trajectory writer): a
       // thread's own arena starts on fresh pages, and here a fresh page costs about 10 us
@@ -360,6 +445,9 @@ int main(int argc, char** argv) {
     if (*weather_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kWallopsWeather, weather);
     if (*plot_cmd) return Plot(plot_dir);
   } catch (const rocket6::core::InputError& e) {
+    fmt::print(stderr, "rocket6: error: {}\n", OneLine(e.what()));
+    return kExitInputError;
+  } catch (const rocket6::core::OutputError& e) {
     fmt::print(stderr, "rocket6: error: {}\n", OneLine(e.what()));
     return kExitInputError;
   } catch (const std::exception& e) {

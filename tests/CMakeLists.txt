@@ -102,6 +102,13 @@ add_test(NAME cli_outcomes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outcomes.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
 
+# Never destroy a user's data (issue 16): outputs, inputs, signals, campaign locks and resumes.
+add_test(NAME cli_safety
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/safety.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_safety PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})

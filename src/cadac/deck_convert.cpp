@@ -232,6 +232,7 @@ std::string ConvertDeckToYaml(const CadacTableDeck& deck, DeckKind kind,
 
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
                             const std::string& out_file) {
+  config::CheckNotAnInput(out_file, {deck_file});
   const CadacTableDeck deck = ReadCadacTableDeck(deck_file);
   const std::string yaml = ConvertDeckToYaml(deck, kind, fs::path(deck_file).filename().string());
   // The output must load back as it will be loaded by the simulation, with every table.

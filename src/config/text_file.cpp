@@ -160,15 +160,30 @@ void WriteFileAtomically(const std::string& file, const std::string& text,
   if (fs::is_directory(target, ec)) {
     throw core::InputError({file, 0, 0, ""}, "is a directory, expected an output file name");
   }
+  // A device, FIFO or socket is not replaced by a regular file (the rename would do it).
+  const fs::file_status st = fs::status(target, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    throw core::InputError(
+        {file, 0, 0, ""},
+        fmt::format("is {}, not a regular file: refusing to replace it with an output file",
+                    fs::is_character_file(st) ? "a character device"
+                    : fs::is_block_file(st)   ? "a block device"
+                    : fs::is_fifo(st)         ? "a FIFO (named pipe)"
+                                              : "not a regular file"));
+  }
   const fs::path temp = dir / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", temp.string()));
+    if (!out) {
+      throw core::OutputError(fmt::format("cannot write {}: {}", temp.string(),
+                                          std::strerror(errno)));
+    }
     out << text;
     out.close();
     if (!out) {
+      const int err = errno;
       fs::remove(temp, ec);
-      throw std::runtime_error(fmt::format("error writing {}", temp.string()));
+      throw core::OutputError(fmt::format("error writing {}: {}", file, std::strerror(err)));
     }
   }
   if (verify) {
@@ -183,7 +198,7 @@ void WriteFileAtomically(const std::string& file, const std::string& text,
   if (ec) {
     std::error_code ignored;
     fs::remove(temp, ignored);
-    throw std::runtime_error(
+    throw core::OutputError(
         fmt::format("cannot move {} to {}: {}", temp.string(), file, ec.message()));
   }
 }
@@ -192,7 +207,22 @@ void WriteTextFile(const std::string& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw std::runtime_error(fmt::format("error writing {}", file));
+  if (!out) throw core::OutputError(fmt::format("error writing {}: {}", file, std::strerror(errno)));
+}
+
+void CheckNotAnInput(const std::string& out, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  for (const auto& in : inputs) {
+    const bool same = fs::equivalent(out, in, ec) ||
+                      fs::weakly_canonical(fs::absolute(out), ec) ==
+                          fs::weakly_canonical(fs::absolute(in), ec);
+    if (same) {
+      throw core::InputError({out, 0, 0, ""},
+                             fmt::format("is an input ({}): refusing to replace it with an output "
+                                         "(choose another --out)",
+                                         in));
+    }
+  }
 }
 
 }  // namespace rocket6::config

@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rocket6::config {
 
@@ -25,13 +26,18 @@ void CheckUserFile(const std::string& file, std::string_view what, std::uintmax_
 void CheckText(std::string_view text, const std::string& file);
 
 /// Writes text to file through a temporary file in the same directory and a rename, so that
-/// readers see the old file or the whole new one. verify, when given, is called with the
+/// readers see the old file or the whole new one. An existing target that is not a regular file
+/// (a device such as /dev/full, a FIFO) is refused with core::InputError. verify, when given, is called with the
 /// temporary file's path before the rename; whatever it throws aborts the write (the temporary
 /// file is removed). A missing directory is an InputError.
 void WriteFileAtomically(const std::string& file, const std::string& text,
                          const std::function<void(const std::string&)>& verify = {});
 
-/// Writes text to a file (created or truncated); throws std::runtime_error when it could not.
+/// Writes text to a file (created or truncated); throws core::OutputError when it could not.
 void WriteTextFile(const std::string& file, const std::string& text);
+
+/// Refuses (core::InputError naming `out`) an output file that is one of the inputs: no
+/// output ever replaces an input.
+void CheckNotAnInput(const std::string& out, const std::vector<std::string>& inputs);
 
 }  // namespace rocket6::config

@@ -549,6 +549,9 @@ class YamlChecker : public YAML::EventHandler {
     Add(mark, 1);
   }
   void Open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    // The container itself (its size goes to its parent when it closes).
+    ++nodes_;
+    CheckCount(mark);
     open_.push_back({mark, anchor, 1});
     if (anchor != YAML::NullAnchor) Remember(anchor, 0);  // open: an alias to it is a cycle
   }
@@ -573,6 +576,15 @@ class YamlChecker : public YAML::EventHandler {
                              "of the file, or 1000)",
                              limit));
     }
+    CheckCount(mark);
+  }
+  // A tree node costs yaml-cpp about a kilobyte: the text is refused before the tree of an
+  // absurd count is built (a scenario has a few thousand nodes, the aero deck fewer).
+  void CheckCount(const YAML::Mark& mark) const {
+    if (nodes_ > kMaxYamlNodes) {
+      Fail(mark, fmt::format("more than {} YAML nodes: a scenario or table file holds far fewer",
+                             kMaxYamlNodes));
+    }
   }
 
   const std::string& text_;
@@ -594,9 +606,12 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   // thread while this one checks; the check's verdict still comes first, as when the passes
   // run one after the other.
   // yaml-cpp takes a few hundred microseconds per 2 KiB of scenario, a thread tens.
+  // Beyond a few MiB the check comes first, so that a text of millions of nodes is refused
+  // before its tree takes gigabytes.
   constexpr std::size_t kParallelBytes = 2u << 10;
+  constexpr std::size_t kParallelMaxBytes = 4u << 20;
   std::future<YAML::Node> tree;
-  if (text.size() >= kParallelBytes) {
+  if (text.size() >= kParallelBytes && text.size() <= kParallelMaxBytes) {
     tree = std::async(std::launch::async, [&text] { return YAML::Load(text); });
   }
   try {
@@ -659,6 +674,13 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
       value = YAML::Load(ov.substr(eq + 1));
     } catch (const YAML::Exception& e) {
       throw core::InputError({origin, 0, 0, path}, fmt::format("bad value: {}", e.msg));
+    }
+    // What yaml-cpp lets through is refused as in a file: text after the value (a second
+    // document), control characters, alias bombs.
+    try {
+      value = ParseYamlText(ov.substr(eq + 1), origin);
+    } catch (const core::InputError& e) {
+      throw core::InputError({origin, 0, 0, path}, fmt::format("bad value: {}", e.message()));
     }
     std::vector<std::string> parts;
     std::size_t start = 0;

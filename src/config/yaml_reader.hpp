@@ -134,13 +134,16 @@ class MapReader {
 
 /// Largest scenario file accepted (a scenario is a few kilobytes).
 inline constexpr std::uintmax_t kMaxScenarioFileBytes = 16u << 20;
+/// The most nodes a YAML text may expand to (ParseYamlText), counted before its tree is built.
+inline constexpr std::size_t kMaxYamlNodes = 1000000;
 
 /// Parses YAML text holding at most one document (none: a null node), strictly. Refused, as
 /// InputError with file, line and column: text that is not text (config/text_file.hpp), syntax
 /// errors, a quoted string never closed (yaml-cpp would run it to the end of the file), a
 /// second document (yaml-cpp would drop it), an alias to a node that contains it, and
 /// aliases expanding the document to more nodes than the text has bytes (so that reading it
-/// stays linear in its size).
+/// stays linear in its size), and more than kMaxYamlNodes nodes (refused before the tree is
+/// built, so that memory stays bounded).
 YAML::Node ParseYamlText(const std::string& text, const std::string& file);
 
 /// Parses a scenario's text (ParseYamlText); the document must be a mapping of sections.

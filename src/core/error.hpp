@@ -26,6 +26,13 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// An output could not be written (disk full, an I/O error, a directory that cannot be
+/// made): printed as one line naming the file, with exit status 2, like bad input.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// An internal invariant was broken: a bug in rocket6, not in the input.
 class InternalError : public std::logic_error {
  public:

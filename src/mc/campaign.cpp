@@ -5,8 +5,14 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <sys/file.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <exception>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -24,6 +30,7 @@
 #include "core/random.hpp"
 #include "mc/progress.hpp"
 #include "mc/statistics.hpp"
+#include "output/output_place.hpp"
 #include "output/run_output.hpp"
 #include "runner/runner.hpp"
 
@@ -48,7 +55,9 @@ class RowWriter {
  public:
   explicit RowWriter(const fs::path& file) : file_(file.string()) {
     fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(fmt::format("cannot write {}", file_));
+    if (fd_ < 0) {
+      throw core::OutputError(fmt::format("cannot write {}: {}", file_, std::strerror(errno)));
+    }
   }
   ~RowWriter() {
     if (fd_ >= 0) ::close(fd_);
@@ -62,14 +71,61 @@ class RowWriter {
     while (written < text.size()) {
       const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw std::runtime_error(fmt::format("error writing {}", file_));
+      if (n <= 0) {
+        throw core::OutputError(fmt::format("error writing {}: {}", file_, std::strerror(errno)));
+      }
       written += static_cast<std::size_t>(n);
     }
-    if (::fsync(fd_) != 0) throw std::runtime_error(fmt::format("error syncing {}", file_));
+    if (::fsync(fd_) != 0) {
+      throw core::OutputError(fmt::format("error syncing {}: {}", file_, std::strerror(errno)));
+    }
   }
 
  private:
   std::string file_;
+  int fd_ = -1;
+};
+
+// One writer per campaign directory: an advisory lock (flock) on its .rocket6.lock, held for
+// the campaign's life and released by the system however the process ends. The holder writes
+// its process id, host and start time into the file, for the message a second writer gets.
+class CampaignLock {
+ public:
+  explicit CampaignLock(const fs::path& dir) {
+    const std::string file = (dir / ".rocket6.lock").string();
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw core::InputError({dir.string(), 0, 0, ""},
+                             fmt::format("cannot lock the campaign: {}", std::strerror(errno)));
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      std::string holder(256, '\0');
+      const ssize_t n = ::pread(fd_, holder.data(), holder.size(), 0);
+      holder.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == '\0')) holder.pop_back();
+      ::close(fd_);
+      throw core::InputError(
+          {dir.string(), 0, 0, ""},
+          fmt::format("the campaign is being written by another rocket6 mc ({}): one writer per "
+                      "campaign; wait for it to end, then --resume",
+                      holder.empty() ? "process unknown" : holder));
+    }
+    char host[256] = "";
+    ::gethostname(host, sizeof host - 1);
+    const std::string me =
+        fmt::format("process {} on {}, started {} s after the epoch\n", ::getpid(), host,
+                    std::chrono::duration_cast<std::chrono::seconds>(
+                        std::chrono::system_clock::now().time_since_epoch())
+                        .count());
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
+      // The lock holds regardless; only the holder's description is missing.
+    }
+  }
+  ~CampaignLock() { ::close(fd_); }
+  CampaignLock(const CampaignLock&) = delete;
+  CampaignLock& operator=(const CampaignLock&) = delete;
+
+ private:
   int fd_ = -1;
 };
 
@@ -86,6 +142,13 @@ std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal, const C
                          why +
                              "; it belongs to another campaign (use another --out, or "
                              "remove it to start over)");
+}
+
+// Where line k + 2 (run k's row) of runs.csv starts.
+std::uintmax_t RowOffset(const std::string& text, int64_t k) {
+  std::size_t pos = 0;
+  for (int64_t line = 0; line <= k; ++line) pos = text.find('\n', pos) + 1;
+  return pos;
 }
 
 // Checks the rows of an existing runs.csv and drops a last line cut short by a kill.
@@ -110,32 +173,73 @@ int64_t AdoptExistingRows(const fs::path& file, const std::string& header,
   if (rows > spec.runs) {
     NotThisCampaign(file, fmt::format("it holds {} runs, more than --runs {}", rows, spec.runs));
   }
+  constexpr std::size_t kFirstNumber = 5;  // after run, seed, status, reason, envelope_exceeded
   for (int64_t k = 0; k < rows; ++k) {
     const auto& row = table.rows[static_cast<std::size_t>(k)];
     const std::string seed = fmt::format("{}", runner::RunSeed(spec.master_seed, k));
-    if (row.size() != table.columns.size() || row[0] != fmt::format("{}", k) || row[1] != seed) {
+    const auto bad_row = [&](const std::string& why) {
+      throw core::InputError({file.string(), static_cast<int>(k) + 2, 0, ""},
+                             why + "; --resume keeps only rows that are results (remove the "
+                                   "directory to start over)");
+    };
+    if (row.size() != table.columns.size()) {
+      bad_row(fmt::format("{} cells, expected {}", row.size(), table.columns.size()));
+    }
+    if (row[0] != fmt::format("{}", k) || row[1] != seed) {
       NotThisCampaign(file, fmt::format("line {} is not run {} of master seed {} (seed {})", k + 2,
                                         k, spec.master_seed, seed));
+    }
+    bool known = false;
+    for (const auto o : {output::RunOutcome::kCompleted, output::RunOutcome::kTargetNotReached,
+                         output::RunOutcome::kEnvelopeExceeded, output::RunOutcome::kFailed,
+                         output::RunOutcome::kInvalidDraw}) {
+      known = known || row[2] == output::OutcomeName(o);
+    }
+    // A run recorded as an error (an older rocket6 stored a run it could not write so) is
+    // not a result: it is flown again, from here on.
+    if (row[2] == output::OutcomeName(output::RunOutcome::kError)) {
+      fs::resize_file(file, RowOffset(text, k));
+      return k;
+    }
+    if (!known) bad_row(fmt::format("status '{}' is not a run's outcome", row[2]));
+    for (std::size_t c = kFirstNumber; c < row.size(); ++c) {
+      if (row[c].empty()) continue;
+      double v = 0.0;
+      const auto [end, ec] = std::from_chars(row[c].data(), row[c].data() + row[c].size(), v);
+      if (ec != std::errc() || end != row[c].data() + row[c].size() || !std::isfinite(v)) {
+        bad_row(fmt::format("{} '{}' is not a finite number", table.columns[c], row[c]));
+      }
     }
   }
   return rows;
 }
 
+// campaign.json says which campaign runs.csv belongs to: without it (missing, damaged,
+// without its seed or fingerprint) --resume cannot tell, and refuses.
 void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
                        const std::string& fingerprint) {
-  if (!fs::exists(file)) return;
+  const auto unusable = [&](const std::string& why) {
+    throw core::InputError({file.string(), 0, 0, ""},
+                           why + ": --resume cannot tell whether runs.csv belongs to this "
+                                 "campaign (remove the directory to start over)");
+  };
+  if (!fs::exists(file)) unusable("missing");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(ReadWholeFile(file));
-  } catch (const nlohmann::json::exception&) {
-    return;  // unreadable: the checks of runs.csv itself still apply
+  } catch (const nlohmann::json::exception& e) {
+    unusable(fmt::format("not valid JSON ({})", e.what()));
   }
-  if (j.value("master_seed", spec.master_seed) != spec.master_seed) {
+  if (!j.is_object() || !j.contains("master_seed") || !j["master_seed"].is_number_unsigned() ||
+      !j.contains("scenario_fingerprint") || !j["scenario_fingerprint"].is_string()) {
+    unusable("no master_seed or scenario_fingerprint");
+  }
+  if (j["master_seed"].get<uint64_t>() != spec.master_seed) {
     NotThisCampaign(file, fmt::format("its master seed is {}, not {}",
                                       j["master_seed"].get<uint64_t>(), spec.master_seed));
   }
-  if (j.value("scenario_fingerprint", fingerprint) != fingerprint) {
-    NotThisCampaign(file, "its scenario (or --set options) differ from this one's");
+  if (j["scenario_fingerprint"].get<std::string>() != fingerprint) {
+    NotThisCampaign(file, "its scenario (or --set or --step options) differ from this one's");
   }
 }
 
@@ -283,7 +387,20 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
 
   const fs::path dir(opt.out_dir);
   const fs::path runs_csv = dir / "runs.csv";
-  fs::create_directories(dir);
+  // Only a new directory or this kind's own: never a run's, nor one of the user's files.
+  output::CheckResultDirectory(dir.string(), output::ResultKind::kCampaign, opt.inputs, false);
+  std::error_code mkdir_ec;
+  fs::create_directories(dir, mkdir_ec);
+  if (mkdir_ec) {
+    throw core::InputError({dir.string(), 0, 0, ""},
+                           fmt::format("cannot create the campaign directory: {}",
+                                       mkdir_ec.message()));
+  }
+  const CampaignLock campaign_lock(dir);
+  if (!fs::exists(dir / output::kMarkerFile)) {
+    config::WriteFileAtomically((dir / output::kMarkerFile).string(),
+                                output::MarkerText(output::ResultKind::kCampaign));
+  }
   int64_t done = 0;
   if (fs::exists(runs_csv)) {
     if (!opt.resume) {
@@ -297,6 +414,21 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   RowWriter writer(runs_csv);
   if (fs::file_size(runs_csv) == 0) writer.Append(header);
   if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
+  if (opt.interrupt != nullptr) {
+    // Interrupted, the campaign leaves its complete rows (each on disk) and no partial trace.
+    opt.interrupt->SetReport([dir, runs_csv, runs = spec.runs] {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(dir / "traces", ec)) {
+        if (e.path().extension() == ".partial") fs::remove(e.path(), ec);
+      }
+      int64_t lines = 0;
+      std::ifstream in(runs_csv, std::ios::binary);
+      for (std::string line; std::getline(in, line) && !in.eof();) ++lines;
+      return std::vector<std::string>{fmt::format(
+          "{} holds {} of {} runs; continue the campaign with the same command and --resume",
+          runs_csv.string(), std::max<int64_t>(0, lines - 1), runs)};
+    });
+  }
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const int64_t pending = spec.runs - done;
@@ -325,13 +457,26 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
     for (const auto& row : before.rows)
       failed += row[static_cast<std::size_t>(status)] != "completed";
   }
+  // A run whose outputs could not be written (disk full) is no result: the campaign stops
+  // after the rows before it, and --resume flies it again.
+  std::exception_ptr write_error;
   const auto worker = [&] {
     while (!stop) {
       const int64_t k = next.fetch_add(1);
       if (k >= spec.runs) return;
       const std::string trace = k < opt.trace_runs ? TraceFile(dir, k) : std::string();
-      const output::RunRecord r =
-          runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
+      output::RunRecord r;
+      try {
+        r = runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
+      } catch (const core::OutputError&) {
+        {
+          std::lock_guard lock(mu);
+          if (!write_error) write_error = std::current_exception();
+        }
+        stop = true;
+        cv.notify_one();
+        return;
+      }
       std::string row = RunTableRow(r, keys);
       {
         std::lock_guard lock(mu);
@@ -346,9 +491,12 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
 
   Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, spec.runs, done);
   int64_t written = done;
+  const auto on_disk = [&] {
+    return fmt::format("{} holds {} of {} runs", runs_csv.string(), written, spec.runs);
+  };
   try {
     std::unique_lock lock(mu);
-    while (written < spec.runs) {
+    while (written < spec.runs && !write_error) {
       cv.wait_for(lock, std::chrono::milliseconds(200));
       while (!ready.empty() && ready.begin()->first == written) {
         auto node = ready.extract(ready.begin());
@@ -361,12 +509,26 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       // Finished runs still waiting for an earlier one count as done in the progress.
       if (opt.show_progress) progress.Update(written + static_cast<int64_t>(ready.size()), failed);
     }
+  } catch (const core::OutputError& e) {
+    stop = true;
+    for (auto& t : pool) t.join();
+    throw core::OutputError(fmt::format("{}; {}: free space and continue with --resume", e.what(),
+                                        on_disk()));
   } catch (...) {
     stop = true;
     for (auto& t : pool) t.join();
     throw;
   }
   for (auto& t : pool) t.join();
+  if (write_error) {
+    try {
+      std::rethrow_exception(write_error);
+    } catch (const core::OutputError& e) {
+      if (opt.show_progress) progress.Finish(written, failed);
+      throw core::OutputError(fmt::format("{}; {}: free space and continue with --resume",
+                                          e.what(), on_disk()));
+    }
+  }
   if (opt.show_progress) progress.Finish(written, failed);
 
   // Statistics from the file as written, so a resumed campaign's are those of a straight one.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mc/run_table.hpp"
+#include "output/output_place.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace rocket6::mc {
@@ -32,6 +33,8 @@ struct CampaignOptions {
   bool resume = false;     ///< continue the campaign in out_dir
   int64_t trace_runs = 5;  ///< keep the trajectories of runs 0 .. trace_runs - 1
   bool show_progress = true;
+  std::vector<std::string> inputs;  ///< files the campaign may not replace (the scenario, data)
+  output::InterruptCleanup* interrupt = nullptr;  ///< says on a signal how many runs are on disk
 };
 
 struct CampaignResult {
@@ -52,7 +55,11 @@ struct CampaignResult {
 /// An existing runs.csv is an error unless resume; with resume, its header must match this
 /// campaign's, its rows must be runs 0, 1, ... with this master seed's run seeds, and only
 /// the missing runs are flown, so the file ends exactly as an uninterrupted campaign's.
-/// Throws core::InputError for a runs.csv of another campaign.
+/// Throws core::InputError for a runs.csv of another campaign, a missing or damaged
+/// campaign.json, rows that are not results, a directory that is not a campaign's, and a
+/// campaign another process is writing (one writer per directory: an advisory lock). A run
+/// whose trace could not be written ends the campaign with core::OutputError after the rows
+/// before it; it is not recorded, and --resume flies it again.
 CampaignResult RunCampaign(const CampaignOptions& options);
 
 /// The campaign's counts and the mean and sigma of its insertion errors, for the console.

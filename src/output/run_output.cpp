@@ -5,36 +5,48 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
 
+#include "config/text_file.hpp"
 #include "core/constants.hpp"
+#include "core/error.hpp"
 #include "output/fields.hpp"
 
 namespace rocket6::output {
 namespace fs = std::filesystem;
 
-OutputDirectory::OutputDirectory(std::string final_dir) : final_dir_(std::move(final_dir)) {
+OutputDirectory::OutputDirectory(std::string final_dir, const std::vector<std::string>& inputs,
+                                 bool overwrite, InterruptCleanup* interrupt)
+    : final_dir_(std::move(final_dir)), inputs_(inputs), interrupt_(interrupt) {
   fs::path final_path(final_dir_);
   if (final_path.filename().empty()) final_path = final_path.parent_path();
+  const std::string user_dir = final_dir_;
   final_dir_ = final_path.string();
+  place_ = CheckResultDirectory(final_dir_, ResultKind::kRun, inputs_, overwrite);
   staging_dir_ = fmt::format("{}.partial-{}", final_dir_, ::getpid());
   std::error_code ec;
   fs::remove_all(staging_dir_, ec);
+  if (interrupt_ != nullptr) interrupt_->Add(staging_dir_);
   fs::create_directories(staging_dir_, ec);
   if (ec) {
-    throw std::runtime_error(
-        fmt::format("cannot create output directory {}: {}", staging_dir_, ec.message()));
+    if (interrupt_ != nullptr) interrupt_->Drop(staging_dir_);
+    throw core::InputError({user_dir, 0, 0, ""},
+                           fmt::format("cannot create the output directory: {}", ec.message()));
   }
+  config::WriteTextFile(File(kMarkerFile), MarkerText(ResultKind::kRun));
 }
 
 OutputDirectory::~OutputDirectory() {
   if (!committed_) {
     std::error_code ec;
     fs::remove_all(staging_dir_, ec);
+    if (interrupt_ != nullptr) interrupt_->Drop(staging_dir_);
   }
 }
 
@@ -43,24 +55,61 @@ std::string OutputDirectory::File(const std::string& name) const {
 }
 
 void OutputDirectory::Commit() {
+  // An interruption waits until the result is in place (or cleans up before it is moved).
+  std::unique_lock<std::mutex> hold;
+  if (interrupt_ != nullptr) hold = interrupt_->Hold();
   std::error_code ec;
-  const std::string old_dir = fmt::format("{}.old-{}", final_dir_, ::getpid());
-  const bool had_old = fs::exists(final_dir_, ec);
-  if (had_old) {
-    fs::rename(final_dir_, old_dir, ec);
-    if (ec)
-      throw std::runtime_error(fmt::format("cannot replace {}: {}", final_dir_, ec.message()));
+  if (place_ == Place::kShared) {
+    // The user's files stay: the run's own files are moved in one by one, each replacing only
+    // the same file of an earlier run (never an input).
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(staging_dir_)) files.push_back(e.path());
+    for (const auto& f : files) {
+      const fs::path target = fs::path(final_dir_) / f.filename();
+      for (const auto& input : inputs_) {
+        if (SamePath(target.string(), input)) {
+          throw core::InputError({target.string(), 0, 0, ""},
+                                 "is an input of this run: refusing to replace it");
+        }
+      }
+    }
+    for (const auto& f : files) {
+      fs::rename(f, fs::path(final_dir_) / f.filename(), ec);
+      if (ec) {
+        throw core::OutputError(fmt::format("cannot write {}: {}",
+                                             (fs::path(final_dir_) / f.filename()).string(),
+                                             ec.message()));
+      }
+    }
+    fs::remove(staging_dir_, ec);
+  } else {
+    const std::string old_dir = fmt::format("{}.old-{}", final_dir_, ::getpid());
+    const bool had_old = fs::exists(final_dir_, ec);
+    if (had_old) {
+      fs::rename(final_dir_, old_dir, ec);
+      if (ec)
+        throw core::OutputError(fmt::format("cannot replace {}: {}", final_dir_, ec.message()));
+    }
+    fs::rename(staging_dir_, final_dir_, ec);
+    if (ec) {
+      throw core::OutputError(fmt::format("cannot create {}: {}", final_dir_, ec.message()));
+    }
+    // The old directory held a result of rocket6's and nothing else (CheckResultDirectory).
+    if (had_old) fs::remove_all(old_dir, ec);
   }
-  fs::rename(staging_dir_, final_dir_, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", final_dir_, ec.message()));
   committed_ = true;
-  if (had_old) fs::remove_all(old_dir, ec);
+  if (interrupt_ != nullptr) {
+    hold.unlock();
+    interrupt_->Drop(staging_dir_);
+  }
 }
 
 CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& file)
     : file_(file), queue_(kQueueSize) {
   f_ = std::fopen(file.c_str(), "w");
-  if (f_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", file));
+  if (f_ == nullptr) {
+    throw core::OutputError(fmt::format("cannot write {}: {}", file, std::strerror(errno)));
+  }
   std::vector<const char*> names;
   for (const auto& c : kTrajectoryColumns) names.push_back(c.name);
   fmt::print(f_, "{}\n", fmt::join(names, ","));
@@ -110,7 +159,10 @@ void CsvTrajectoryWriter::WriteRows() {
       }
       out[-1] = '\n';
       const auto size = static_cast<std::size_t>(out - row.data());
-      if (std::fwrite(row.data(), 1, size, f_) != size) write_failed_ = true;
+      if (std::fwrite(row.data(), 1, size, f_) != size && !write_failed_) {
+        write_failed_ = true;
+        write_errno_ = errno;
+      }
     }
     {
       const std::lock_guard lock(mutex_);
@@ -136,7 +188,10 @@ void CsvTrajectoryWriter::Close() {
   if (f_ == nullptr) return;
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
-  if (write_failed_ || !closed) throw std::runtime_error(fmt::format("error writing {}", file_));
+  if (write_failed_ || !closed) {
+    throw core::OutputError(fmt::format("error writing {}: {}", file_,
+                                        std::strerror(write_errno_ != 0 ? write_errno_ : errno)));
+  }
 }
 
 long PeakResidentKib() {

@@ -9,17 +9,22 @@
 #include <vector>
 
 #include "output/fields.hpp"
+#include "output/output_place.hpp"
 #include "output/run_record.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6::output {
 
 /// An output directory that appears whole or not at all: files are written into a staging
-/// directory beside it, and Commit() renames it into place (replacing an older result).
-/// Without Commit() the destructor removes the staging directory.
+/// directory beside it, and Commit() renames it into place (replacing an older result of a
+/// run, recognised by its marker; output_place.hpp says what else is refused, before anything
+/// is written). With `overwrite` into a directory holding the user's files, Commit() moves
+/// the run's files in one by one and keeps the others. Without Commit() the destructor
+/// removes the staging directory, as does an interruption when `interrupt` is given.
 class OutputDirectory {
  public:
-  explicit OutputDirectory(std::string final_dir);
+  explicit OutputDirectory(std::string final_dir, const std::vector<std::string>& inputs = {},
+                           bool overwrite = false, InterruptCleanup* interrupt = nullptr);
   ~OutputDirectory();
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
@@ -31,6 +36,9 @@ class OutputDirectory {
  private:
   std::string final_dir_;
   std::string staging_dir_;
+  std::vector<std::string> inputs_;
+  Place place_ = Place::kNew;
+  InterruptCleanup* interrupt_ = nullptr;
   bool committed_ = false;
 };
 
@@ -60,6 +68,7 @@ class CsvTrajectoryWriter : public sim::Recorder {
   std::size_t head_ = 0, count_ = 0;     ///< guarded by mutex_
   bool closing_ = false;                 ///< guarded by mutex_
   bool write_failed_ = false;            ///< set by the writer thread
+  int write_errno_ = 0;                  ///< its errno, for the message
   std::mutex mutex_;
   std::condition_variable changed_;
   std::thread writer_;

@@ -23,6 +23,8 @@ Loaded Load(const Source& source) {
     l.vehicles.push_back({fs::path(source.file).stem().string(),
                           scenario::ScenarioTemplate::FromFile(source.file, source.overrides), ""});
     l.master_seed = l.vehicles[0].scenario.nominal().scenario.run.seed;
+    l.inputs = l.vehicles[0].scenario.data_files();
+    l.inputs.insert(l.inputs.begin(), source.file);
     return l;
   }
   cadac::CadacImportOptions o;
@@ -40,6 +42,10 @@ Loaded Load(const Source& source) {
                           cadac::LoadCadacTemplate(deck, k, source.overrides),
                           deck.vehicles[k].yaml});
   }
+  l.inputs.push_back(source.file);
+  for (const auto& v : l.vehicles) {
+    for (auto& f : v.scenario.data_files()) l.inputs.push_back(std::move(f));
+  }
   return l;
 }
 
@@ -50,6 +56,15 @@ uint64_t RunSeed(uint64_t master_seed, int64_t index) {
 std::optional<uint64_t> ReplaySeed(const Loaded& loaded, std::optional<int64_t> mc_run,
                                    std::optional<uint64_t> master_seed) {
   if (!mc_run && !master_seed) return std::nullopt;
+  // A deck's campaign has MONTE N runs: run N or beyond is none of them.
+  if (mc_run && (*mc_run < 0 || (loaded.monte_runs > 1 && *mc_run >= loaded.monte_runs))) {
+    throw core::InputError(
+        {fmt::format("--mc-run {}", *mc_run), 0, 0, ""},
+        loaded.monte_runs > 1
+            ? fmt::format("the deck's campaign (MONTE {}) has runs 0 to {}", loaded.monte_runs,
+                          loaded.monte_runs - 1)
+            : fmt::format("expected a run index in [0, {}]", kMaxCampaignRuns - 1));
+  }
   return RunSeed(master_seed.value_or(loaded.master_seed), mc_run.value_or(0));
 }
 
@@ -68,8 +83,9 @@ std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::stri
       f = out.parent_path() /
           fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
     }
+    config::CheckNotAnInput(f.string(), loaded.inputs);
     if (f.has_parent_path()) fs::create_directories(f.parent_path());
-    config::WriteTextFile(f.string(), loaded.vehicles[k].translation);
+    config::WriteFileAtomically(f.string(), loaded.vehicles[k].translation);
     written.push_back(f.string());
   }
   return written;
@@ -93,19 +109,28 @@ output::RunRecord FlyCampaignRun(const scenario::ScenarioTemplate& scenario, uin
   output::RunRecord r;
   r.index = index;
   r.seed = RunSeed(master_seed, index);
+  const std::string partial = trace_file + ".partial";
   try {
     scenario::LoadedScenario run = scenario.Sample(r.seed);
     r.dispersed = run.dispersed;
     std::optional<output::CsvTrajectoryWriter> trace;
-    const std::string partial = trace_file + ".partial";
     if (!trace_file.empty()) trace.emplace(partial);
     Flight f = Fly(std::move(run), trace ? &*trace : nullptr);
     if (trace) {
       trace->Close();
-      fs::rename(partial, trace_file);
+      std::error_code ec;
+      fs::rename(partial, trace_file, ec);
+      if (ec) {
+        throw core::OutputError(fmt::format("cannot write {}: {}", trace_file, ec.message()));
+      }
     }
     f.record.index = index;
     return f.record;
+  } catch (const core::OutputError&) {
+    // Not the run's outcome: the campaign stops, and --resume flies the run again.
+    std::error_code ec;
+    if (!trace_file.empty()) fs::remove(partial, ec);
+    throw;
   } catch (const core::InputError& e) {
     // The template loaded with its means, so this is a draw that breaks a rule: a value out
     // of its range or a cross-check such as fuel < gross mass.
@@ -115,6 +140,8 @@ output::RunRecord FlyCampaignRun(const scenario::ScenarioTemplate& scenario, uin
     r.outcome = output::RunOutcome::kError;
     r.reason = e.what();
   }
+  std::error_code ec;
+  if (!trace_file.empty()) fs::remove(partial, ec);
   return r;
 }
 
@@ -136,8 +163,12 @@ void AddDispersionSummary(const RunDirectory& out, const scenario::LoadedScenari
 
 }  // namespace
 
+void CheckRunDirectory(const RunDirectory& out) {
+  output::CheckResultDirectory(out.dir, output::ResultKind::kRun, out.inputs, out.overwrite);
+}
+
 Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out) {
-  output::OutputDirectory dir(out.dir);
+  output::OutputDirectory dir(out.dir, out.inputs, out.overwrite, out.interrupt);
   if (!out.translation.empty()) {
     config::WriteTextFile(dir.File("imported_scenario.yaml"), out.translation);
   }

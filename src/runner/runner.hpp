@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "output/output_place.hpp"
 #include "output/run_record.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
@@ -39,6 +40,8 @@ struct Loaded {
   bool is_deck = false;
   std::vector<Vehicle> vehicles;
   int64_t monte_runs = 0;  ///< a deck's MONTE N (0 for a YAML scenario)
+  /// Every file read: the scenario or deck and the data files (no output may replace one).
+  std::vector<std::string> inputs;
   /// A campaign's default master seed: a deck's MONTE seed, else the scenario's
   /// simulation.seed (with the overrides).
   uint64_t master_seed = 1;
@@ -48,12 +51,16 @@ struct Loaded {
 /// Throws core::InputError (file, line, column, key) for bad input.
 Loaded Load(const Source& source);
 
+/// The most runs a campaign may have (mc --runs); a replayed run's index is below it.
+inline constexpr int64_t kMaxCampaignRuns = 100000000;
+
 /// The seed of run `index` of a campaign of master seed `master_seed`.
 uint64_t RunSeed(uint64_t master_seed, int64_t index);
 
 /// The run seed of a replayed campaign run: run `mc_run` (default 0) of master seed
 /// `master_seed` (default: the source's), or none (every distribution at its mean) when
-/// neither is given.
+/// neither is given. A negative run, or one outside a deck's MONTE campaign, is an InputError
+/// naming --mc-run.
 std::optional<uint64_t> ReplaySeed(const Loaded& loaded, std::optional<int64_t> mc_run,
                                    std::optional<uint64_t> master_seed);
 
@@ -63,7 +70,7 @@ std::string VehicleDirectory(const Loaded& loaded, std::size_t k, const std::str
 
 /// Writes the scenario text of each vehicle of a translated deck: to `file` for one vehicle,
 /// to FILE_1.yaml, FILE_2.yaml, ... beside it for several (directories created). Returns the
-/// files written, in vehicle order.
+/// files written, in vehicle order. A file that is one of the inputs is refused.
 std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file);
 
 /// One run flown to its end: the run as sampled, its simulation, and its wall time.
@@ -90,7 +97,8 @@ class MemoryRecorder : public sim::Recorder {
 /// Run `index` of a campaign of `master_seed`: sampled from the template with its seed
 /// (RunSeed), flown, its trajectory written to trace_file when that is not empty (complete,
 /// or not at all). A draw that breaks a scenario rule or any other exception is the run's
-/// outcome; it does not throw for a failed run. Thread-safe.
+/// outcome; it does not throw for a failed run. A trace that could not be written (disk full)
+/// is no outcome: it throws core::OutputError, with no partial file left. Thread-safe.
 output::RunRecord FlyCampaignRun(const scenario::ScenarioTemplate& scenario, uint64_t master_seed,
                                  int64_t index, const std::string& trace_file);
 
@@ -100,7 +108,14 @@ struct RunDirectory {
   std::string translation;        ///< written as imported_scenario.yaml when not empty
   std::optional<int64_t> mc_run;  ///< the campaign run it replays, for summary.json
   std::optional<uint64_t> master_seed;
+  std::vector<std::string> inputs;  ///< files no output may replace (Loaded::inputs)
+  bool overwrite = false;           ///< write beside the user's files (output_place.hpp)
+  output::InterruptCleanup* interrupt = nullptr;  ///< removes the staging directory on a signal
 };
+
+/// Checks that `out.dir` may receive the run (output::CheckResultDirectory), before anything
+/// is flown; FlyToDirectory checks again when it writes.
+void CheckRunDirectory(const RunDirectory& out);
 
 /// Flies `run` into a directory that appears whole once the run has finished (an older one
 /// is replaced): trajectory.csv, summary.json, scenario_effective.yaml and, for a deck,

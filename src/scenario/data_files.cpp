@@ -14,4 +14,11 @@ const config::NumericCsv& DataFiles::Csv(const std::string& file) {
   return *entry;
 }
 
+std::vector<std::string> DataFiles::Paths() const {
+  std::vector<std::string> out;
+  for (const auto& [file, t] : tables_) out.push_back(file);
+  for (const auto& [file, c] : csv_) out.push_back(file);
+  return out;
+}
+
 }  // namespace rocket6::scenario

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/csv.hpp"
 #include "scenario/table_files.hpp"
@@ -21,6 +22,8 @@ class DataFiles {
   const TableSet& Tables(const std::string& file);
   /// A numeric CSV file (config::ReadNumericCsv), read at the first request.
   const config::NumericCsv& Csv(const std::string& file);
+  /// Every file read so far (the inputs no output may replace).
+  std::vector<std::string> Paths() const;
 
  private:
   std::map<std::string, std::shared_ptr<const TableSet>> tables_;

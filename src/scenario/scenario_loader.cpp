@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <tuple>
 
 #include "config/csv.hpp"
 #include "config/text_file.hpp"
@@ -49,6 +50,28 @@ core::Table1D Scaled(const core::Table1D& t, double factor) {
   return core::Table1D(t.x(), y);
 }
 
+// A 1-D table whose values must be physical (a weather deck's temperature above absolute zero,
+// its density and pressure positive, its wind no gale beyond any on Earth): a value outside is
+// refused at the table's line, with the breakpoint it belongs to, before it flies into a NaN
+// speed of sound.
+const core::Table1D& PhysicalTable(const TableSet& t, std::string_view name, AxisSpec x,
+                                   std::string_view unit, const Range& allowed) {
+  const core::Table1D& table = t.Require1D(name, x, unit);
+  for (std::size_t i = 0; i < table.y().size(); ++i) {
+    if (allowed.Contains(table.y()[i])) continue;
+    const TableRecord* rec = t.Find(name);
+    throw core::InputError(
+        {t.file(), rec->line, rec->column, fmt::format("tables.{}.values[{}]", name, i)},
+        fmt::format("{} at {} {} is not physical: expected {}", table.y()[i], x.name,
+                    table.x()[i], allowed.Describe()));
+  }
+  return table;
+}
+
+// The fastest wind rocket6 accepts, m/s: above the strongest jet streams (about 110 m/s) and
+// the fastest gust measured (113 m/s) with room to spare.
+constexpr double kMaxWindMps = 300.0;
+
 void ReadEarth(MapReader r, frames::EarthParams& e) {
   const std::string shape = r.Choice("shape", "ellipsoid", {"ellipsoid", "sphere"});
   e.shape = shape == "sphere" ? frames::EarthShape::kSphere : frames::EarthShape::kEllipsoid;
@@ -88,6 +111,16 @@ void ReadWind(MapReader r, env::WindParams& w, DataFiles& files) {
     const std::string file = r.ExistingFile("file");
     const config::NumericCsv& csv = files.Csv(file);
     const std::vector<double> alt = csv.Values("alt_m");
+    for (const char* column : {"north_mps", "east_mps", "down_mps"}) {
+      const std::vector<double> v = csv.Values(column);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (std::abs(v[i]) > kMaxWindMps) {
+          throw core::InputError({file, csv.row_lines[i], 0, column},
+                                 fmt::format("{} m/s is not physical: expected in [-{}, {}] (m/s)",
+                                             v[i], kMaxWindMps, kMaxWindMps));
+        }
+      }
+    }
     for (std::size_t i = 1; i < alt.size(); ++i) {
       if (!(alt[i] > alt[i - 1])) {
         throw core::InputError(
@@ -104,7 +137,9 @@ void ReadWind(MapReader r, env::WindParams& w, DataFiles& files) {
     const TableSet& t = files.Tables(r.ExistingFile("file"));
     // A factor on the deck's speeds, so that the wind can be dispersed (1: the deck's wind).
     const double speed_scale = r.Number("speed_scale", 1.0, Between(0.0, 10.0, "-"));
-    w.weather.speed_mps = Scaled(t.Require1D("speed", {"alt_m", "m"}, "m/s"), speed_scale);
+    w.weather.speed_mps = Scaled(
+        PhysicalTable(t, "speed", {"alt_m", "m"}, "m/s", Between(0.0, kMaxWindMps, "m/s")),
+        speed_scale);
     const core::Table1D& dir = t.Require1D("direction", {"alt_m", "m"}, "deg");
     std::vector<double> dir_rad = dir.y();
     for (double& d : dir_rad) d *= kDegToRad;
@@ -127,9 +162,15 @@ void ReadAtmosphere(MapReader a, dynamics::PlantParams& p, DataFiles& files) {
     // A factor on the deck's density, so that it can be dispersed (1: the deck's density).
     const double density_scale = a.Number("density_scale", 1.0, Between(0.5, 2.0, "-"));
     p.table_atmosphere.density_kgpm3 =
-        Scaled(t.Require1D("density", {"alt_m", "m"}, "kg/m^3"), density_scale);
-    p.table_atmosphere.pressure_pa = t.Require1D("pressure", {"alt_m", "m"}, "Pa");
-    p.table_atmosphere.temperature_degc = t.Require1D("temperature", {"alt_m", "m"}, "degC");
+        Scaled(PhysicalTable(t, "density", {"alt_m", "m"}, "kg/m^3",
+                             Between(0.0, 100.0, "kg/m^3")),
+               density_scale);
+    // Zero is vacuum: the Wallops deck ends with density and pressure 0 at 50 km.
+    p.table_atmosphere.pressure_pa =
+        PhysicalTable(t, "pressure", {"alt_m", "m"}, "Pa", Between(0.0, 1e7, "Pa"));
+    // Above absolute zero, so that the speed of sound is real and positive.
+    p.table_atmosphere.temperature_degc = PhysicalTable(
+        t, "temperature", {"alt_m", "m"}, "degC", Range{-273.15, 1000.0, true, false, "degC"});
   } else {
     p.atmosphere = dynamics::AtmosphereModel::kNone;
   }
@@ -286,6 +327,21 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
     p.roll_moi_empty_kgm2 = st.RequiredNumber("roll_moi_empty_kgm2", moi);
     p.trans_moi_full_kgm2 = st.RequiredNumber("trans_moi_full_kgm2", moi);
     p.trans_moi_empty_kgm2 = st.RequiredNumber("trans_moi_empty_kgm2", moi);
+    // The principal moments (roll, transverse, transverse) of a physical body satisfy the
+    // triangle inequality, as the rigid body's tensor must: roll <= 2 transverse.
+    for (const auto& [roll_key, roll, trans_key, trans] :
+         {std::tuple{"roll_moi_full_kgm2", p.roll_moi_full_kgm2, "trans_moi_full_kgm2",
+                     p.trans_moi_full_kgm2},
+          std::tuple{"roll_moi_empty_kgm2", p.roll_moi_empty_kgm2, "trans_moi_empty_kgm2",
+                     p.trans_moi_empty_kgm2}}) {
+      if (roll > 2.0 * trans * (1.0 + 1e-9)) {
+        st.Fail(roll_key,
+                fmt::format("not a physical inertia: principal moments {:g}, {:g}, {:g} (roll, "
+                            "{} twice) must satisfy the triangle inequality (roll at most twice "
+                            "the transverse moment)",
+                            roll, trans, trans, trans_key));
+      }
+    }
     p.xcg_ref_m = st.RequiredNumber("xcg_ref_m", station);
     p.rcs_roll_moment_max_nm =
         st.Number("rcs_roll_moment_max_nm", p.rcs_roll_moment_max_nm, Between(0, 1e8, "N m"));
@@ -831,6 +887,17 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadAtmosphere(top.Map("atmosphere"), s.plant, files);
   ReadWind(top.Map("wind"), s.plant.wind, files);
   ReadRun(top.Map("simulation"), s.run);
+  // The smoothed wind is a first-order lag integrated with the step: a time constant below the
+  // step makes the explicit integration diverge (1e14 m/s within a tenth of a second).
+  if (s.plant.wind.smoothing_time_s > 0.0 &&
+      s.plant.wind.smoothing_time_s < s.run.step.Seconds()) {
+    const YAML::Node wind = root["wind"];
+    throw core::InputError(
+        ctx.Locate(wind.IsMap() ? wind["smoothing_time_s"] : wind, "wind.smoothing_time_s"),
+        fmt::format("{} s is shorter than simulation.step_s = {} s: the smoothing lag would not "
+                    "be integrated stably (0 turns it off)",
+                    s.plant.wind.smoothing_time_s, s.run.step.Seconds()));
+  }
   if (run_seed) {
     s.run.seed = *run_seed;
     out.effective["simulation"]["seed"] = *run_seed;

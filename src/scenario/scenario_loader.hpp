@@ -55,6 +55,8 @@ class ScenarioTemplate {
   /// The scenario's distributions, in the order first read.
   const std::vector<Dispersion>& dispersions() const { return dispersions_; }
   const std::string& file() const { return file_; }
+  /// The data files the scenario names (tables, CSV): inputs no output may replace.
+  std::vector<std::string> data_files() const { return files_.Paths(); }
 
  private:
   ScenarioTemplate() = default;

@@ -217,6 +217,20 @@ void VehicleSim::CheckEvents() {
     if (g.alt_m < 0.0) {
       events_.push_back({"ground_impact", time_.Seconds()});
       status_ = RunStatus::kCompleted;
+      // Below the ground faster than a circular orbit there: no flight gets here, a diverged
+      // integration does.
+      const double r = state_.r_BI_I().norm();
+      constexpr double kCircularFloorMps = 7.9e3;  // Earth's at its surface (weak-gravity tests)
+      const double v_circular =
+          std::max(kCircularFloorMps, std::sqrt(scenario_.plant.earth.gm_m3ps2 / r));
+      if (state_.v_BI_I().norm() > v_circular) {
+        status_ = RunStatus::kFailed;
+        failure_reason_ = fmt::format(
+            "state became absurd at t = {:.6f} s: below the ground (alt {:.3f} m) at |v_BI| {:.6g} "
+            "m/s, beyond the circular orbital speed {:.6g} m/s there",
+            time_.Seconds(), g.alt_m, state_.v_BI_I().norm(), v_circular);
+        events_.back().name = "failed";
+      }
       return;
     }
   }
@@ -477,10 +491,23 @@ void VehicleSim::Step() {
     Fail(last_good);
     return;
   }
+  // Finite but absurd: faster than the escape speed, which an ascent to orbit stays far below
+  // and a diverging integration passes within a few steps. It ends the run the same way. The
+  // floor, above the fastest departure ever flown (New Horizons, 16.26 km/s), keeps a
+  // scenario with a weak or no gravity field (a test's) from counting as absurd.
+  constexpr double kAbsurdSpeedFloorMps = 16.6e3;
+  const double v_escape_mps = std::max(
+      kAbsurdSpeedFloorMps,
+      std::sqrt(2.0 * scenario_.plant.earth.gm_m3ps2 / state_.r_BI_I().norm()));
+  if (state_.v_BI_I().norm() > v_escape_mps) {
+    Fail(last_good, fmt::format("|v_BI| {:.6g} m/s beyond the escape speed {:.6g} m/s",
+                                state_.v_BI_I().norm(), v_escape_mps));
+    return;
+  }
   RecordIfDue();  // 7. recording
 }
 
-void VehicleSim::Fail(const dynamics::ContinuousState& last_good) {
+void VehicleSim::Fail(const dynamics::ContinuousState& last_good, const std::string& absurd) {
   // Say which part of the state went bad, and where the vehicle was one step before.
   using dynamics::ContinuousState;
   static constexpr dynamics::StatePart kBefore[] = {{ContinuousState::kR, 3, "position"},
@@ -497,9 +524,11 @@ void VehicleSim::Fail(const dynamics::ContinuousState& last_good) {
       }
     }
   };
-  note(kBefore);
-  note(dynamics::ModelStateParts(scenario_.plant.vehicle));
-  note(kAfter);
+  if (absurd.empty()) {
+    note(kBefore);
+    note(dynamics::ModelStateParts(scenario_.plant.vehicle));
+    note(kAfter);
+  }
   const auto g = frames::EcefToGeodetic(
       frames::T_EI(time_.Seconds() - scenario_.run.step.Seconds(), scenario_.plant.earth) *
           last_good.r_BI_I(),
@@ -507,9 +536,10 @@ void VehicleSim::Fail(const dynamics::ContinuousState& last_good) {
   const Eigen::Vector3d w = last_good.w_BI_B();
   status_ = RunStatus::kFailed;
   failure_reason_ = fmt::format(
-      "state became non-finite at t = {:.6f} s ({}); last good state at t = {:.6f} s: alt {:.3f} "
+      "state became {} at t = {:.6f} s ({}); last good state at t = {:.6f} s: alt {:.3f} "
       "m, |v_BI| {:.4f} m/s, body rates [{:.4g}, {:.4g}, {:.4g}] rad/s, fuel expended {:.3f} kg",
-      time_.Seconds(), bad, time_.Seconds() - scenario_.run.step.Seconds(), g.alt_m,
+      absurd.empty() ? "non-finite" : "absurd", time_.Seconds(), absurd.empty() ? bad : absurd,
+      time_.Seconds() - scenario_.run.step.Seconds(), g.alt_m,
       last_good.v_BI_I().norm(), w.x(), w.y(), w.z(),
       dynamics::FuelExpendedKg(scenario_.plant.vehicle, last_good));
   state_ = last_good;  // the outputs show the last finite state

@@ -96,7 +96,8 @@ class VehicleSim {
   ///  6. one integration step of the continuous state with the task outputs held; a burn-out or
   ///     the cut-off inside the step splits it at its exact instant (Integrate, Burnout, Cutoff);
   ///  7. recording, when the record clock is due at the new time (RecordIfDue).
-  /// A state that becomes non-finite ends the run as failed, at the last finite state (Fail).
+  /// A state that becomes non-finite, or absurd (faster than the escape speed; below the ground
+  /// faster than a circular orbit), ends the run as failed, at the last good state (Fail).
   void Step();
   /// Step until the run has ended.
   void RunToEnd();
@@ -144,7 +145,9 @@ class VehicleSim {
   void Integrate();
   void Burnout(double t_s);
   void Cutoff(double t_s);
-  void Fail(const dynamics::ContinuousState& last_good);
+  /// Ends the run as failed at last_good: the state became non-finite, or (absurd not empty)
+  /// finite but absurd, as absurd says.
+  void Fail(const dynamics::ContinuousState& last_good, const std::string& absurd = "");
   void RecordIfDue();
   void WatchEnvelope();
   /// The state against the guidance target at t_s (an insertion when at cut-off).

@@ -72,7 +72,13 @@ for name in "${cases[@]}"; do
       continue
     }
   fi
-  before="$(cd "$work" && find . -path ./data -prune -o -print | LC_ALL=C sort)"
+  # Every path and every file's hash: an input changed in place fails as one left behind.
+  snapshot() {
+    cd "$work" && { find . -path ./data -prune -o -print | grep -vxE '\./(stdout|stderr)';
+      find . -path ./data -prune -o -type f ! -name stdout ! -name stderr -exec sha256sum {} +; } |
+      LC_ALL=C sort
+  }
+  before="$(snapshot)"
 
   args=(run "@CASE@/scenario.yaml")
   if [ -f "$case_dir/args" ]; then mapfile -t args <"$case_dir/args"; fi
@@ -87,8 +93,7 @@ for name in "${cases[@]}"; do
   status=$?
   actual="$(sed "s|$work/||g" "$work/stderr")"
   lines="$(wc -l <"$work/stderr")"
-  after="$(cd "$work" && find . -path ./data -prune -o -print | grep -vxE '\./(stdout|stderr)' |
-    LC_ALL=C sort)"
+  after="$(snapshot)"
   if [ "${ROCKET6_BAD_INPUTS_PRINT:-0}" = 1 ]; then
     echo "$name [status $status, $lines lines]: $actual"
   fi
@@ -103,7 +108,7 @@ for name in "${cases[@]}"; do
   elif [ -s "$work/stdout" ]; then
     fail "$name" "printed on stdout" "$(head -c 500 "$work/stdout")"
   elif [ "$before" != "$after" ]; then
-    fail "$name" "left files behind (output or staging directory)" \
+    fail "$name" "left files behind or changed one (output, staging directory, an input)" \
       "$(diff <(echo "$before") <(echo "$after") | grep '^[<>]')"
   else
     passed=$((passed + 1))
