@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/csv.hpp"
 #include "scenario/table_files.hpp"
@@ -27,6 +28,8 @@ class DataFiles {
   const TableSet& Tables(const std::string& file);
   /// A numeric CSV file (config::ReadNumericCsv), read at the first request.
   const config::NumericCsv& Csv(const std::string& file);
+  /// Every file read so far (the inputs no output may replace).
+  std::vector<std::string> Paths() const;
 
  private:
   TableReader reader_;
