@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev        # summary.json
   libgtest-dev              # unit tests
   libbenchmark-dev          # benchmarks
+  libpugixml-dev            # DAVE-ML (AIAA S-119) model files: XML
   python3-matplotlib        # plots (run with /usr/bin/python3)
   clang libclang-rt-14-dev  # fuzzing: libFuzzer with ASan and UBSan (scripts/fuzz.sh)
 )
