@@ -85,9 +85,15 @@ add_library(rocket6_vehicle src/vehicle/air_data.cpp src/vehicle/constant_aero.c
                            src/vehicle/actuator.cpp src/vehicle/slv.cpp)
 target_link_libraries(rocket6_vehicle PUBLIC rocket6_frames)
 
+# DAVE-ML (AIAA S-119) models: the reader (pugixml, Debian's libpugixml-dev) and the evaluator.
+find_package(pugixml REQUIRED)
+add_library(rocket6_daveml src/daveml/model.cpp src/daveml/reader.cpp src/daveml/units.cpp)
+# Its static library: the same in the static rocket6 and in the tests.
+target_link_libraries(rocket6_daveml PUBLIC rocket6_core PRIVATE pugixml::static)
+
 add_library(rocket6_dynamics src/dynamics/plant.cpp src/dynamics/rigid_body_model.cpp
-                             src/dynamics/slv_model.cpp)
-target_link_libraries(rocket6_dynamics PUBLIC rocket6_env rocket6_vehicle)
+                             src/dynamics/slv_model.cpp src/dynamics/daveml_model.cpp)
+target_link_libraries(rocket6_dynamics PUBLIC rocket6_env rocket6_vehicle rocket6_daveml)
 
 add_library(rocket6_gnc src/gnc/attitude_control.cpp src/gnc/autopilot.cpp src/gnc/kepler.cpp src/gnc/ltg.cpp src/gnc/rcs.cpp
   src/gnc/ins.cpp src/gnc/gps.cpp src/gnc/star_tracker.cpp)
@@ -105,7 +111,7 @@ add_library(rocket6_config src/config/yaml_reader.cpp src/config/text_file.cpp s
 target_link_libraries(rocket6_config PUBLIC rocket6_core rocket6_yaml_cpp)
 
 add_library(rocket6_scenario src/scenario/scenario_loader.cpp src/scenario/dispersion.cpp
-                             src/scenario/data_files.cpp
+                             src/scenario/data_files.cpp src/scenario/daveml_vehicle.cpp
                              src/scenario/table_files.cpp)
 target_link_libraries(rocket6_scenario PUBLIC rocket6_sim rocket6_config Threads::Threads)
 

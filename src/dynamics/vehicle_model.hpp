@@ -24,6 +24,7 @@
 #include <span>
 #include <variant>
 
+#include "dynamics/daveml_model.hpp"
 #include "dynamics/model_types.hpp"
 #include "dynamics/rigid_body_model.hpp"
 #include "dynamics/slv_model.hpp"
@@ -56,7 +57,7 @@ concept VehicleModelType = requires(const M m, const ContinuousState& cs, Contin
 };
 
 /// The vehicle model of a run with its parameters.
-using VehicleModel = std::variant<RigidBodyModel, SlvModel>;
+using VehicleModel = std::variant<RigidBodyModel, SlvModel, DaveMlRocketModel>;
 
 namespace detail {
 template <class Variant>

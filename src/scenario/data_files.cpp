@@ -1,5 +1,8 @@
 #include "scenario/data_files.hpp"
 
+#include "config/text_file.hpp"
+#include "daveml/reader.hpp"
+
 namespace rocket6::scenario {
 
 const TableSet& DataFiles::Tables(const std::string& file) {
@@ -12,6 +15,17 @@ const config::NumericCsv& DataFiles::Csv(const std::string& file) {
   auto& entry = csv_[file];
   if (!entry) entry = std::make_shared<const config::NumericCsv>(config::ReadNumericCsv(file));
   return *entry;
+}
+
+std::shared_ptr<const daveml::Model> DataFiles::DaveMl(const std::string& file) {
+  auto& entry = daveml_[file];
+  if (!entry) {
+    // The NASA models are 4-200 kB; 64 MiB leaves room and bounds the parse.
+    const std::string text = config::ReadUserFile(file, "DAVE-ML file", 64u << 20);
+    config::CheckText(text, file);
+    entry = std::make_shared<const daveml::Model>(daveml::ParseModel(text, file));
+  }
+  return entry;
 }
 
 }  // namespace rocket6::scenario

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "config/csv.hpp"
+#include "daveml/model.hpp"
 #include "scenario/table_files.hpp"
 
 namespace rocket6::scenario {
@@ -21,10 +22,13 @@ class DataFiles {
   const TableSet& Tables(const std::string& file);
   /// A numeric CSV file (config::ReadNumericCsv), read at the first request.
   const config::NumericCsv& Csv(const std::string& file);
+  /// A DAVE-ML model file (daveml::ParseModel), read at the first request.
+  std::shared_ptr<const daveml::Model> DaveMl(const std::string& file);
 
  private:
   std::map<std::string, std::shared_ptr<const TableSet>> tables_;
   std::map<std::string, std::shared_ptr<const config::NumericCsv>> csv_;
+  std::map<std::string, std::shared_ptr<const daveml::Model>> daveml_;
 };
 
 }  // namespace rocket6::scenario

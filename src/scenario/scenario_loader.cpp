@@ -13,6 +13,7 @@
 #include "config/yaml_reader.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "scenario/daveml_vehicle.hpp"
 #include "scenario/table_files.hpp"
 
 namespace rocket6::scenario {
@@ -359,9 +360,11 @@ void ReadRigidBody(MapReader& r, dynamics::RigidBodyModel& p) {
 }
 
 void ReadVehicle(MapReader r, dynamics::PlantParams& p, DataFiles& files) {
-  const std::string model = r.Choice("model", "rigid_body", {"rigid_body", "slv"});
+  const std::string model = r.Choice("model", "rigid_body", {"rigid_body", "slv", "daveml"});
   if (model == "slv") {
     ReadSlv(r, p.vehicle.emplace<dynamics::SlvModel>().params, files);
+  } else if (model == "daveml") {
+    ReadDaveMlVehicle(r, p.vehicle.emplace<dynamics::DaveMlRocketModel>(), files);
   } else {
     ReadRigidBody(r, p.vehicle.emplace<dynamics::RigidBodyModel>());
   }
@@ -747,7 +750,7 @@ void ReadSequence(MapReader& top, sim::Scenario& s) {
     }
     if (spec.action.ignite_stage) {
       if (stages == 0) {
-        ev.Fail("set", "ignite_stage needs vehicle.model: slv");
+        ev.Fail("set", "ignite_stage needs a vehicle with stages (vehicle.model: slv or daveml)");
       }
       if (*spec.action.ignite_stage <= last_stage) {
         ev.Fail("set", fmt::format("stage {} cannot be ignited after stage {}",
@@ -809,9 +812,12 @@ void ReadFlight(MapReader r, sim::Scenario& s) {
   const int stages = dynamics::StageCount(s.plant.vehicle);
   const sim::EventAction a = ReadAction(r, stages, false);
   r.Finish();
-  if (a.ignite_stage && stages == 0) r.Fail("ignite_stage", "needs vehicle.model: slv");
+  if (a.ignite_stage && stages == 0) {
+    r.Fail("ignite_stage", "needs a vehicle with stages (vehicle.model: slv or daveml)");
+  }
   sim::ApplyToMode(a, s.plant.vehicle, m);
-  if (m.control != sim::FlightControl::kNone && stages == 0) {
+  if (m.control != sim::FlightControl::kNone &&
+      !std::holds_alternative<dynamics::SlvModel>(s.plant.vehicle)) {
     r.Fail("control", "flight control needs vehicle.model: slv");
   }
 }
