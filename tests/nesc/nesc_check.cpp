@@ -17,6 +17,8 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -100,6 +102,8 @@ constexpr QuantitySpec kQuantities[] = {
     {"rho_kgpm3", "kg/m^3", "airDensity_slug_ft3", kSlugPerFt3ToKgPerM3, false, 1e-9, 1e-6},
     {"mach", "-", "mach", 1.0, false, 1e-6, 1e-5},
     {"qbar_pa", "Pa", "dynamicPressure_lbf_ft2", kLbfPerFt2ToPa, false, 1e-3, 1e-5},
+    // Inertial speed: the magnitude of the columns eiVelocity_ft_s_X, _Y, _Z.
+    {"dvbi_mps", "m/s", "eiVelocity_ft_s", kFtToM, false, 1e-4, 1e-6},
 };
 
 constexpr const char* kDefaultQuantities =
@@ -246,6 +250,8 @@ struct ReferenceSim {
   std::string name;  ///< e.g. "sim_01"
   std::vector<double> time_s;
   std::vector<std::vector<double>> values;
+  /// Instants where the specific force jumps (a motor stops or starts): ThrustEvents.
+  std::vector<double> thrust_events;
 
   bool Has(std::size_t quantity) const { return !values[quantity].empty(); }
   double Start() const { return time_s.front(); }
@@ -295,6 +301,60 @@ std::vector<fs::path> FindReferenceFiles(const fs::path& dir) {
   return files;
 }
 
+// Below this change of the specific force between two sampling intervals (m/s^2) the
+// acceleration is smooth; a motor stopping or starting changes it by 50-260 m/s^2 in case 17,
+// drag and the falling mass by less than 1 m/s^2 per 0.1 s.
+constexpr double kThrustJump_mps2 = 10.0;
+
+/// The instants at which a reference sim's specific force (thrust and aerodynamics: the change
+/// of the inertial velocity less gravitation, radial with the file's localGravity magnitude)
+/// jumps. Between samples k and k+1 it is a_k = |(v_k+1 - v_k)/dt - g|. At the first jump
+/// (between intervals J-1 and J) the event lies in interval J-1 or J; with a_before = a_J-2
+/// and a_after = a_J+1 the time spent at the before level in those two intervals places it:
+/// t = t_J-1 + dt ((a_J-1 - a_after) + (a_J - a_after)) / (a_before - a_after). Needs the
+/// columns eiPosition_ft_X/Y/Z, eiVelocity_ft_s_X/Y/Z and localGravity_ft_s2; none without.
+std::vector<double> ThrustEvents(const CsvTable& table, const std::string& path) {
+  std::vector<double> events;
+  const std::vector<double>* t = table.Column("time");
+  const std::vector<double>* r[3] = {table.Column("eiPosition_ft_X"),
+                                     table.Column("eiPosition_ft_Y"),
+                                     table.Column("eiPosition_ft_Z")};
+  const std::vector<double>* v[3] = {table.Column("eiVelocity_ft_s_X"),
+                                     table.Column("eiVelocity_ft_s_Y"),
+                                     table.Column("eiVelocity_ft_s_Z")};
+  const std::vector<double>* g = table.Column("localGravity_ft_s2");
+  if (t == nullptr || g == nullptr) return events;
+  for (int i = 0; i < 3; ++i) {
+    if (r[i] == nullptr || v[i] == nullptr) return events;
+  }
+  const std::size_t n = t->size();
+  std::vector<double> a(n > 0 ? n - 1 : 0);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double dt = (*t)[k + 1] - (*t)[k];
+    if (!(dt > 0.0)) throw CheckError(fmt::format("{}: time does not advance at row {}", path, k));
+    double rk = 0.0;
+    for (int i = 0; i < 3; ++i) rk += std::pow(0.5 * ((*r[i])[k] + (*r[i])[k + 1]), 2);
+    rk = std::sqrt(rk);
+    const double gm = 0.5 * ((*g)[k] + (*g)[k + 1]);
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double r_mid = 0.5 * ((*r[i])[k] + (*r[i])[k + 1]);
+      const double f = ((*v[i])[k + 1] - (*v[i])[k]) / dt + gm * r_mid / rk;
+      sum += f * f;
+    }
+    a[k] = std::sqrt(sum) * kFtToM;
+  }
+  for (std::size_t j = 2; j + 1 < a.size(); ++j) {
+    if (std::abs(a[j] - a[j - 1]) <= kThrustJump_mps2) continue;
+    const double before = a[j - 2], after = a[j + 1];
+    const double dt = (*t)[j] - (*t)[j - 1];
+    const double f = ((a[j - 1] - after) + (a[j] - after)) / (before - after);
+    events.push_back((*t)[j - 1] + dt * f);
+    j += 2;  // past the two intervals of this event
+  }
+  return events;
+}
+
 ReferenceSim LoadReferenceSim(const fs::path& path) {
   const CsvTable table = ReadCsv(path);
   ReferenceSim sim;
@@ -304,11 +364,25 @@ ReferenceSim LoadReferenceSim(const fs::path& path) {
   sim.time_s = TimeColumn(table, "time");
   sim.values.resize(std::size(kQuantities));
   for (std::size_t q = 0; q < std::size(kQuantities); ++q) {
-    const std::vector<double>* column = table.Column(kQuantities[q].ref_column);
+    const std::string name = kQuantities[q].ref_column;
+    const std::vector<double>* column = table.Column(name);
+    const std::vector<double>* x = table.Column(name + "_X");
+    const std::vector<double>* y = table.Column(name + "_Y");
+    const std::vector<double>* z = table.Column(name + "_Z");
+    if (column == nullptr && x != nullptr && y != nullptr && z != nullptr) {
+      // A vector's magnitude from its three components.
+      for (std::size_t i = 0; i < x->size(); ++i) {
+        sim.values[q].push_back(std::sqrt((*x)[i] * (*x)[i] + (*y)[i] * (*y)[i] +
+                                          (*z)[i] * (*z)[i]) *
+                                kQuantities[q].ref_scale);
+      }
+      continue;
+    }
     if (column == nullptr) continue;
     sim.values[q].reserve(column->size());
     for (double value : *column) sim.values[q].push_back(value * kQuantities[q].ref_scale);
   }
+  sim.thrust_events = ThrustEvents(table, path.string());
   return sim;
 }
 
@@ -325,6 +399,10 @@ struct Options {
   std::string report;
   std::vector<std::size_t> quantities;  ///< indices into kQuantities
   std::map<std::size_t, Tolerance> tolerances;
+  /// Our events (summary.json) that match the reference's thrust events, in time order.
+  std::vector<std::string> thrust_events;
+  double event_tolerance_s = 0.1;
+  double until_s = kInf;  ///< compare samples up to this time only
 };
 
 constexpr const char* kUsage =
@@ -337,6 +415,10 @@ constexpr const char* kUsage =
     "  --quantities  quantities to compare (default alt_m,lat_deg,lon_deg,vn_mps,ve_mps,\n"
     "                vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps)\n"
     "  --tolerances  envelope widening per quantity, our units; rel defaults to 0 if omitted\n"
+    "  --thrust-events  our summary.json events, in order, to compare with the instants the\n"
+    "                reference's specific force jumps (a motor stops or starts)\n"
+    "  --event-tolerance  allowed difference of those instants, s (default 0.1)\n"
+    "  --until       compare the samples up to this time (s) only\n"
     "  --report      write the result as JSON\n"
     "exit status: 0 pass, 1 fail, 2 bad usage, 77 reference data not found\n";
 
@@ -397,7 +479,12 @@ std::optional<Options> ParseCommandLine(int argc, char** argv) {
   Options options;
   std::string quantities = kDefaultQuantities;
   std::string tolerances;
+  std::string thrust_events;
+  std::string event_tolerance;
+  std::string until;
   const std::map<std::string, std::string*> targets = {
+      {"--thrust-events", &thrust_events}, {"--event-tolerance", &event_tolerance},
+      {"--until", &until},
       {"--rocket6", &options.rocket6}, {"--scenario", &options.scenario},
       {"--refdir", &options.refdir},   {"--out", &options.out},
       {"--report", &options.report},   {"--quantities", &quantities},
@@ -422,11 +509,26 @@ std::optional<Options> ParseCommandLine(int argc, char** argv) {
     *target->second = value;
   }
   for (const auto& [name, target] : targets) {
-    const bool optional = name == "--report" || name == "--quantities" || name == "--tolerances";
+    const bool optional = name == "--report" || name == "--quantities" ||
+                          name == "--tolerances" || name == "--thrust-events" ||
+                          name == "--event-tolerance" || name == "--until";
     if (!optional && target->empty()) throw UsageError(fmt::format("{} is required", name));
   }
   options.quantities = ParseQuantities(quantities);
   options.tolerances = ParseTolerances(tolerances);
+  for (const std::string& item : Split(thrust_events, ',')) {
+    if (!Trim(item).empty()) options.thrust_events.emplace_back(Trim(item));
+  }
+  if (!until.empty()) {
+    const std::optional<double> t = ParseDouble(until);
+    if (!t || !std::isfinite(*t)) throw UsageError("--until: expected a time in s");
+    options.until_s = *t;
+  }
+  if (!event_tolerance.empty()) {
+    const std::optional<double> tol = ParseDouble(event_tolerance);
+    if (!tol || !(*tol >= 0.0)) throw UsageError("--event-tolerance: expected a number >= 0");
+    options.event_tolerance_s = *tol;
+  }
   return options;
 }
 
@@ -512,6 +614,12 @@ struct CheckResult {
   std::vector<std::string> sim_names;
   std::vector<QuantityResult> quantities;
   std::vector<std::string> failures;  ///< one line each; empty when passed
+  struct EventRow {
+    std::string name;
+    double ours_s = kNaN, reference_s = kNaN;
+    std::string sim;
+  };
+  std::vector<EventRow> events;
   double ours_start_s = kNaN;
   double ours_end_s = kNaN;
   double ref_start_s = kNaN;
@@ -588,6 +696,7 @@ void Compare(const Options& options, const CsvTable& ours, const std::vector<Ref
     for (std::size_t i = 0; i < time.size(); ++i) {
       const double t = time[i];
       if (t < ref_start - kTimeSlack_s || t > ref_end + kTimeSlack_s) continue;
+      if (t > options.until_s + kTimeSlack_s) continue;
       refs.clear();
       for (std::size_t k = 0; k < sims.size(); ++k) {
         if (const std::optional<double> value = sims[k].At(q, t, spec.is_angle)) {
@@ -664,6 +773,42 @@ void Compare(const Options& options, const CsvTable& ours, const std::vector<Ref
   }
 }
 
+/// Our events (summary.json) against each reference sim's thrust events, in order.
+void CompareEvents(const Options& options, const fs::path& summary,
+                   const std::vector<ReferenceSim>& sims, CheckResult& result) {
+  if (options.thrust_events.empty()) return;
+  std::ifstream in(summary);
+  if (!in) throw CheckError(fmt::format("cannot open {}", summary.string()));
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw CheckError(fmt::format("{}: {}", summary.string(), e.what()));
+  }
+  for (const ReferenceSim& sim : sims) {
+    for (std::size_t i = 0; i < options.thrust_events.size(); ++i) {
+      const std::string& name = options.thrust_events[i];
+      CheckResult::EventRow row{name, kNaN, kNaN, sim.name};
+      for (const auto& ev : j.value("events", nlohmann::json::array())) {
+        if (ev.value("name", "") == name) row.ours_s = ev.value("time_s", kNaN);
+      }
+      if (i < sim.thrust_events.size()) row.reference_s = sim.thrust_events[i];
+      if (std::isnan(row.ours_s)) {
+        result.failures.push_back(fmt::format("event {}: not in {}", name, summary.string()));
+      } else if (std::isnan(row.reference_s)) {
+        result.failures.push_back(fmt::format("event {}: {} shows only {} thrust events", name,
+                                              sim.name, sim.thrust_events.size()));
+      } else if (std::abs(row.ours_s - row.reference_s) > options.event_tolerance_s) {
+        result.failures.push_back(fmt::format("event {}: ours at {:.4f} s, {} at {:.4f} s, more "
+                                              "than {} s apart",
+                                              name, row.ours_s, sim.name, row.reference_s,
+                                              options.event_tolerance_s));
+      }
+      result.events.push_back(row);
+    }
+  }
+}
+
 std::string Num(double value, const char* format = "{:.4g}") {
   if (std::isnan(value)) return "-";
   return fmt::format(fmt::runtime(format), value);
@@ -689,6 +834,15 @@ void PrintTable(const CheckResult& result) {
   fmt::print(
       "(max outside: distance beyond [min, max] of the sims widened by abs + rel*max|env|;\n"
       " max |ours-nearest|: at each time the smallest |ours - sim|, largest over time)\n\n");
+  if (!result.events.empty()) {
+    fmt::print("{:<16} {:>12} {:>12} {:>10} {:>7}\n", "event", "ours s", "reference s", "diff s",
+               "sim");
+    for (const auto& e : result.events) {
+      fmt::print("{:<16} {:>12} {:>12} {:>10} {:>7}\n", e.name, Num(e.ours_s, "{:.4f}"),
+                 Num(e.reference_s, "{:.4f}"), Num(e.ours_s - e.reference_s, "{:.4f}"), e.sim);
+    }
+    fmt::print("(reference: where its specific force jumps, from its inertial velocity)\n\n");
+  }
 }
 
 std::string JsonString(std::string_view text) {
@@ -752,6 +906,13 @@ void WriteReport(const std::string& path, const Options& options, const CheckRes
   std::vector<std::string> failures;
   for (const std::string& failure : result.failures) failures.push_back(JsonString(failure));
   json += fmt::format("  \"failures\": [{}],\n", fmt::join(failures, ", "));
+  std::vector<std::string> events;
+  for (const auto& e : result.events) {
+    events.push_back(fmt::format("{{\"name\": {}, \"ours_s\": {}, \"reference_s\": {}, \"sim\": {}}}",
+                                 JsonString(e.name), JsonNumber(e.ours_s),
+                                 JsonNumber(e.reference_s), JsonString(e.sim)));
+  }
+  json += fmt::format("  \"events\": [{}],\n", fmt::join(events, ", "));
   json += "  \"quantities\": {";
   for (std::size_t i = 0; i < result.quantities.size(); ++i) {
     const QuantityResult& r = result.quantities[i];
@@ -816,6 +977,7 @@ int Run(int argc, char** argv) {
     RunRocket6(options, run_dir, out_dir / "rocket6.log");
     const CsvTable ours = ReadCsv(run_dir / "trajectory.csv");
     Compare(options, ours, sims, result);
+    CompareEvents(options, run_dir / "summary.json", sims, result);
   } catch (const CheckError& error) {
     fmt::print("FAIL: {}: {}\n", result.case_name, error.what());
     WriteReport(options.report, options, result, "fail", error.what());
