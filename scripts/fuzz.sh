@@ -2,13 +2,13 @@
 # Builds the libFuzzer targets (fuzz/, clang with ASan and UBSan, in build/fuzz) and runs each
 # for SECONDS seconds in one process, then prints the executions per target.
 # Usage: scripts/fuzz.sh SECONDS [TARGET...]
-#   (targets: scenario_yaml cadac_deck cadac_table table_file; default all four)
+#   (targets: scenario_yaml cadac_deck cadac_table table_file daveml; default all five)
 #   JOBS=N         build parallelism (default 1)
 #   FUZZ_BUILD=DIR build directory (default build/fuzz)
 #   RUNS=N         stop each target after N executions instead (SECONDS still caps the time)
 #   MAX_LEN=N      largest input in bytes (default 65536; smaller is faster for the deck readers)
-# Seeds: fuzz/corpus/<target>/ and the shipped files (scenarios/, data/slv/, and the original's
-# decks in ../shared/reference/rocket6g when present); what the fuzzer adds goes to
+# Seeds: fuzz/corpus/<target>/ and the shipped files (scenarios/, data/slv/, data/nesc/, and
+# the original's decks and NASA's DAVE-ML models in ../shared/reference when present); what the fuzzer adds goes to
 # FUZZ_BUILD/corpus/<target>/, crashes to FUZZ_BUILD/artifacts/<target>/. Exit status 1 when a
 # target found a crash, a leak or a timeout.
 set -euo pipefail
@@ -16,9 +16,10 @@ cd "$(dirname "$0")/.."
 seconds="${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}"
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scenario_yaml cadac_deck cadac_table table_file)
+[ ${#targets[@]} -eq 0 ] && targets=(scenario_yaml cadac_deck cadac_table table_file daveml)
 build="${FUZZ_BUILD:-build/fuzz}"
 shared="${ROCKET6_SHARED_DIR:-../shared}/reference/rocket6g"
+nesc_models="${ROCKET6_SHARED_DIR:-../shared}/reference/nesc/models"
 
 # A build directory that is already configured for fuzzing (e.g. the sanitizer build, which
 # make test-sanitize configures with ROCKET6_FUZZ=ON) is used as it is.
@@ -36,6 +37,10 @@ seeds_of() {  # the seed directories of a target
     scenario_yaml) echo scenarios ;;
     table_file) echo data/slv ;;
     cadac_deck | cadac_table) [ -d "$shared" ] && echo "$shared" ;;
+    daveml)
+      echo data/nesc/two_stage
+      [ -d "$nesc_models" ] && find "$nesc_models" -name '*.dml' -size -64k -printf '%h\n' | sort -u
+      ;;
   esac
   return 0
 }
