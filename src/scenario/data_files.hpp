@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "config/csv.hpp"
+#include "daveml/model.hpp"
 #include "scenario/table_files.hpp"
 
 namespace rocket6::scenario {
@@ -30,11 +31,14 @@ class DataFiles {
   const config::NumericCsv& Csv(const std::string& file);
   /// Every file read so far (the inputs no output may replace).
   std::vector<std::string> Paths() const;
+  /// A DAVE-ML model file (daveml::ParseModel), read at the first request.
+  std::shared_ptr<const daveml::Model> DaveMl(const std::string& file);
 
  private:
   TableReader reader_;
   std::map<std::string, std::shared_ptr<const TableSet>> tables_;
   std::map<std::string, std::shared_ptr<const config::NumericCsv>> csv_;
+  std::map<std::string, std::shared_ptr<const daveml::Model>> daveml_;
 };
 
 }  // namespace rocket6::scenario
