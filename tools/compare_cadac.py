@@ -14,7 +14,8 @@ For each phase (stage 1 to the original's stage-2 ignition, stage 2 to its stage
 stage 3 to its BECO or end) it prints the largest difference rocket6 - original of each compared
 quantity, when it occurs, and the BECO times. Samples within --exclude seconds (0.2) of an event
 of either run are left out (burn-outs, ignitions and BECO are step discontinuities; a few ms of
-timing difference there is not a trajectory difference). rocket6's samples are interpolated
+timing difference there is not a trajectory difference), and heading and yaw while the original
+points within 5 deg of the vertical (undefined there). rocket6's samples are interpolated
 linearly to the original's times. With --plot it draws each quantity of both runs and their
 difference against time, with the phases marked.
 
@@ -187,6 +188,9 @@ def main():
         d = ours - orig[name]
         if wraps:
             d = (d + 180.0) % 360.0 - 180.0
+            # Heading and yaw are undefined near the vertical (the launch): left out there.
+            d = np.where((np.abs(orig["thtbdx"]) > 85.0) | (np.abs(orig["thtvdx"]) > 85.0),
+                         np.nan, d)
         diffs[name] = d
 
     table = {"beco_s": {"original": beco_orig, "rocket6": beco_run}, "phases": []}
@@ -206,7 +210,8 @@ def main():
             if not sel.any():
                 cells.append(None)
                 continue
-            i = np.flatnonzero(sel)[np.argmax(np.abs(diffs[name][sel]))]
+            values = np.abs(np.nan_to_num(diffs[name][sel], nan=0.0))
+            i = np.flatnonzero(sel)[np.argmax(values)]
             cells.append((float(diffs[name][i]), float(t[i])))
         rows[name] = cells
         print(f"{label:<18} {unit:<5}" + "".join(
