@@ -29,6 +29,17 @@ check "... the table has three phases" \
 check "... the effective scenario carries the profile" \
   grep -q "profile: rocket6g" "$work/ideal/scenario_effective.yaml"
 
+# The imported scenario keeps it: the profile, the deck's data files, the same flight; its
+# comment says how to fly rocket6's own physics.
+check "import-cadac writes the deck's scenario" \
+  "$bin" import-cadac "$ref/input_insertion_ideal.asc" --out "$work/imported.yaml"
+check "... with the profile" grep -q "^compatibility: {profile: rocket6g}" "$work/imported.yaml"
+check "... naming the deck's own aero deck" grep -q "aero_deck: .*aero_deck_SLV.asc" "$work/imported.yaml"
+check "... saying how to fly rocket6's physics" grep -q -- "--physics rocket6" "$work/imported.yaml"
+"$bin" run "$work/imported.yaml" --out "$work/imported_run" --quiet
+check "... which flies the deck's trajectory bit for bit" \
+  cmp -s "$work/ideal/trajectory.csv" "$work/imported_run/trajectory.csv"
+
 # 2. The deck's own aero deck: CA0 doubled changes the flight.
 mkdir -p "$work/edited"
 cp "$ref/input_insertion_ideal.asc" "$ref/weather_deck_Wallops.asc" "$work/edited/"
