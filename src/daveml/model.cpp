@@ -74,23 +74,23 @@ std::vector<double> Model::InitialValues() const {
 
 bool Model::DependsOn(int of, int on) const {
   std::vector<bool> seen(variables_.size(), false);
-  std::vector<int> todo{of};
-  while (!todo.empty()) {
-    const int v = todo.back();
-    todo.pop_back();
+  std::vector<int> pending{of};
+  while (!pending.empty()) {
+    const int v = pending.back();
+    pending.pop_back();
     if (v == on) return true;
     if (seen[v]) continue;
     seen[v] = true;
     const Variable& var = variables_[v];
     if (var.function >= 0) {
-      for (const IndependentVar& in : functions_[var.function].inputs) todo.push_back(in.variable);
+      for (const IndependentVar& in : functions_[var.function].inputs) pending.push_back(in.variable);
     }
     if (var.calculation >= 0) {
       std::vector<uint32_t> nodes{static_cast<uint32_t>(var.calculation)};
       while (!nodes.empty()) {
         const ExprNode& e = nodes_[nodes.back()];
         nodes.pop_back();
-        if (e.op == Operator::kVariable) todo.push_back(e.variable);
+        if (e.op == Operator::kVariable) pending.push_back(e.variable);
         for (uint32_t k = 0; k < e.count; ++k) nodes.push_back(args_[e.first + k]);
       }
     }
