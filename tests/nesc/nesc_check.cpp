@@ -974,6 +974,9 @@ int Run(int argc, char** argv) {
     }
     const fs::path out_dir(options.out);
     const fs::path run_dir = out_dir / "run";
+    // The run directory is this check's own scratch: start it afresh (a directory left by an
+    // older rocket6, without the outputs' marker, would be refused as foreign).
+    fs::remove_all(run_dir);
     RunRocket6(options, run_dir, out_dir / "rocket6.log");
     const CsvTable ours = ReadCsv(run_dir / "trajectory.csv");
     Compare(options, ours, sims, result);
