@@ -125,7 +125,8 @@ target_link_libraries(rocket6_runner PUBLIC rocket6_cadac rocket6_output)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
 add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistics.cpp
-                      src/mc/progress.cpp)
+                      src/mc/progress.cpp src/mc/run_queue.cpp src/mc/shard.cpp
+                      src/mc/campaign_statistics.cpp src/mc/column_spill.cpp)
 target_link_libraries(rocket6_mc PUBLIC rocket6_runner Threads::Threads)
 
 add_executable(rocket6 apps/rocket6_main.cpp)
@@ -137,6 +138,24 @@ endif()
 target_compile_definitions(rocket6 PRIVATE
   ROCKET6_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_plot.py"
   ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+
+# rocket6-mpi: campaigns on MPI ranks (docs/cluster.md), a dynamically linked program of its
+# own (rocket6 is static; an MPI library loads its transports as plug-ins). Built when MPI is
+# found (Debian's OpenMPI, scripts/setup-deps.sh); not in the sanitizer and fuzzing builds.
+set(ROCKET6_MPI_BUILT OFF)
+if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  set(ROCKET6_MPI_BUILT ON)
+  add_library(rocket6_mc_mpi src/mc/mpi_campaign.cpp)
+  target_link_libraries(rocket6_mc_mpi PUBLIC rocket6_mc MPI::MPI_CXX)
+  target_compile_definitions(rocket6_mc_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  add_executable(rocket6-mpi apps/rocket6_mpi_main.cpp)
+  target_link_libraries(rocket6-mpi PRIVATE rocket6_mc_mpi CLI11::CLI11)
+  target_compile_definitions(rocket6-mpi PRIVATE ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+                                                 OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()
 
 if(ROCKET6_BUILD_TESTS)
   enable_testing()

@@ -63,6 +63,7 @@ struct McOptions {
   std::vector<std::string> sets;
   int64_t traces = 5;
   bool quiet = false;
+  std::string shard;  ///< "I/N": only shard I of N (mc::ShardRuns)
 };
 
 rocket6::runner::Source SourceOf(const std::string& file, const std::vector<std::string>& sets,
@@ -103,6 +104,7 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
   c.trace_runs = opt.traces;
   c.show_progress = !opt.quiet;
   c.spec.translation = loaded.vehicles[0].translation;
+  if (!opt.shard.empty()) c.spec.shard = rocket6::mc::ParseShard(opt.shard, opt.runs);
   const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
   if (!opt.quiet) rocket6::mc::PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
   const auto not_completed = r.statistics["failed"].get<int64_t>();
@@ -295,6 +297,20 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--integrator", mc_integrator, kIntegratorHelp)
       ->check(CLI::IsMember({"rk4", "heun"}));
   mc_cmd->add_flag("--quiet,-q", mc.quiet, "No progress and no summary");
+  mc_cmd->add_option("--shard", mc.shard,
+                     "Fly only shard I of N (I/N, 0 <= I < N): runs floor(I R/N) .. floor((I+1) "
+                     "R/N) - 1 of the R runs, into a directory of its own; rocket6 mc-merge "
+                     "joins the shards (docs/cluster.md)");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "mc-merge",
+      "Merge the shard directories of one campaign ('rocket6 mc --shard I/N') into --out: the "
+      "runs.csv and statistics.json one process would have written.");
+  merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' directories, each once")
+      ->required();
+  merge_cmd->add_option("--out,-o", merge_out, "Directory of the merged campaign")->required();
 
   ConvertOptions aero, weather;
   CLI::App* aero_cmd = app.add_subcommand(
@@ -355,6 +371,11 @@ int main(int argc, char** argv) {
       std::_Exit(status);
     }
     if (*mc_cmd) return MonteCarlo(mc);
+    if (*merge_cmd) {
+      const auto m = rocket6::mc::MergeShards(merge_dirs, merge_out);
+      fmt::print("rocket6 mc-merge: {} runs from {} shards into {}\n", m.runs, m.shards, merge_out);
+      return m.statistics["failed"].get<int64_t>() > 0 ? kExitSomeRunsNotCompleted : 0;
+    }
     if (*import_cmd) return ImportCadac(import);
     if (*aero_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kSlvAero, aero);
     if (*weather_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kWallopsWeather, weather);

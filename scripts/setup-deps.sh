@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev        # summary.json
   libgtest-dev              # unit tests
   libbenchmark-dev          # benchmarks
+  libopenmpi-dev openmpi-bin  # rocket6-mpi: campaigns on MPI ranks (docs/cluster.md)
   python3-matplotlib        # plots (run with /usr/bin/python3)
   clang libclang-rt-14-dev  # fuzzing: libFuzzer with ASan and UBSan (scripts/fuzz.sh)
 )

@@ -22,18 +22,16 @@
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "mc/campaign_statistics.hpp"
 #include "mc/progress.hpp"
-#include "mc/statistics.hpp"
+#include "mc/run_queue.hpp"
+#include "mc/shard.hpp"
 #include "output/run_output.hpp"
 #include "runner/runner.hpp"
 
 namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
-
-// The metrics statistics.json summarizes, in this order (those present in runs.csv).
-constexpr const char* kMetrics[] = {"beco_time_s", "radius_error_m", "speed_error_mps",
-                                    "flight_path_angle_error_deg"};
 
 std::string ReadWholeFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -88,37 +86,51 @@ std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal, const C
                              "remove it to start over)");
 }
 
-// Checks the rows of an existing runs.csv and drops a last line cut short by a kill.
-// Returns how many runs it holds.
-int64_t AdoptExistingRows(const fs::path& file, const std::string& header,
-                          const CampaignSpec& spec) {
-  const std::string text = ReadWholeFile(file);
-  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  if (complete < text.size()) fs::resize_file(file, complete);
-  if (complete == 0) {
+// Checks the rows of an existing runs.csv (runs range.begin, range.begin + 1, ...) and drops a
+// last line cut short by a kill. Returns how many runs it holds and how many did not complete.
+std::pair<int64_t, int64_t> AdoptExistingRows(const fs::path& file, const std::string& header,
+                                              const CampaignSpec& spec, RunRange range) {
+  RunTableReader reader(file.string());
+  if (reader.columns().empty()) {
     fs::resize_file(file, 0);  // not even the header made it: start afresh
-    return 0;
+    return {0, 0};
   }
-  const RunTable table = ParseRunTable(text.substr(0, complete));
-  const std::string found_header = fmt::format("{}", fmt::join(table.columns, ","));
+  const std::string found_header = fmt::format("{}", fmt::join(reader.columns(), ","));
   if (found_header != header) {
     NotThisCampaign(file, fmt::format("its header differs from this campaign's (the scenario's "
                                       "dispersed keys changed?): found '{}', expected '{}'",
                                       found_header, header));
   }
-  const auto rows = static_cast<int64_t>(table.rows.size());
-  if (rows > spec.runs) {
-    NotThisCampaign(file, fmt::format("it holds {} runs, more than --runs {}", rows, spec.runs));
-  }
-  for (int64_t k = 0; k < rows; ++k) {
-    const auto& row = table.rows[static_cast<std::size_t>(k)];
-    const std::string seed = fmt::format("{}", runner::RunSeed(spec.master_seed, k));
-    if (row.size() != table.columns.size() || row[0] != fmt::format("{}", k) || row[1] != seed) {
-      NotThisCampaign(file, fmt::format("line {} is not run {} of master seed {} (seed {})", k + 2,
-                                        k, spec.master_seed, seed));
+  const auto status = static_cast<std::size_t>(
+      std::find(reader.columns().begin(), reader.columns().end(), "status") -
+      reader.columns().begin());
+  std::vector<std::string> row;
+  int64_t rows = 0, not_completed = 0;
+  while (reader.Next(row)) {
+    if (rows == range.size()) {
+      NotThisCampaign(file, fmt::format("it holds more than the {} runs of this campaign{}",
+                                        range.size(), spec.shard ? "'s shard" : ""));
     }
+    const int64_t k = range.begin + rows;
+    const std::string seed = fmt::format("{}", runner::RunSeed(spec.master_seed, k));
+    if (row.size() != reader.columns().size() || row[0] != fmt::format("{}", k) ||
+        row[1] != seed) {
+      NotThisCampaign(file, fmt::format("line {} is not run {} of master seed {} (seed {})",
+                                        rows + 2, k, spec.master_seed, seed));
+    }
+    not_completed += row[status] != "completed";
+    ++rows;
   }
-  return rows;
+  const auto complete = static_cast<std::uintmax_t>(reader.complete_bytes());
+  if (complete < fs::file_size(file)) fs::resize_file(file, complete);
+  return {rows, not_completed};
+}
+
+nlohmann::json ShardJson(const CampaignSpec& spec) {
+  if (!spec.shard) return nullptr;
+  const RunRange r = ShardRuns(spec.runs, spec.shard);
+  return {{"index", spec.shard->index}, {"count", spec.shard->count}, {"first_run", r.begin},
+          {"end_run", r.end}};
 }
 
 void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
@@ -137,6 +149,9 @@ void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
   if (j.value("scenario_fingerprint", fingerprint) != fingerprint) {
     NotThisCampaign(file, "its scenario (or --set options) differ from this one's");
   }
+  if (j.value("shard", nlohmann::json()) != ShardJson(spec)) {
+    NotThisCampaign(file, "it was flown as another --shard");
+  }
 }
 
 nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& fingerprint,
@@ -151,6 +166,8 @@ nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& finge
   j["threads"] = threads;
   j["trace_runs"] = opt.trace_runs;
   j["run_seed"] = "core::MixSeed(master_seed, run)";
+  j["shard"] = ShardJson(opt.spec);
+  if (opt.remote != nullptr) j["ranks"] = opt.remote->ranks();
   return j;
 }
 
@@ -158,116 +175,7 @@ std::string TraceFile(const fs::path& dir, int64_t k) {
   return (dir / "traces" / fmt::format("run_{}.csv", k)).string();
 }
 
-nlohmann::json OrNull(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json SummaryJson(const SampleSummary& s) {
-  return {{"count", s.count},
-          {"mean", OrNull(s.mean)},
-          {"sigma", OrNull(s.sigma)},
-          {"min", OrNull(s.min)},
-          {"max", OrNull(s.max)},
-          {"p5", OrNull(s.p5)},
-          {"p50", OrNull(s.p50)},
-          {"p95", OrNull(s.p95)},
-          {"mean_ci95", {OrNull(s.mean_ci95_lo), OrNull(s.mean_ci95_hi)}},
-          {"sigma_ci95", {OrNull(s.sigma_ci95_lo), OrNull(s.sigma_ci95_hi)}}};
-}
-
 }  // namespace
-
-nlohmann::json CampaignStatistics(const RunTable& table) {
-  nlohmann::json j;
-  const int status = table.Column("status");
-  ROCKET6_CHECK(status >= 0);
-  // The insertion statistics are over the runs that reached an insertion: completed, and
-  // envelope_exceeded (inserted, but outside the envelope: by_status and envelope say how many).
-  std::vector<std::size_t> completed;
-  int64_t completed_count = 0;
-  std::map<std::string, int64_t> by_status;
-  const int exceeded = table.Column("envelope_exceeded");
-  std::map<std::string, int64_t> by_limit;
-  int64_t outside = 0;
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    const std::string& s = table.rows[i][static_cast<std::size_t>(status)];
-    ++by_status[s];
-    const bool ok = s == output::OutcomeName(output::RunOutcome::kCompleted);
-    completed_count += ok ? 1 : 0;
-    if (ok || s == output::OutcomeName(output::RunOutcome::kEnvelopeExceeded)) {
-      completed.push_back(i);
-    }
-    if (exceeded >= 0) {
-      const std::string& names = table.rows[i][static_cast<std::size_t>(exceeded)];
-      if (!names.empty()) ++outside;
-      std::size_t start = 0;
-      while (start < names.size()) {
-        const std::size_t end = std::min(names.find(';', start), names.size());
-        ++by_limit[names.substr(start, end - start)];
-        start = end + 1;
-      }
-    }
-  }
-  j["runs"] = table.rows.size();
-  j["completed"] = completed_count;
-  j["failed"] = static_cast<int64_t>(table.rows.size()) - completed_count;
-  j["by_status"] = by_status;
-  j["insertion_statistics_over"] = {"completed", "envelope_exceeded"};
-  // Runs that left the envelope (whatever their status), in all and per limit.
-  j["envelope_exceeded"] = {{"runs", outside}, {"by_limit", by_limit}};
-  nlohmann::json metrics = nlohmann::json::object();
-  std::vector<std::string> names(std::begin(kMetrics), std::end(kMetrics));
-  // Navigation errors at insertion, when the runs have them.
-  for (const auto& c : table.columns) {
-    if (c.rfind("nav_", 0) == 0) names.push_back(c);
-  }
-  for (const auto& name : names) {
-    const int col = table.Column(name);
-    if (col < 0) continue;
-    std::vector<double> v;
-    for (const std::size_t i : completed) {
-      if (const auto x = table.Number(i, col)) v.push_back(*x);
-    }
-    metrics[name] = SummaryJson(Summarize(v));
-  }
-  j["metrics"] = metrics;
-
-  const int rx = table.Column("radius_error_m"), ry = table.Column("speed_error_mps");
-  std::vector<Eigen::Vector2d> points;
-  for (const std::size_t i : completed) {
-    const auto x = table.Number(i, rx), y = table.Number(i, ry);
-    if (x && y) points.emplace_back(*x, *y);
-  }
-  if (const auto e = FitErrorEllipse(points, 0.5)) {
-    int64_t inside = 0;
-    for (const auto& p : points) inside += e->Contains(p) ? 1 : 0;
-    j["error_ellipse_50"] = {
-        {"x", "radius_error_m"},
-        {"y", "speed_error_mps"},
-        {"probability", e->probability},
-        {"scale_sqrt_chi2_2", e->scale},
-        {"centre", {e->centre.x(), e->centre.y()}},
-        {"covariance",
-         {{e->covariance(0, 0), e->covariance(0, 1)}, {e->covariance(1, 0), e->covariance(1, 1)}}},
-        {"semi_major", e->semi_major},
-        {"semi_minor", e->semi_minor},
-        {"orientation_deg", e->orientation_deg},
-        {"points", points.size()},
-        {"points_inside", inside}};
-  } else {
-    j["error_ellipse_50"] = nullptr;
-  }
-  j["method"] = {
-      {"sigma", "sample standard deviation, divisor n - 1"},
-      {"percentiles", "linear interpolation between closest ranks (Hyndman-Fan type 7)"},
-      {"mean_ci95", "mean -+ t(0.975, n-1) sigma / sqrt(n), t from the incomplete beta function"},
-      {"sigma_ci95",
-       "sigma sqrt((n-1) / chi2(0.975, n-1)) .. sigma sqrt((n-1) / chi2(0.025, n-1))"},
-      {"error_ellipse_50",
-       "centre the mean; semi-axes sqrt(2 ln 2 lambda_i) of the sample covariance's eigenvalues; "
-       "orientation of the major axis from the x axis toward y, in the axes' own units"}};
-  return j;
-}
 
 CampaignResult RunCampaign(const CampaignOptions& opt) {
   const CampaignSpec& spec = opt.spec;
@@ -284,7 +192,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   const fs::path dir(opt.out_dir);
   const fs::path runs_csv = dir / "runs.csv";
   fs::create_directories(dir);
+  const RunRange range = ShardRuns(spec.runs, spec.shard);
   int64_t done = 0;
+  int64_t failed = 0;  // runs not completed, of those in runs.csv
   if (fs::exists(runs_csv)) {
     if (!opt.resume) {
       throw core::InputError({runs_csv.string(), 0, 0, ""},
@@ -292,14 +202,14 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
                              "another --out");
     }
     CheckCampaignJson(dir / "campaign.json", spec, fingerprint);
-    done = AdoptExistingRows(runs_csv, header, spec);
+    std::tie(done, failed) = AdoptExistingRows(runs_csv, header, spec, range);
   }
   RowWriter writer(runs_csv);
   if (fs::file_size(runs_csv) == 0) writer.Append(header);
   if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int64_t pending = spec.runs - done;
+  const int64_t pending = range.size() - done;
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
   nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads);
@@ -310,59 +220,43 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   config::WriteFileAtomically((dir / "scenario_effective.yaml").string(),
                               scenario::EmitYaml(nominal.effective));
 
-  // Workers take run indices in turn; finished rows wait in `ready` until every earlier row
-  // is written, so runs.csv is in run order whatever order the runs finish in.
-  std::mutex mu;
-  std::condition_variable cv;
-  std::map<int64_t, std::pair<std::string, bool>> ready;  // index -> (row, completed)
-  std::atomic<int64_t> next{done};
-  std::atomic<bool> stop{false};
-  int64_t failed = 0;
-  {
-    // Failed runs already in runs.csv count in the progress line too.
-    const RunTable before = ParseRunTable(ReadWholeFile(runs_csv));
-    const int status = before.Column("status");
-    for (const auto& row : before.rows)
-      failed += row[static_cast<std::size_t>(status)] != "completed";
-  }
+  // Workers (these threads, and the remote ones) take runs in order from the queue; finished
+  // rows wait there until every earlier row is written, so runs.csv is in run order whatever
+  // order the runs finish in. The queue hands out no run more than `window` ahead of the
+  // first row not yet written: the rows waiting stay bounded.
+  const int64_t slots = threads + (opt.remote != nullptr ? opt.remote->remote_threads() : 0);
+  RunQueue queue({range.begin + done, range.end}, std::max<int64_t>(1024, 16 * slots));
   const auto worker = [&] {
-    while (!stop) {
-      const int64_t k = next.fetch_add(1);
-      if (k >= spec.runs) return;
+    for (RunRange r = queue.Take(1); !r.empty(); r = queue.Take(1)) {
+      const int64_t k = r.begin;
       const std::string trace = k < opt.trace_runs ? TraceFile(dir, k) : std::string();
-      const output::RunRecord r =
+      const output::RunRecord rec =
           runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
-      std::string row = RunTableRow(r, keys);
-      {
-        std::lock_guard lock(mu);
-        ready.emplace(k,
-                      std::make_pair(std::move(row), r.outcome == output::RunOutcome::kCompleted));
-      }
-      cv.notify_one();
+      queue.Deliver(k, RunTableRow(rec, keys), rec.outcome == output::RunOutcome::kCompleted);
     }
   };
   std::vector<std::thread> pool;
   for (int i = 0; i < threads && pending > 0; ++i) pool.emplace_back(worker);
 
-  Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, spec.runs, done);
+  Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, range.size(), done);
   int64_t written = done;
   try {
-    std::unique_lock lock(mu);
-    while (written < spec.runs) {
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-      while (!ready.empty() && ready.begin()->first == written) {
-        auto node = ready.extract(ready.begin());
-        lock.unlock();
-        writer.Append(node.mapped().first);
-        lock.lock();
-        failed += node.mapped().second ? 0 : 1;
-        ++written;
+    // The rows next in order are written together, with one fsync.
+    while (written < range.size()) {
+      const bool busy = opt.remote != nullptr && opt.remote->Poll(queue);
+      const auto wait = std::chrono::milliseconds(busy ? 0 : opt.remote != nullptr ? 2 : 200);
+      RowBatch batch = queue.TakeReady(wait);
+      if (batch.rows > 0) {
+        batch.text.pop_back();  // Append adds the last newline
+        writer.Append(batch.text);
+        written += batch.rows;
+        failed += batch.not_completed;
       }
       // Finished runs still waiting for an earlier one count as done in the progress.
-      if (opt.show_progress) progress.Update(written + static_cast<int64_t>(ready.size()), failed);
+      if (opt.show_progress) progress.Update(written + queue.waiting(), failed);
     }
   } catch (...) {
-    stop = true;
+    queue.Stop();
     for (auto& t : pool) t.join();
     throw;
   }
@@ -371,10 +265,10 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
 
   // Statistics from the file as written, so a resumed campaign's are those of a straight one.
   CampaignResult result;
-  result.runs = spec.runs;
+  result.runs = range.size();
   result.ran = pending;
-  result.threads = threads;
-  result.statistics = CampaignStatistics(ParseRunTable(ReadWholeFile(runs_csv)));
+  result.threads = static_cast<int>(slots);
+  result.statistics = CampaignStatisticsOfFile(runs_csv.string());
   config::WriteFileAtomically((dir / "statistics.json").string(), result.statistics.dump(2) + "\n");
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cj["wall_time_s"] = result.wall_time_s;
@@ -398,7 +292,7 @@ void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const Campai
     fmt::print(out, " {} {}", status, n.get<int64_t>());
   }
   fmt::print(out, "; outside the envelope {}\n", st["envelope_exceeded"]["runs"].get<int64_t>());
-  for (const char* name : kMetrics) {
+  for (const char* name : kCampaignMetrics) {
     const auto& m = st["metrics"][name];
     if (m["mean"].is_null()) continue;
     fmt::print(out, "  {:<28} mean {:>12.6g}  sigma {:>12.6g}  (n = {})\n", name,

@@ -5,10 +5,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "mc/campaign_statistics.hpp"
+#include "mc/run_queue.hpp"
 #include "mc/run_table.hpp"
+#include "mc/shard.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace rocket6::mc {
@@ -23,6 +27,7 @@ struct CampaignSpec {
   std::string translation;
   uint64_t master_seed = 1;
   int64_t runs = 0;
+  std::optional<Shard> shard;  ///< fly only this shard's runs (mc::ShardRuns)
 };
 
 struct CampaignOptions {
@@ -32,12 +37,14 @@ struct CampaignOptions {
   bool resume = false;     ///< continue the campaign in out_dir
   int64_t trace_runs = 5;  ///< keep the trajectories of runs 0 .. trace_runs - 1
   bool show_progress = true;
+  /// Other processes flying runs too (MPI ranks), driven by this one; may be null.
+  RemoteWorkers* remote = nullptr;
 };
 
 struct CampaignResult {
-  int64_t runs = 0;
+  int64_t runs = 0;  ///< of this shard, with --shard
   int64_t ran = 0;  ///< flown by this invocation (the others were in runs.csv)
-  int threads = 0;
+  int threads = 0;  ///< in all processes
   double wall_time_s = 0.0;
   nlohmann::json statistics;
 };
@@ -58,11 +65,5 @@ CampaignResult RunCampaign(const CampaignOptions& options);
 /// The campaign's counts and the mean and sigma of its insertion errors, for the console.
 void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const CampaignResult& result,
                           const std::string& out_dir);
-
-/// statistics.json: over the runs that reached an insertion (completed, envelope_exceeded),
-/// count, mean, sigma (n - 1), min, max, percentiles 5/50/95 and 95 % confidence intervals of
-/// mean and sigma of the BECO time and each insertion error; the 50 % error ellipse of (radius
-/// error, speed error); every run by status; the runs outside the envelope, in all and per limit.
-nlohmann::json CampaignStatistics(const RunTable& table);
 
 }  // namespace rocket6::mc

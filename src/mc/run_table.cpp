@@ -60,13 +60,18 @@ int RunTable::Column(const std::string& name) const {
 }
 
 std::optional<double> RunTable::Number(std::size_t row, int column) const {
-  const std::string& s = rows.at(row).at(static_cast<std::size_t>(column));
+  return ParseNumber(rows.at(row).at(static_cast<std::size_t>(column)), row,
+                     columns.at(static_cast<std::size_t>(column)));
+}
+
+std::optional<double> ParseNumber(const std::string& s, std::size_t row,
+                                  const std::string& column) {
   if (s.empty()) return std::nullopt;
   double v = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size()) {
-    throw std::runtime_error(fmt::format("runs.csv row {}, column {}: '{}' is not a number",
-                                         row + 2, columns.at(column), s));
+    throw std::runtime_error(
+        fmt::format("runs.csv row {}, column {}: '{}' is not a number", row + 2, column, s));
   }
   return v;
 }
@@ -100,6 +105,25 @@ RunTable ParseRunTable(const std::string& text) {
     start = nl + 1;
   }
   return t;
+}
+
+RunTableReader::RunTableReader(const std::string& file) : in_(file, std::ios::binary) {
+  if (!in_) throw std::runtime_error(fmt::format("cannot read {}", file));
+  if (ReadLine()) columns_ = SplitCsvLine(line_);
+}
+
+bool RunTableReader::ReadLine() {
+  if (!std::getline(in_, line_)) return false;
+  if (in_.eof()) return false;  // no newline: a line cut short
+  bytes_ += static_cast<int64_t>(line_.size()) + 1;
+  return true;
+}
+
+bool RunTableReader::Next(std::vector<std::string>& cells) {
+  if (columns_.empty() || !ReadLine()) return false;
+  cells = SplitCsvLine(line_);
+  ++rows_;
+  return true;
 }
 
 }  // namespace rocket6::mc

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,5 +38,37 @@ struct RunTable {
 std::vector<std::string> SplitCsvLine(const std::string& line);
 /// Parses complete lines (each ending in '\n'); a last line without its newline is ignored.
 RunTable ParseRunTable(const std::string& text);
+
+/// A runs.csv read a row at a time, so that reading it takes the same memory for any number
+/// of runs. As ParseRunTable: complete lines only, a last line without its newline ignored.
+class RunTableReader {
+ public:
+  /// Opens the file and reads its header (columns() empty for an empty file). Throws
+  /// std::runtime_error when it cannot be read.
+  explicit RunTableReader(const std::string& file);
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// The next row's cells, false after the last complete line.
+  bool Next(std::vector<std::string>& cells);
+  /// Rows read so far.
+  int64_t rows() const { return rows_; }
+  /// Bytes of the header and the rows read so far (where a cut-short last line starts).
+  int64_t complete_bytes() const { return bytes_; }
+  /// The last row read as it was in the file (no newline).
+  const std::string& line() const { return line_; }
+
+ private:
+  bool ReadLine();
+
+  std::ifstream in_;
+  std::vector<std::string> columns_;
+  std::string line_;
+  int64_t rows_ = 0;
+  int64_t bytes_ = 0;
+};
+
+/// The value of a numeric cell of runs.csv, as RunTable::Number; `row` counts from 0 and
+/// names line row + 2 in the message.
+std::optional<double> ParseNumber(const std::string& cell, std::size_t row,
+                                  const std::string& column);
 
 }  // namespace rocket6::mc

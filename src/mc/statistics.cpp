@@ -124,34 +124,59 @@ double ChiSquareQuantile(double p, int nu) {
 }
 
 double Percentile(const std::vector<double>& sorted, double p) {
-  ROCKET6_CHECK(!sorted.empty() && p >= 0.0 && p <= 1.0);
-  const double h = (static_cast<double>(sorted.size()) - 1.0) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= sorted.size()) return sorted.back();
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[lo + 1] - sorted[lo]);
+  ROCKET6_CHECK(!sorted.empty());
+  return Percentile(static_cast<int64_t>(sorted.size()), p,
+                    [&](int64_t k) { return sorted[static_cast<std::size_t>(k)]; });
+}
+
+double Percentile(int64_t n, double p, const std::function<double(int64_t)>& order) {
+  ROCKET6_CHECK(n > 0 && p >= 0.0 && p <= 1.0);
+  const double h = (static_cast<double>(n) - 1.0) * p;
+  const auto lo = static_cast<int64_t>(std::floor(h));
+  if (lo + 1 >= n) return order(n - 1);
+  const double x_lo = order(lo);
+  return x_lo + (h - static_cast<double>(lo)) * (order(lo + 1) - x_lo);
+}
+
+std::vector<int64_t> PercentileRanks(int64_t n, double p) {
+  const auto lo = static_cast<int64_t>(std::floor((static_cast<double>(n) - 1.0) * p));
+  if (lo + 1 >= n) return {n - 1};
+  return {lo, lo + 1};
 }
 
 SampleSummary Summarize(const std::vector<double>& values) {
-  SampleSummary s;
-  s.count = static_cast<int64_t>(values.size());
-  if (values.empty()) return s;
+  if (values.empty()) return {};
   std::vector<double> sorted = values;
   std::sort(sorted.begin(), sorted.end());
-  const double n = static_cast<double>(values.size());
   // Summed in run order, so that the result does not depend on anything but the runs.
-  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
+  const double sum = std::accumulate(values.begin(), values.end(), 0.0);
+  return SummaryOf(
+      static_cast<int64_t>(values.size()), sum,
+      [&](double mean) {
+        double ss = 0.0;
+        for (const double v : values) ss += (v - mean) * (v - mean);
+        return ss;
+      },
+      [&](int64_t k) { return sorted[static_cast<std::size_t>(k)]; });
+}
+
+SampleSummary SummaryOf(int64_t count, double sum, const std::function<double(double)>& squares,
+                        const std::function<double(int64_t)>& order) {
+  SampleSummary s;
+  s.count = count;
+  if (count == 0) return s;
+  const double n = static_cast<double>(count);
+  const double mean = sum / n;
   s.mean = mean;
-  s.min = sorted.front();
-  s.max = sorted.back();
-  s.p5 = Percentile(sorted, 0.05);
-  s.p50 = Percentile(sorted, 0.50);
-  s.p95 = Percentile(sorted, 0.95);
-  if (values.size() < 2) return s;
-  double ss = 0.0;
-  for (const double v : values) ss += (v - mean) * (v - mean);
-  const double sigma = std::sqrt(ss / (n - 1.0));
+  s.min = order(0);
+  s.max = order(count - 1);
+  s.p5 = Percentile(count, 0.05, order);
+  s.p50 = Percentile(count, 0.50, order);
+  s.p95 = Percentile(count, 0.95, order);
+  if (count < 2) return s;
+  const double sigma = std::sqrt(squares(mean) / (n - 1.0));
   s.sigma = sigma;
-  const int dof = static_cast<int>(values.size()) - 1;
+  const int dof = static_cast<int>(count) - 1;
   const double half = StudentTQuantile(0.975, dof) * sigma / std::sqrt(n);
   s.mean_ci95_lo = mean - half;
   s.mean_ci95_hi = mean + half;
@@ -167,16 +192,31 @@ bool ErrorEllipse::Contains(const Eigen::Vector2d& p) const {
 
 std::optional<ErrorEllipse> FitErrorEllipse(const std::vector<Eigen::Vector2d>& points,
                                             double probability) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const auto& p : points) sum += p;
+  return FitErrorEllipse(
+      static_cast<int64_t>(points.size()), sum,
+      [&](const Eigen::Vector2d& centre) {
+        Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+        for (const auto& p : points) scatter += (p - centre) * (p - centre).transpose();
+        return scatter;
+      },
+      probability);
+}
+
+std::optional<ErrorEllipse> FitErrorEllipse(
+    int64_t count, const Eigen::Vector2d& sum,
+    const std::function<Eigen::Matrix2d(const Eigen::Vector2d&)>& scatter, double probability) {
   ROCKET6_CHECK(probability > 0.0 && probability < 1.0);
-  if (points.size() < 3) return std::nullopt;
+  if (count < 3) return std::nullopt;
   ErrorEllipse e;
   e.probability = probability;
   // chi-square with 2 degrees of freedom: P(r^2 <= x) = 1 - e^{-x/2}.
   e.scale = std::sqrt(-2.0 * std::log1p(-probability));
-  const double n = static_cast<double>(points.size());
-  for (const auto& p : points) e.centre += p;
+  const double n = static_cast<double>(count);
+  e.centre = sum;
   e.centre /= n;
-  for (const auto& p : points) e.covariance += (p - e.centre) * (p - e.centre).transpose();
+  e.covariance = scatter(e.centre);
   e.covariance /= n - 1.0;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(e.covariance);
   // Eigenvalues ascending: the last is the major axis.

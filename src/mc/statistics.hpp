@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -32,6 +34,11 @@ double ChiSquareQuantile(double p, int nu);
 /// (Hyndman & Fan's type 7, numpy's default): h = (n - 1) p, x[floor h] + frac(h) (x[floor
 /// h + 1] - x[floor h]). Precondition: sorted is not empty.
 double Percentile(const std::vector<double>& sorted, double p);
+/// The same, for a sample of n > 0 values whose k-th smallest (0-based) is order(k): what a
+/// sample too large to sort in memory uses.
+double Percentile(int64_t n, double p, const std::function<double(int64_t)>& order);
+/// The ranks Percentile(n, p, order) reads (one or two).
+std::vector<int64_t> PercentileRanks(int64_t n, double p);
 
 /// Summary of one sample. Sigma is the sample standard deviation (divisor n - 1); the
 /// confidence intervals are two-sided at 95 %: of the mean, mean -+ t(0.975, n-1) sigma /
@@ -43,6 +50,12 @@ struct SampleSummary {
   std::optional<double> mean_ci95_lo, mean_ci95_hi, sigma_ci95_lo, sigma_ci95_hi;
 };
 SampleSummary Summarize(const std::vector<double>& values);
+/// The same summary from what a pass over the values gives, so that a sample read in passes
+/// (mc::SummarizeColumns) has exactly the bits of Summarize: n, the sum of the values in run
+/// order (from 0.0), the sum of (v - mean)^2 in run order with mean = sum / n, and the k-th
+/// smallest value order(k). Ranks read: 0, n - 1 and PercentileRanks of 0.05, 0.5, 0.95.
+SampleSummary SummaryOf(int64_t n, double sum, const std::function<double(double mean)>& squares,
+                        const std::function<double(int64_t)>& order);
 
 /// The error ellipse of 2-D points that holds a given probability if they are bivariate
 /// normal: centre the sample mean; axes along the eigenvectors of the sample covariance C
@@ -64,5 +77,10 @@ struct ErrorEllipse {
 /// Needs at least 3 points (the sample covariance of fewer is degenerate).
 std::optional<ErrorEllipse> FitErrorEllipse(const std::vector<Eigen::Vector2d>& points,
                                             double probability);
+/// The same from what passes over the points give: n, their sum in run order (from zero), and
+/// scatter(centre), the sum in run order of (p - centre)(p - centre)'.
+std::optional<ErrorEllipse> FitErrorEllipse(
+    int64_t n, const Eigen::Vector2d& sum,
+    const std::function<Eigen::Matrix2d(const Eigen::Vector2d&)>& scatter, double probability);
 
 }  // namespace rocket6::mc
