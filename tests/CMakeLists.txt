@@ -24,6 +24,7 @@ add_executable(rocket6_unit_tests
   unit/test_tables.cpp
   unit/test_dispersion.cpp
   unit/test_mc_statistics.cpp
+  unit/test_mc_distributed.cpp
   unit/test_cadac_deck.cpp
   unit/test_shortcuts.cpp
   unit/test_runner.cpp
@@ -84,6 +85,14 @@ if(ROCKET6_SANITIZE)
   # Under the sanitizers a run costs ten times as much: fewer, coarser runs, the same checks.
   set_tests_properties(mc_campaign_end_to_end PROPERTIES ENVIRONMENT
     "MC_TEST_RUNS=4;MC_TEST_EXTRA=--set simulation.step_s=0.005 --set control.period_s=0.005")
+endif()
+
+# Campaigns on MPI ranks and in shards (issue 17), when rocket6-mpi is built.
+if(ROCKET6_MPI_BUILT)
+  add_test(NAME mc_mpi_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mc/mpi_campaign_test.sh $<TARGET_FILE:rocket6>
+                   $<TARGET_FILE:rocket6-mpi> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(mc_mpi_end_to_end PROPERTIES TIMEOUT 300)
 endif()
 
 # No heap allocation after start-up (issue 8). Its own executable: it replaces the C
