@@ -6,7 +6,7 @@ SAN_BUILD ?= build/sanitize
 JOBS      ?= $(shell nproc)
 DEMO      ?= scenarios/slv_insertion_ideal.yaml
 
-.PHONY: setup build demo test test-sanitize fuzz-short bench format clean
+.PHONY: setup build demo test test-sanitize fuzz-short bench bench-mpi format clean
 
 setup:
 	@scripts/setup-deps.sh
@@ -51,6 +51,12 @@ bench: setup
 	@cmake --build $(BENCH_BUILD) -j$(JOBS) --target rocket6 rocket6_bench
 	/usr/bin/python3 bench/run_bench.py --build $(BENCH_BUILD) --repetitions 5 \
 	  --repeats $(REPEATS) --mc-runs $(MC_RUNS) --rss-runs $(RSS_RUNS)
+
+# Campaigns beyond one process (docs/cluster.md): throughput on 1 and 2 MPI ranks, the
+# coordinating rank's capacity, peak memory against the runs, the model for 10-1000 ranks;
+# into bench/mpi_results.json. About 20 minutes on 2 cores (the 1e4- and 1e5-run campaigns).
+bench-mpi: build
+	/usr/bin/python3 bench/mpi_bench.py --build $(BUILD)
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
