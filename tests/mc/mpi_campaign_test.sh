@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Campaigns beyond one process (issue 17), end to end: rocket6-mpi on 3 ranks, and on 2 ranks of
 # 2 threads, writes the runs.csv, statistics.json and traces of 'rocket6 mc' on one thread, byte
-# for byte; one rank killed (SIGKILL) midway, then --resume, gives the same bytes; shards 0/3,
+# for byte; one rank killed (SIGKILL) midway, then --resume, gives the same bytes, and so does
+# mpirun killed, then resumed by rocket6 mc; shards 0/3,
 # 1/3, 2/3 merged give the same bytes, and shards of another campaign, a missing, a repeated or
 # an unfinished shard are refused; a bad scenario fails the job with its one line, once.
 # Usage: mpi_campaign_test.sh ROCKET6 ROCKET6_MPI SOURCE_DIR
@@ -64,6 +65,27 @@ check "resume under MPI exits 0" test $? -eq 0
 check "killed, then resumed under MPI: identical" same "$work/k"
 "$bin" mc "$scenario" "${common[@]}" --out "$work/k" --resume
 check "resume without MPI of the finished campaign changes nothing" same "$work/k"
+
+# mpirun itself killed with SIGKILL: its ranks end too; rocket6 mc --resume completes it.
+"${mpirun_[@]}" -n 3 "$mpi_bin" mc "$scenario" "${common[@]}" --out "$work/km" 2>/dev/null &
+job=$!
+for _ in $(seq 1 600); do
+  test "$({ wc -l <"$work/km/runs.csv"; } 2>/dev/null || echo 0)" -ge 4 && break
+  sleep 0.05
+done
+ranks="$(pgrep -P $job)"
+kill -KILL $job
+wait $job 2>/dev/null
+for _ in $(seq 1 100); do
+  alive=0
+  for p in $ranks; do test -e "/proc/$p" && alive=1; done
+  test $alive -eq 0 && break
+  sleep 0.1
+done
+check "the ranks end when mpirun is killed" test $alive -eq 0
+check "mpirun killed midway" test "$(wc -l <"$work/km/runs.csv")" -le $runs
+"$bin" mc "$scenario" "${common[@]}" --threads 2 --out "$work/km" --resume
+check "killed mpirun, then resumed without MPI: identical" same "$work/km"
 
 # Shards: flown apart (one of them under MPI), merged in any order.
 for i in 0 1; do "$bin" mc "$scenario" "${common[@]}" --threads 2 --shard $i/3 --out "$work/s$i"; done
