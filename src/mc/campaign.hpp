@@ -57,8 +57,11 @@ struct CampaignResult {
 ///    runs, threads, wall time, scenario), scenario_effective.yaml (the mean values),
 ///    traces/run_<k>.csv (trajectories of the first trace_runs runs).
 /// An existing runs.csv is an error unless resume; with resume, its header must match this
-/// campaign's, its rows must be runs 0, 1, ... with this master seed's run seeds, and only
-/// the missing runs are flown, so the file ends exactly as an uninterrupted campaign's.
+/// campaign's, its rows must be runs 0, 1, ... (a shard's: its first run, ...) with this
+/// master seed's run seeds, and only the missing runs are flown, so the file ends exactly as
+/// an uninterrupted campaign's. Runs are flown on `threads` threads and, with `remote`, by the
+/// remote workers too; runs.csv is read a row at a time and the finished rows waiting for an
+/// earlier one are bounded, so memory does not grow with the runs.
 /// Throws core::InputError for a runs.csv of another campaign.
 CampaignResult RunCampaign(const CampaignOptions& options);
 
