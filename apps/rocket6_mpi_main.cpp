@@ -62,8 +62,9 @@ int main(int argc, char** argv) {
     std::optional<std::string> integrator;
   } mc;
   CLI::App* mc_cmd = app.add_subcommand(
-      "mc", "Monte Carlo campaign on the job's ranks: as 'rocket6 mc' (see rocket6 mc --help); "
-            "rank 0 writes the campaign directory");
+      "mc",
+      "Monte Carlo campaign on the job's ranks: as 'rocket6 mc' (see rocket6 mc --help); "
+      "rank 0 writes the campaign directory");
   mc_cmd->add_option("scenario", mc.scenario, "Scenario file (YAML; see docs/scenarios.md)")
       ->required();
   mc_cmd->add_option("--runs,-n", mc.runs, "Number of runs")

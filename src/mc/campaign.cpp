@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
@@ -171,6 +172,12 @@ nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& finge
   return j;
 }
 
+double ThreadCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::string TraceFile(const fs::path& dir, int64_t k) {
   return (dir / "traces" / fmt::format("run_{}.csv", k)).string();
 }
@@ -240,6 +247,10 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
 
   Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, range.size(), done);
   int64_t written = done;
+  // What the writer (with MPI, the coordinator) costs, for its capacity (bench/mpi_bench.py):
+  // its thread's CPU time over the loop, and the wall time of its writes.
+  const double cpu0 = ThreadCpuSeconds();
+  double write_s = 0.0;
   try {
     // The rows next in order are written together, with one fsync.
     while (written < range.size()) {
@@ -248,7 +259,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       RowBatch batch = queue.TakeReady(wait);
       if (batch.rows > 0) {
         batch.text.pop_back();  // Append adds the last newline
+        const auto w0 = std::chrono::steady_clock::now();
         writer.Append(batch.text);
+        write_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         written += batch.rows;
         failed += batch.not_completed;
       }
@@ -274,6 +287,8 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   cj["wall_time_s"] = result.wall_time_s;
   cj["peak_rss_kib"] = output::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
+  cj["writer"] = {{"rows", written - done}, {"cpu_s", ThreadCpuSeconds() - cpu0},
+                  {"write_s", write_s}};
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");

@@ -113,28 +113,26 @@ class RowCounter {
     }
     j["metrics"] = metrics;
     if (const auto& e = ellipse.ellipse) {
-      j["error_ellipse_50"] = {
-          {"x", "radius_error_m"},
-          {"y", "speed_error_mps"},
-          {"probability", e->probability},
-          {"scale_sqrt_chi2_2", e->scale},
-          {"centre", {e->centre.x(), e->centre.y()}},
-          {"covariance",
-           {{e->covariance(0, 0), e->covariance(0, 1)},
-            {e->covariance(1, 0), e->covariance(1, 1)}}},
-          {"semi_major", e->semi_major},
-          {"semi_minor", e->semi_minor},
-          {"orientation_deg", e->orientation_deg},
-          {"points", ellipse.points},
-          {"points_inside", ellipse.inside}};
+      j["error_ellipse_50"] = {{"x", "radius_error_m"},
+                               {"y", "speed_error_mps"},
+                               {"probability", e->probability},
+                               {"scale_sqrt_chi2_2", e->scale},
+                               {"centre", {e->centre.x(), e->centre.y()}},
+                               {"covariance",
+                                {{e->covariance(0, 0), e->covariance(0, 1)},
+                                 {e->covariance(1, 0), e->covariance(1, 1)}}},
+                               {"semi_major", e->semi_major},
+                               {"semi_minor", e->semi_minor},
+                               {"orientation_deg", e->orientation_deg},
+                               {"points", ellipse.points},
+                               {"points_inside", ellipse.inside}};
     } else {
       j["error_ellipse_50"] = nullptr;
     }
     j["method"] = {
         {"sigma", "sample standard deviation, divisor n - 1"},
         {"percentiles", "linear interpolation between closest ranks (Hyndman-Fan type 7)"},
-        {"mean_ci95",
-         "mean -+ t(0.975, n-1) sigma / sqrt(n), t from the incomplete beta function"},
+        {"mean_ci95", "mean -+ t(0.975, n-1) sigma / sqrt(n), t from the incomplete beta function"},
         {"sigma_ci95",
          "sigma sqrt((n-1) / chi2(0.975, n-1)) .. sigma sqrt((n-1) / chi2(0.025, n-1))"},
         {"error_ellipse_50",

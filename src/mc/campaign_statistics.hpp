@@ -21,8 +21,7 @@ nlohmann::json CampaignStatistics(const RunTable& table);
 nlohmann::json CampaignStatisticsOfFile(const std::string& runs_csv);
 
 /// The metrics statistics.json summarizes first, in this order (those present in runs.csv).
-inline constexpr const char* kCampaignMetrics[] = {"beco_time_s", "radius_error_m",
-                                                   "speed_error_mps",
-                                                   "flight_path_angle_error_deg"};
+inline constexpr const char* kCampaignMetrics[] = {
+    "beco_time_s", "radius_error_m", "speed_error_mps", "flight_path_angle_error_deg"};
 
 }  // namespace rocket6::mc

@@ -126,7 +126,8 @@ std::vector<SampleSummary> SummarizeColumns(const ColumnSpill& spill) {
     }
   }
   std::vector<std::vector<std::size_t>> targets_of_column(columns);
-  for (std::size_t t = 0; t < targets.size(); ++t) targets_of_column[targets[t].column].push_back(t);
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    targets_of_column[targets[t].column].push_back(t);
   for (int pass = 0; pass < 8 && !targets.empty(); ++pass) {
     const int shift = 56 - 8 * pass;
     for (auto& t : targets) t.count.fill(0);

@@ -51,7 +51,6 @@ struct EllipseOfColumns {
   int64_t points = 0;
   int64_t inside = 0;
 };
-EllipseOfColumns FitErrorEllipseColumns(const ColumnSpill& spill, int x, int y,
-                                        double probability);
+EllipseOfColumns FitErrorEllipseColumns(const ColumnSpill& spill, int x, int y, double probability);
 
 }  // namespace rocket6::mc

@@ -1,7 +1,7 @@
 #include "mc/mpi_campaign.hpp"
 
-#include <mpi.h>
 #include <fmt/format.h>
+#include <mpi.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -200,8 +200,8 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
   std::vector<std::string> keys;
   for (const auto& d : spec.scenario->nominal().dispersed) keys.push_back(d.key);
   // Traces are written here, then sent: rank 0 alone writes into the campaign directory.
-  const fs::path scratch = fs::temp_directory_path() /
-                           fmt::format("rocket6-mpi-{}-rank{}", ::getpid(), rank);
+  const fs::path scratch =
+      fs::temp_directory_path() / fmt::format("rocket6-mpi-{}-rank{}", ::getpid(), rank);
   fs::create_directories(scratch);
 
   std::mutex mu;
@@ -222,8 +222,8 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
       lock.unlock();
       const std::string trace =
           k < opt.trace_runs ? (scratch / fmt::format("run_{}.csv", k)).string() : "";
-      const output::RunRecord rec = runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k,
-                                                           trace);
+      const output::RunRecord rec =
+          runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
       FinishedRun f{k, rec.outcome == output::RunOutcome::kCompleted, RunTableRow(rec, keys), ""};
       if (!trace.empty() && fs::exists(trace)) {
         std::ifstream in(trace, std::ios::binary);
@@ -281,8 +281,8 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
       const bool ask = want >= (capacity + 1) / 2 || (starving && want > 0);
       if (!ask) want = 0;
       const auto now = std::chrono::steady_clock::now();
-      if (!outbox.empty() && (ask || now - last_send > std::chrono::milliseconds(5) ||
-                              (no_more && todo.empty()))) {
+      if (!outbox.empty() &&
+          (ask || now - last_send > std::chrono::milliseconds(5) || (no_more && todo.empty()))) {
         rows.swap(outbox);
       }
     }

@@ -21,9 +21,7 @@ RunRange RunQueue::TakeLocked(int64_t n) {
 
 RunRange RunQueue::Take(int64_t n) {
   std::unique_lock lock(mu_);
-  work_cv_.wait(lock, [&] {
-    return stopped_ || next_ >= runs_.end || next_ < written_ + window_;
-  });
+  work_cv_.wait(lock, [&] { return stopped_ || next_ >= runs_.end || next_ < written_ + window_; });
   if (stopped_) return {next_, next_};
   return TakeLocked(n);
 }

@@ -23,7 +23,7 @@ struct RunRange {
 
 /// Rows that were next in run order, taken together by the writer.
 struct RowBatch {
-  std::string text;        ///< the rows, each ending in '\n'
+  std::string text;  ///< the rows, each ending in '\n'
   int64_t rows = 0;
   int64_t not_completed = 0;  ///< of those, the runs whose status is not completed
 };

@@ -114,9 +114,9 @@ Shard ParseShard(const std::string& text, int64_t runs) {
                            fmt::format("'{}' is not I/N with 0 <= I < N (shard I of N)", text));
   }
   if (*count > runs) {
-    throw core::InputError({"--shard", 0, 0, ""},
-                           fmt::format("{} shards of {} runs: at most one shard a run", *count,
-                                       runs));
+    throw core::InputError(
+        {"--shard", 0, 0, ""},
+        fmt::format("{} shards of {} runs: at most one shard a run", *count, runs));
   }
   return {*index, *count};
 }
@@ -148,8 +148,8 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     }
     const auto [it, fresh] = by_index.emplace(s.shard.index, &s);
     if (!fresh) {
-      Refuse(s.dir, fmt::format("shard {}/{} given twice (also {})", s.shard.index,
-                                s.shard.count, it->second->dir.string()));
+      Refuse(s.dir, fmt::format("shard {}/{} given twice (also {})", s.shard.index, s.shard.count,
+                                it->second->dir.string()));
     }
   }
   for (int64_t i = 0; i < first.shard.count; ++i) {
@@ -189,8 +189,7 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
   result.runs = first.runs;
   result.shards = first.shard.count;
   result.statistics = CampaignStatisticsOfFile(runs_csv.string());
-  config::WriteFileAtomically((out / "statistics.json").string(),
-                              result.statistics.dump(2) + "\n");
+  config::WriteFileAtomically((out / "statistics.json").string(), result.statistics.dump(2) + "\n");
   // The shards' own files: the same scenario in each, and the traces of the first runs.
   for (const char* name : {"scenario_effective.yaml", "imported_scenario.yaml"}) {
     if (fs::exists(first.dir / name)) {
@@ -208,7 +207,8 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
   nlohmann::json cj = first.campaign;
   cj["shard"] = nullptr;
   cj["merged_from"] = nlohmann::json::array();
-  for (const auto& [index, s] : by_index) cj["merged_from"].push_back(fs::absolute(s->dir).string());
+  for (const auto& [index, s] : by_index)
+    cj["merged_from"].push_back(fs::absolute(s->dir).string());
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
   for (const char* k : {"wall_time_s", "peak_rss_kib", "ran_in_this_invocation", "threads"}) {

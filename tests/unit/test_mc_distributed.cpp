@@ -25,9 +25,15 @@ namespace {
 // Every field, bit for bit (optional doubles compared as values and presence).
 void ExpectSameSummary(const SampleSummary& a, const SampleSummary& b) {
   EXPECT_EQ(a.count, b.count);
-  for (const auto& [x, y] : {std::pair{a.mean, b.mean}, {a.sigma, b.sigma}, {a.min, b.min},
-                             {a.max, b.max}, {a.p5, b.p5}, {a.p50, b.p50}, {a.p95, b.p95},
-                             {a.mean_ci95_lo, b.mean_ci95_lo}, {a.mean_ci95_hi, b.mean_ci95_hi},
+  for (const auto& [x, y] : {std::pair{a.mean, b.mean},
+                             {a.sigma, b.sigma},
+                             {a.min, b.min},
+                             {a.max, b.max},
+                             {a.p5, b.p5},
+                             {a.p50, b.p50},
+                             {a.p95, b.p95},
+                             {a.mean_ci95_lo, b.mean_ci95_lo},
+                             {a.mean_ci95_hi, b.mean_ci95_hi},
                              {a.sigma_ci95_lo, b.sigma_ci95_lo},
                              {a.sigma_ci95_hi, b.sigma_ci95_hi}}) {
     ASSERT_EQ(x.has_value(), y.has_value());
@@ -48,7 +54,8 @@ TEST(ColumnSpill, SummariesHaveTheBitsOfTheInMemoryOnes) {
       const std::optional<double> a = u(rng);
       const std::optional<double> b =
           i % 5 == 4 ? std::nullopt : std::optional<double>(std::round(u(rng) * 2.0) / 2.0);
-      const std::optional<double> c = i % 3 == 0 ? std::optional<double>(u(rng) * 1e6) : std::nullopt;
+      const std::optional<double> c =
+          i % 3 == 0 ? std::optional<double>(u(rng) * 1e6) : std::nullopt;
       spill.Append({a, b, c});
       for (int k = 0; k < 3; ++k) {
         const std::optional<double> v = std::array{a, b, c}[static_cast<std::size_t>(k)];
