@@ -75,13 +75,20 @@ def throughput(build, runs, tmp):
 
 
 def capacity(build, runs, tmp):
+    """Rank 0's cost a row, with runs made trivially short on 3 ranks. Its thread's CPU time
+    (receiving, decoding, ordering, formatting and writing rows; the idle polls too) per row
+    is what bounds it: the wait inside fsync is not, since the rows that arrive meanwhile are
+    written together by the next write (rows per write grows with the load), so rank 0 keeps
+    up with any rate below 1 / (CPU seconds a row)."""
     wall, cpu, cj = campaign(MPIRUN + ["-n", "3", str(build / "rocket6-mpi"), "mc"] + SHORT +
                              ["--runs", str(runs)], tmp / "short")
     w = cj["writer"]
-    per_row = (w["cpu_s"] + w["write_s"]) / w["rows"]
+    per_row = w["cpu_s"] / w["rows"]
     return {"runs": runs, "ranks": 3, "wall_s": wall, "rows_per_s_achieved": runs / wall,
             "cpu_s_per_run_all_ranks": cpu / runs,
             "coordinator_cpu_s": w["cpu_s"], "coordinator_write_s": w["write_s"],
+            "coordinator_writes": w["writes"], "rows_per_write": w["rows"] / w["writes"],
+            "fsync_write_s_each": w["write_s"] / w["writes"],
             "coordinator_s_per_row": per_row, "coordinator_rows_per_s_capacity": 1.0 / per_row,
             "load_average": load_average()}
 
@@ -116,7 +123,7 @@ def model(res):
     message to rank 0 and back well under a run's time, writes on a filesystem as fast as this
     one's):
       coordinator  min(1, t / (K T c)): K T threads make K T / t rows a second, rank 0 takes
-                   1 / c (t: CPU seconds a run; c: rank 0's seconds a row, CPU and writes)
+                   1 / c (t: CPU seconds a run; c: rank 0's CPU seconds a row, capacity())
       tail         1 / (1 + (T + 1) K / N): a rank holds up to 2 T + 2 runs, so when the last
                    run is handed out the ranks still have 0 .. (2 + 2/T) t to fly, on
                    average (1 + 1/T) t idle each, against N t / (K T) of flight

@@ -251,6 +251,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   // its thread's CPU time over the loop, and the wall time of its writes.
   const double cpu0 = ThreadCpuSeconds();
   double write_s = 0.0;
+  int64_t writes = 0;
   try {
     // The rows next in order are written together, with one fsync.
     while (written < range.size()) {
@@ -262,6 +263,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
         const auto w0 = std::chrono::steady_clock::now();
         writer.Append(batch.text);
         write_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        ++writes;
         written += batch.rows;
         failed += batch.not_completed;
       }
@@ -288,7 +290,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   cj["peak_rss_kib"] = output::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
   cj["writer"] = {{"rows", written - done}, {"cpu_s", ThreadCpuSeconds() - cpu0},
-                  {"write_s", write_s}};
+                  {"write_s", write_s}, {"writes", writes}};
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");
