@@ -14,7 +14,7 @@
 
 Writes bench/mpi_results.json (merging what earlier invocations measured) and prints a table.
 Usage: mpi_bench.py --build build/release [--parts throughput,capacity,scale]
-                    [--runs 100] [--short-runs 20000] [--scale-runs 1000,10000]
+                    [--runs 100] [--repeats 3] [--short-runs 20000] [--scale-runs 1000,10000]
                     [--short-scale-runs 10000,100000]
 """
 import argparse
@@ -23,6 +23,7 @@ import os
 import pathlib
 import resource
 import shutil
+import statistics
 import subprocess
 import tempfile
 import time
@@ -54,22 +55,32 @@ def load_average():
     return round(os.getloadavg()[0], 2)
 
 
-def throughput(build, runs, tmp):
-    r = {"runs": runs, "load_average_before": load_average()}
-    wall, cpu, _ = campaign([str(build / "rocket6"), "mc"] + FULL + ["--runs", str(runs),
-                                                                     "--threads", "1"],
-                            tmp / "plain")
-    r["rocket6_mc_1_thread"] = {"wall_s": wall, "runs_per_s": runs / wall,
-                                "cpu_s_per_run": cpu / runs}
+def throughput(build, runs, repeats, tmp):
+    """Medians of `repeats` campaigns each: rocket6 mc on one thread, rocket6-mpi on 1 and 2
+    ranks of one thread (launch and load included)."""
+    r = {"runs": runs, "repeats": repeats, "load_average_before": load_average()}
+    cases = {"rocket6_mc_1_thread": [str(build / "rocket6"), "mc"] + FULL + ["--threads", "1"]}
     for k in (1, 2):
-        wall, cpu, _ = campaign(MPIRUN + ["-n", str(k), str(build / "rocket6-mpi"), "mc"] + FULL +
-                                ["--runs", str(runs)], tmp / f"k{k}")
-        r[f"mpi_{k}_ranks"] = {"wall_s": wall, "runs_per_s": runs / wall,
-                               "cpu_s_per_run": cpu / runs}
-    same = all((tmp / d / f).read_bytes() == (tmp / "plain" / f).read_bytes()
-               for d in ("k1", "k2") for f in ("runs.csv", "statistics.json"))
+        cases[f"mpi_{k}_ranks"] = MPIRUN + ["-n", str(k), str(build / "rocket6-mpi"), "mc"] + FULL
+    walls = {name: [] for name in cases}
+    cpus = {name: [] for name in cases}
+    for _ in range(repeats):
+        for name, cmd in cases.items():
+            wall, cpu, _ = campaign(cmd + ["--runs", str(runs)], tmp / name)
+            walls[name].append(wall)
+            cpus[name].append(cpu)
+    for name in cases:
+        wall = statistics.median(walls[name])
+        r[name] = {"wall_s": wall, "wall_s_all": walls[name], "runs_per_s": runs / wall,
+                   "cpu_s_per_run": statistics.median(cpus[name]) / runs}
+    same = all((tmp / d / f).read_bytes() == (tmp / "rocket6_mc_1_thread" / f).read_bytes()
+               for d in ("mpi_1_ranks", "mpi_2_ranks") for f in ("runs.csv", "statistics.json"))
     r["identical_to_rocket6_mc"] = same
     r["efficiency_2_ranks"] = r["mpi_2_ranks"]["runs_per_s"] / (2 * r["mpi_1_ranks"]["runs_per_s"])
+    # On a machine shared with other work, wall times favour more processes (they get a larger
+    # share of the cores); the CPU a run costs is what the ranks add: 1 rank's over 2 ranks'.
+    r["cpu_efficiency_2_ranks"] = (r["mpi_1_ranks"]["cpu_s_per_run"] /
+                                   r["mpi_2_ranks"]["cpu_s_per_run"])
     r["load_average_after"] = load_average()
     return r
 
@@ -146,6 +157,7 @@ def main():
     ap.add_argument("--build", default="build/release")
     ap.add_argument("--parts", default="throughput,capacity,scale")
     ap.add_argument("--runs", type=int, default=100)
+    ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--short-runs", type=int, default=20000)
     ap.add_argument("--scale-runs", default="1000,10000")
     ap.add_argument("--short-scale-runs", default="10000,100000")
@@ -157,7 +169,7 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         tmp = pathlib.Path(d)
         if "throughput" in parts:
-            res["throughput"] = throughput(build, args.runs, tmp)
+            res["throughput"] = throughput(build, args.runs, args.repeats, tmp)
             res["startup_s"] = startup(build, tmp)
         if "capacity" in parts:
             res["capacity"] = capacity(build, args.short_runs, tmp)
