@@ -13,6 +13,7 @@ packages=(
   libgtest-dev              # unit tests
   libbenchmark-dev          # benchmarks
   libpugixml-dev            # DAVE-ML (AIAA S-119) model files: XML
+  libopenmpi-dev openmpi-bin  # rocket6-mpi: campaigns on MPI ranks (docs/cluster.md)
   python3-matplotlib        # plots (run with /usr/bin/python3)
   clang libclang-rt-14-dev  # fuzzing: libFuzzer with ASan and UBSan (scripts/fuzz.sh)
 )

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <exception>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
@@ -28,19 +29,18 @@
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "mc/campaign_statistics.hpp"
 #include "mc/progress.hpp"
 #include "mc/statistics.hpp"
 #include "output/output_place.hpp"
+#include "mc/run_queue.hpp"
+#include "mc/shard.hpp"
 #include "output/run_output.hpp"
 #include "runner/runner.hpp"
 
 namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
-
-// The metrics statistics.json summarizes, in this order (those present in runs.csv).
-constexpr const char* kMetrics[] = {"beco_time_s", "radius_error_m", "speed_error_mps",
-                                    "flight_path_angle_error_deg"};
 
 std::string ReadWholeFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -144,74 +144,84 @@ std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal, const C
                              "remove it to start over)");
 }
 
-// Where line k + 2 (run k's row) of runs.csv starts.
-std::uintmax_t RowOffset(const std::string& text, int64_t k) {
-  std::size_t pos = 0;
-  for (int64_t line = 0; line <= k; ++line) pos = text.find('\n', pos) + 1;
-  return pos;
-}
-
-// Checks the rows of an existing runs.csv and drops a last line cut short by a kill.
-// Returns how many runs it holds.
-int64_t AdoptExistingRows(const fs::path& file, const std::string& header,
-                          const CampaignSpec& spec) {
-  const std::string text = ReadWholeFile(file);
-  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  if (complete < text.size()) fs::resize_file(file, complete);
-  if (complete == 0) {
+// Checks the rows of an existing runs.csv (runs range.begin, range.begin + 1, ...), a row at a
+// time, and drops a last line cut short by a kill. A row recorded as an error is no result: the
+// file is cut before it and it is flown again. Returns how many runs it holds and how many did
+// not complete.
+std::pair<int64_t, int64_t> AdoptExistingRows(const fs::path& file, const std::string& header,
+                                              const CampaignSpec& spec, RunRange range) {
+  RunTableReader reader(file.string());
+  if (reader.columns().empty()) {
     fs::resize_file(file, 0);  // not even the header made it: start afresh
-    return 0;
+    return {0, 0};
   }
-  const RunTable table = ParseRunTable(text.substr(0, complete));
-  const std::string found_header = fmt::format("{}", fmt::join(table.columns, ","));
+  const std::string found_header = fmt::format("{}", fmt::join(reader.columns(), ","));
   if (found_header != header) {
     NotThisCampaign(file, fmt::format("its header differs from this campaign's (the scenario's "
                                       "dispersed keys changed?): found '{}', expected '{}'",
                                       found_header, header));
   }
-  const auto rows = static_cast<int64_t>(table.rows.size());
-  if (rows > spec.runs) {
-    NotThisCampaign(file, fmt::format("it holds {} runs, more than --runs {}", rows, spec.runs));
-  }
+  const std::vector<std::string>& columns = reader.columns();
+  const auto status = static_cast<std::size_t>(
+      std::find(columns.begin(), columns.end(), "status") - columns.begin());
   constexpr std::size_t kFirstNumber = 5;  // after run, seed, status, reason, envelope_exceeded
-  for (int64_t k = 0; k < rows; ++k) {
-    const auto& row = table.rows[static_cast<std::size_t>(k)];
+  std::vector<std::string> row;
+  int64_t rows = 0, not_completed = 0;
+  while (reader.Next(row)) {
+    if (rows == range.size()) {
+      NotThisCampaign(file, fmt::format("it holds more than the {} runs of this campaign{}",
+                                        range.size(), spec.shard ? "'s shard" : ""));
+    }
+    const int64_t k = range.begin + rows;
     const std::string seed = fmt::format("{}", runner::RunSeed(spec.master_seed, k));
     const auto bad_row = [&](const std::string& why) {
-      throw core::InputError({file.string(), static_cast<int>(k) + 2, 0, ""},
+      throw core::InputError({file.string(), static_cast<int>(rows) + 2, 0, ""},
                              why + "; --resume keeps only rows that are results (remove the "
                                    "directory to start over)");
     };
-    if (row.size() != table.columns.size()) {
-      bad_row(fmt::format("{} cells, expected {}", row.size(), table.columns.size()));
+    if (row.size() != columns.size()) {
+      bad_row(fmt::format("{} cells, expected {}", row.size(), columns.size()));
     }
     if (row[0] != fmt::format("{}", k) || row[1] != seed) {
-      NotThisCampaign(file, fmt::format("line {} is not run {} of master seed {} (seed {})", k + 2,
-                                        k, spec.master_seed, seed));
+      NotThisCampaign(file, fmt::format("line {} is not run {} of master seed {} (seed {})",
+                                        rows + 2, k, spec.master_seed, seed));
+    }
+    // A run recorded as an error (an older rocket6 stored a run it could not write so) is
+    // not a result: it is flown again, from here on.
+    if (row[status] == output::OutcomeName(output::RunOutcome::kError)) {
+      const auto row_start = static_cast<std::uintmax_t>(
+          reader.complete_bytes() - static_cast<int64_t>(reader.line().size()) - 1);
+      fs::resize_file(file, row_start);
+      return {rows, not_completed};
     }
     bool known = false;
     for (const auto o : {output::RunOutcome::kCompleted, output::RunOutcome::kTargetNotReached,
                          output::RunOutcome::kEnvelopeExceeded, output::RunOutcome::kFailed,
                          output::RunOutcome::kInvalidDraw}) {
-      known = known || row[2] == output::OutcomeName(o);
+      known = known || row[status] == output::OutcomeName(o);
     }
-    // A run recorded as an error (an older rocket6 stored a run it could not write so) is
-    // not a result: it is flown again, from here on.
-    if (row[2] == output::OutcomeName(output::RunOutcome::kError)) {
-      fs::resize_file(file, RowOffset(text, k));
-      return k;
-    }
-    if (!known) bad_row(fmt::format("status '{}' is not a run's outcome", row[2]));
+    if (!known) bad_row(fmt::format("status '{}' is not a run's outcome", row[status]));
     for (std::size_t c = kFirstNumber; c < row.size(); ++c) {
       if (row[c].empty()) continue;
       double v = 0.0;
       const auto [end, ec] = std::from_chars(row[c].data(), row[c].data() + row[c].size(), v);
       if (ec != std::errc() || end != row[c].data() + row[c].size() || !std::isfinite(v)) {
-        bad_row(fmt::format("{} '{}' is not a finite number", table.columns[c], row[c]));
+        bad_row(fmt::format("{} '{}' is not a finite number", columns[c], row[c]));
       }
     }
+    not_completed += row[status] != "completed";
+    ++rows;
   }
-  return rows;
+  const auto complete = static_cast<std::uintmax_t>(reader.complete_bytes());
+  if (complete < fs::file_size(file)) fs::resize_file(file, complete);
+  return {rows, not_completed};
+}
+
+nlohmann::json ShardJson(const CampaignSpec& spec) {
+  if (!spec.shard) return nullptr;
+  const RunRange r = ShardRuns(spec.runs, spec.shard);
+  return {{"index", spec.shard->index}, {"count", spec.shard->count}, {"first_run", r.begin},
+          {"end_run", r.end}};
 }
 
 // campaign.json says which campaign runs.csv belongs to: without it (missing, damaged,
@@ -241,6 +251,9 @@ void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
   if (j["scenario_fingerprint"].get<std::string>() != fingerprint) {
     NotThisCampaign(file, "its scenario (or --set or --step options) differ from this one's");
   }
+  if (j.value("shard", nlohmann::json()) != ShardJson(spec)) {
+    NotThisCampaign(file, "it was flown as another --shard");
+  }
 }
 
 nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& fingerprint,
@@ -255,123 +268,22 @@ nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& finge
   j["threads"] = threads;
   j["trace_runs"] = opt.trace_runs;
   j["run_seed"] = "core::MixSeed(master_seed, run)";
+  j["shard"] = ShardJson(opt.spec);
+  if (opt.remote != nullptr) j["ranks"] = opt.remote->ranks();
   return j;
+}
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string TraceFile(const fs::path& dir, int64_t k) {
   return (dir / "traces" / fmt::format("run_{}.csv", k)).string();
 }
 
-nlohmann::json OrNull(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json SummaryJson(const SampleSummary& s) {
-  return {{"count", s.count},
-          {"mean", OrNull(s.mean)},
-          {"sigma", OrNull(s.sigma)},
-          {"min", OrNull(s.min)},
-          {"max", OrNull(s.max)},
-          {"p5", OrNull(s.p5)},
-          {"p50", OrNull(s.p50)},
-          {"p95", OrNull(s.p95)},
-          {"mean_ci95", {OrNull(s.mean_ci95_lo), OrNull(s.mean_ci95_hi)}},
-          {"sigma_ci95", {OrNull(s.sigma_ci95_lo), OrNull(s.sigma_ci95_hi)}}};
-}
-
 }  // namespace
-
-nlohmann::json CampaignStatistics(const RunTable& table) {
-  nlohmann::json j;
-  const int status = table.Column("status");
-  ROCKET6_CHECK(status >= 0);
-  // The insertion statistics are over the runs that reached an insertion: completed, and
-  // envelope_exceeded (inserted, but outside the envelope: by_status and envelope say how many).
-  std::vector<std::size_t> completed;
-  int64_t completed_count = 0;
-  std::map<std::string, int64_t> by_status;
-  const int exceeded = table.Column("envelope_exceeded");
-  std::map<std::string, int64_t> by_limit;
-  int64_t outside = 0;
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    const std::string& s = table.rows[i][static_cast<std::size_t>(status)];
-    ++by_status[s];
-    const bool ok = s == output::OutcomeName(output::RunOutcome::kCompleted);
-    completed_count += ok ? 1 : 0;
-    if (ok || s == output::OutcomeName(output::RunOutcome::kEnvelopeExceeded)) {
-      completed.push_back(i);
-    }
-    if (exceeded >= 0) {
-      const std::string& names = table.rows[i][static_cast<std::size_t>(exceeded)];
-      if (!names.empty()) ++outside;
-      std::size_t start = 0;
-      while (start < names.size()) {
-        const std::size_t end = std::min(names.find(';', start), names.size());
-        ++by_limit[names.substr(start, end - start)];
-        start = end + 1;
-      }
-    }
-  }
-  j["runs"] = table.rows.size();
-  j["completed"] = completed_count;
-  j["failed"] = static_cast<int64_t>(table.rows.size()) - completed_count;
-  j["by_status"] = by_status;
-  j["insertion_statistics_over"] = {"completed", "envelope_exceeded"};
-  // Runs that left the envelope (whatever their status), in all and per limit.
-  j["envelope_exceeded"] = {{"runs", outside}, {"by_limit", by_limit}};
-  nlohmann::json metrics = nlohmann::json::object();
-  std::vector<std::string> names(std::begin(kMetrics), std::end(kMetrics));
-  // Navigation errors at insertion, when the runs have them.
-  for (const auto& c : table.columns) {
-    if (c.rfind("nav_", 0) == 0) names.push_back(c);
-  }
-  for (const auto& name : names) {
-    const int col = table.Column(name);
-    if (col < 0) continue;
-    std::vector<double> v;
-    for (const std::size_t i : completed) {
-      if (const auto x = table.Number(i, col)) v.push_back(*x);
-    }
-    metrics[name] = SummaryJson(Summarize(v));
-  }
-  j["metrics"] = metrics;
-
-  const int rx = table.Column("radius_error_m"), ry = table.Column("speed_error_mps");
-  std::vector<Eigen::Vector2d> points;
-  for (const std::size_t i : completed) {
-    const auto x = table.Number(i, rx), y = table.Number(i, ry);
-    if (x && y) points.emplace_back(*x, *y);
-  }
-  if (const auto e = FitErrorEllipse(points, 0.5)) {
-    int64_t inside = 0;
-    for (const auto& p : points) inside += e->Contains(p) ? 1 : 0;
-    j["error_ellipse_50"] = {
-        {"x", "radius_error_m"},
-        {"y", "speed_error_mps"},
-        {"probability", e->probability},
-        {"scale_sqrt_chi2_2", e->scale},
-        {"centre", {e->centre.x(), e->centre.y()}},
-        {"covariance",
-         {{e->covariance(0, 0), e->covariance(0, 1)}, {e->covariance(1, 0), e->covariance(1, 1)}}},
-        {"semi_major", e->semi_major},
-        {"semi_minor", e->semi_minor},
-        {"orientation_deg", e->orientation_deg},
-        {"points", points.size()},
-        {"points_inside", inside}};
-  } else {
-    j["error_ellipse_50"] = nullptr;
-  }
-  j["method"] = {
-      {"sigma", "sample standard deviation, divisor n - 1"},
-      {"percentiles", "linear interpolation between closest ranks (Hyndman-Fan type 7)"},
-      {"mean_ci95", "mean -+ t(0.975, n-1) sigma / sqrt(n), t from the incomplete beta function"},
-      {"sigma_ci95",
-       "sigma sqrt((n-1) / chi2(0.975, n-1)) .. sigma sqrt((n-1) / chi2(0.025, n-1))"},
-      {"error_ellipse_50",
-       "centre the mean; semi-axes sqrt(2 ln 2 lambda_i) of the sample covariance's eigenvalues; "
-       "orientation of the major axis from the x axis toward y, in the axes' own units"}};
-  return j;
-}
 
 CampaignResult RunCampaign(const CampaignOptions& opt) {
   const CampaignSpec& spec = opt.spec;
@@ -401,7 +313,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
     config::WriteFileAtomically((dir / output::kMarkerFile).string(),
                                 output::MarkerText(output::ResultKind::kCampaign));
   }
+  const RunRange range = ShardRuns(spec.runs, spec.shard);
   int64_t done = 0;
+  int64_t failed = 0;  // runs not completed, of those in runs.csv
   if (fs::exists(runs_csv)) {
     if (!opt.resume) {
       throw core::InputError({runs_csv.string(), 0, 0, ""},
@@ -409,14 +323,14 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
                              "another --out");
     }
     CheckCampaignJson(dir / "campaign.json", spec, fingerprint);
-    done = AdoptExistingRows(runs_csv, header, spec);
+    std::tie(done, failed) = AdoptExistingRows(runs_csv, header, spec, range);
   }
   RowWriter writer(runs_csv);
   if (fs::file_size(runs_csv) == 0) writer.Append(header);
   if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
   if (opt.interrupt != nullptr) {
     // Interrupted, the campaign leaves its complete rows (each on disk) and no partial trace.
-    opt.interrupt->SetReport([dir, runs_csv, runs = spec.runs] {
+    opt.interrupt->SetReport([dir, runs_csv, runs = range.size()] {
       std::error_code ec;
       for (const auto& e : fs::directory_iterator(dir / "traces", ec)) {
         if (e.path().extension() == ".partial") fs::remove(e.path(), ec);
@@ -431,7 +345,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   }
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int64_t pending = spec.runs - done;
+  const int64_t pending = range.size() - done;
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
   nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads);
@@ -442,86 +356,90 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   config::WriteFileAtomically((dir / "scenario_effective.yaml").string(),
                               scenario::EmitYaml(nominal.effective));
 
-  // Workers take run indices in turn; finished rows wait in `ready` until every earlier row
-  // is written, so runs.csv is in run order whatever order the runs finish in.
-  std::mutex mu;
-  std::condition_variable cv;
-  std::map<int64_t, std::pair<std::string, bool>> ready;  // index -> (row, completed)
-  std::atomic<int64_t> next{done};
-  std::atomic<bool> stop{false};
-  int64_t failed = 0;
-  {
-    // Failed runs already in runs.csv count in the progress line too.
-    const RunTable before = ParseRunTable(ReadWholeFile(runs_csv));
-    const int status = before.Column("status");
-    for (const auto& row : before.rows)
-      failed += row[static_cast<std::size_t>(status)] != "completed";
-  }
+  // Workers (these threads, and the remote ones) take runs in order from the queue; finished
+  // rows wait there until every earlier row is written, so runs.csv is in run order whatever
+  // order the runs finish in. The queue hands out no run more than `window` ahead of the
+  // first row not yet written: the rows waiting stay bounded.
+  const int64_t slots = threads + (opt.remote != nullptr ? opt.remote->remote_threads() : 0);
+  RunQueue queue({range.begin + done, range.end}, std::max<int64_t>(1024, 16 * slots));
   // A run whose outputs could not be written (disk full) is no result: the campaign stops
   // after the rows before it, and --resume flies it again.
+  std::mutex error_mu;
   std::exception_ptr write_error;
   const auto worker = [&] {
-    while (!stop) {
-      const int64_t k = next.fetch_add(1);
-      if (k >= spec.runs) return;
+    for (RunRange r = queue.Take(1); !r.empty(); r = queue.Take(1)) {
+      const int64_t k = r.begin;
       const std::string trace = k < opt.trace_runs ? TraceFile(dir, k) : std::string();
-      output::RunRecord r;
+      output::RunRecord rec;
       try {
-        r = runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
+        rec = runner::FlyCampaignRun(*spec.scenario, spec.master_seed, k, trace);
       } catch (const core::OutputError&) {
         {
-          std::lock_guard lock(mu);
+          std::lock_guard lock(error_mu);
           if (!write_error) write_error = std::current_exception();
         }
-        stop = true;
-        cv.notify_one();
+        queue.Stop();
         return;
       }
-      std::string row = RunTableRow(r, keys);
-      {
-        std::lock_guard lock(mu);
-        ready.emplace(k,
-                      std::make_pair(std::move(row), r.outcome == output::RunOutcome::kCompleted));
-      }
-      cv.notify_one();
+      queue.Deliver(k, RunTableRow(rec, keys), rec.outcome == output::RunOutcome::kCompleted);
     }
   };
   std::vector<std::thread> pool;
   for (int i = 0; i < threads && pending > 0; ++i) pool.emplace_back(worker);
 
-  Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, spec.runs, done);
+  Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, range.size(), done);
   int64_t written = done;
   const auto on_disk = [&] {
-    return fmt::format("{} holds {} of {} runs", runs_csv.string(), written, spec.runs);
+    return fmt::format("{} holds {} of {} runs", runs_csv.string(), written, range.size());
   };
+  const auto has_write_error = [&] {
+    std::lock_guard lock(error_mu);
+    return write_error != nullptr;
+  };
+  // What the writer (with MPI, the coordinator) costs, for its capacity (bench/mpi_bench.py):
+  // its thread's CPU time over the loop, and the wall time of its writes.
+  const double cpu0 = ThreadCpuSeconds();
+  double write_s = 0.0;
+  int64_t writes = 0;
   try {
-    std::unique_lock lock(mu);
-    while (written < spec.runs && !write_error) {
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-      while (!ready.empty() && ready.begin()->first == written) {
-        auto node = ready.extract(ready.begin());
-        lock.unlock();
-        writer.Append(node.mapped().first);
-        lock.lock();
-        failed += node.mapped().second ? 0 : 1;
-        ++written;
+    // The rows next in order are written together, with one fsync.
+    while (written < range.size() && !has_write_error()) {
+      const bool busy = opt.remote != nullptr && opt.remote->Poll(queue);
+      const auto wait = std::chrono::milliseconds(busy ? 0 : opt.remote != nullptr ? 2 : 200);
+      RowBatch batch = queue.TakeReady(wait);
+      if (batch.rows > 0) {
+        batch.text.pop_back();  // Append adds the last newline
+        const auto w0 = std::chrono::steady_clock::now();
+        writer.Append(batch.text);
+        write_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        ++writes;
+        written += batch.rows;
+        failed += batch.not_completed;
       }
       // Finished runs still waiting for an earlier one count as done in the progress.
-      if (opt.show_progress) progress.Update(written + static_cast<int64_t>(ready.size()), failed);
+      if (opt.show_progress) progress.Update(written + queue.waiting(), failed);
     }
   } catch (const core::OutputError& e) {
-    stop = true;
+    queue.Stop();
     for (auto& t : pool) t.join();
     throw core::OutputError(fmt::format("{}; {}: free space and continue with --resume", e.what(),
                                         on_disk()));
   } catch (...) {
-    stop = true;
+    queue.Stop();
     for (auto& t : pool) t.join();
     throw;
   }
   for (auto& t : pool) t.join();
   if (write_error) {
     try {
+      // The rows before the run that could not be written are results: they go to disk.
+      for (RowBatch batch = queue.TakeReady(std::chrono::milliseconds(0)); batch.rows > 0;
+           batch = queue.TakeReady(std::chrono::milliseconds(0))) {
+        batch.text.pop_back();
+        writer.Append(batch.text);
+        written += batch.rows;
+        failed += batch.not_completed;
+      }
       std::rethrow_exception(write_error);
     } catch (const core::OutputError& e) {
       if (opt.show_progress) progress.Finish(written, failed);
@@ -533,15 +451,17 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
 
   // Statistics from the file as written, so a resumed campaign's are those of a straight one.
   CampaignResult result;
-  result.runs = spec.runs;
+  result.runs = range.size();
   result.ran = pending;
-  result.threads = threads;
-  result.statistics = CampaignStatistics(ParseRunTable(ReadWholeFile(runs_csv)));
+  result.threads = static_cast<int>(slots);
+  result.statistics = CampaignStatisticsOfFile(runs_csv.string());
   config::WriteFileAtomically((dir / "statistics.json").string(), result.statistics.dump(2) + "\n");
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cj["wall_time_s"] = result.wall_time_s;
   cj["peak_rss_kib"] = output::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
+  cj["writer"] = {{"rows", written - done}, {"cpu_s", ThreadCpuSeconds() - cpu0},
+                  {"write_s", write_s}, {"writes", writes}};
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");
@@ -560,7 +480,7 @@ void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const Campai
     fmt::print(out, " {} {}", status, n.get<int64_t>());
   }
   fmt::print(out, "; outside the envelope {}\n", st["envelope_exceeded"]["runs"].get<int64_t>());
-  for (const char* name : kMetrics) {
+  for (const char* name : kCampaignMetrics) {
     const auto& m = st["metrics"][name];
     if (m["mean"].is_null()) continue;
     fmt::print(out, "  {:<28} mean {:>12.6g}  sigma {:>12.6g}  (n = {})\n", name,

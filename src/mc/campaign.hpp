@@ -5,10 +5,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "mc/campaign_statistics.hpp"
+#include "mc/run_queue.hpp"
 #include "mc/run_table.hpp"
+#include "mc/shard.hpp"
 #include "output/output_place.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -24,6 +28,7 @@ struct CampaignSpec {
   std::string translation;
   uint64_t master_seed = 1;
   int64_t runs = 0;
+  std::optional<Shard> shard;  ///< fly only this shard's runs (mc::ShardRuns)
 };
 
 struct CampaignOptions {
@@ -35,12 +40,14 @@ struct CampaignOptions {
   bool show_progress = true;
   std::vector<std::string> inputs;  ///< files the campaign may not replace (the scenario, data)
   output::InterruptCleanup* interrupt = nullptr;  ///< says on a signal how many runs are on disk
+  /// Other processes flying runs too (MPI ranks), driven by this one; may be null.
+  RemoteWorkers* remote = nullptr;
 };
 
 struct CampaignResult {
-  int64_t runs = 0;
+  int64_t runs = 0;  ///< of this shard, with --shard
   int64_t ran = 0;  ///< flown by this invocation (the others were in runs.csv)
-  int threads = 0;
+  int threads = 0;  ///< in all processes
   double wall_time_s = 0.0;
   nlohmann::json statistics;
 };
@@ -53,8 +60,11 @@ struct CampaignResult {
 ///    runs, threads, wall time, scenario), scenario_effective.yaml (the mean values),
 ///    traces/run_<k>.csv (trajectories of the first trace_runs runs).
 /// An existing runs.csv is an error unless resume; with resume, its header must match this
-/// campaign's, its rows must be runs 0, 1, ... with this master seed's run seeds, and only
-/// the missing runs are flown, so the file ends exactly as an uninterrupted campaign's.
+/// campaign's, its rows must be runs 0, 1, ... (a shard's: its first run, ...) with this
+/// master seed's run seeds, and only the missing runs are flown, so the file ends exactly as
+/// an uninterrupted campaign's. Runs are flown on `threads` threads and, with `remote`, by the
+/// remote workers too; runs.csv is read a row at a time and the finished rows waiting for an
+/// earlier one are bounded, so memory does not grow with the runs.
 /// Throws core::InputError for a runs.csv of another campaign, a missing or damaged
 /// campaign.json, rows that are not results, a directory that is not a campaign's, and a
 /// campaign another process is writing (one writer per directory: an advisory lock). A run
@@ -65,11 +75,5 @@ CampaignResult RunCampaign(const CampaignOptions& options);
 /// The campaign's counts and the mean and sigma of its insertion errors, for the console.
 void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const CampaignResult& result,
                           const std::string& out_dir);
-
-/// statistics.json: over the runs that reached an insertion (completed, envelope_exceeded),
-/// count, mean, sigma (n - 1), min, max, percentiles 5/50/95 and 95 % confidence intervals of
-/// mean and sigma of the BECO time and each insertion error; the 50 % error ellipse of (radius
-/// error, speed error); every run by status; the runs outside the envelope, in all and per limit.
-nlohmann::json CampaignStatistics(const RunTable& table);
 
 }  // namespace rocket6::mc
