@@ -360,10 +360,16 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       }
       // Finished runs still waiting for an earlier one count as done in the progress.
       if (opt.show_progress) progress.Update(written + static_cast<int64_t>(ready.size()), failed);
+      if (opt.cancel != nullptr && *opt.cancel && written < spec.runs) throw runner::Interrupted();
     }
   } catch (...) {
     stop = true;
     for (auto& t : pool) t.join();
+    // The runs finished in order are kept, so that the campaign resumes from them.
+    for (; !ready.empty() && ready.begin()->first == written; ++written) {
+      writer.Append(ready.begin()->second.first);
+      ready.erase(ready.begin());
+    }
     throw;
   }
   for (auto& t : pool) t.join();

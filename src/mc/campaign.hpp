@@ -2,6 +2,7 @@
 // master seed, run index), on a pool of threads, with results written as they are known.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,10 @@ struct CampaignOptions {
   bool resume = false;     ///< continue the campaign in out_dir
   int64_t trace_runs = 5;  ///< keep the trajectories of runs 0 .. trace_runs - 1
   bool show_progress = true;
+  /// When it becomes true (may be null): no further run is started, the finished rows in
+  /// order are written (the campaign resumes from them), and RunCampaign throws
+  /// runner::Interrupted.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct CampaignResult {

@@ -19,6 +19,14 @@ namespace fs = std::filesystem;
 Loaded Load(const Source& source) {
   Loaded l;
   l.file = source.file;
+  if (!source.text.empty()) {
+    l.vehicles.push_back({fs::path(source.file).stem().string(),
+                          scenario::ScenarioTemplate::FromText(source.text, source.file,
+                                                               source.directory, source.overrides),
+                          ""});
+    l.master_seed = l.vehicles[0].scenario.nominal().scenario.run.seed;
+    return l;
+  }
   if (!cadac::IsCadacDeck(source.file)) {
     l.vehicles.push_back({fs::path(source.file).stem().string(),
                           scenario::ScenarioTemplate::FromFile(source.file, source.overrides), ""});
@@ -41,6 +49,31 @@ Loaded Load(const Source& source) {
                           deck.vehicles[k].yaml});
   }
   return l;
+}
+
+std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optional<double> step_s,
+                                  const std::optional<std::string>& integrator) {
+  if (integrator) overrides.insert(overrides.begin(), "simulation.integrator=" + *integrator);
+  if (step_s) {
+    const std::string s = fmt::format("{}", *step_s);
+    overrides.insert(overrides.begin(), {"simulation.step_s=" + s, "control.period_s=" + s});
+  }
+  return overrides;
+}
+
+std::string OneLine(std::string_view message) {
+  std::string out;
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == '\n') {
+      out += "\\n";
+    } else if (u < 0x20 || u == 0x7F) {
+      out += fmt::format("\\x{:02x}", u);
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 uint64_t RunSeed(uint64_t master_seed, int64_t index) {
@@ -75,11 +108,19 @@ std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::stri
   return written;
 }
 
-Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder) {
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder,
+           const std::atomic<bool>* cancel) {
   Flight f;
   f.run = std::make_unique<const scenario::LoadedScenario>(std::move(run));
   const auto t0 = std::chrono::steady_clock::now();
   f.sim = std::make_unique<sim::VehicleSim>(f.run->scenario, recorder);
+  if (cancel != nullptr) {
+    // Looked at every 1000 steps (a few milliseconds); RunToEnd then records the end.
+    while (!f.sim->Done()) {
+      for (int i = 0; i < 1000 && !f.sim->Done(); ++i) f.sim->Step();
+      if (cancel->load(std::memory_order_relaxed)) throw Interrupted();
+    }
+  }
   f.sim->RunToEnd();
   f.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.record.seed = f.run->scenario.run.seed;
@@ -134,9 +175,30 @@ void AddDispersionSummary(const RunDirectory& out, const scenario::LoadedScenari
   }
 }
 
+// Hands every sample to two sinks.
+class TeeRecorder : public sim::Recorder {
+ public:
+  TeeRecorder(sim::Recorder& a, sim::Recorder& b) : a_(a), b_(b) {}
+  void Record(const sim::Observation& o) override {
+    a_.Record(o);
+    b_.Record(o);
+  }
+
+ private:
+  sim::Recorder& a_;
+  sim::Recorder& b_;
+};
+
 }  // namespace
 
-Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out) {
+nlohmann::json RunSummary(const Flight& f, const RunDirectory& out) {
+  nlohmann::json summary = output::MakeSummary(f.run->scenario, *f.sim, f.record, f.wall_time_s);
+  AddDispersionSummary(out, *f.run, summary);
+  return summary;
+}
+
+Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
+                      const std::atomic<bool>* cancel) {
   output::OutputDirectory dir(out.dir);
   if (!out.translation.empty()) {
     config::WriteTextFile(dir.File("imported_scenario.yaml"), out.translation);
@@ -147,11 +209,11 @@ Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out) {
   const YAML::Node effective_tree = run.effective;
   std::future<std::string> effective = std::async(
       std::launch::async, [&effective_tree] { return scenario::EmitYaml(effective_tree); });
-  Flight f = Fly(std::move(run), &writer);
+  std::optional<TeeRecorder> tee;
+  if (out.also != nullptr) tee.emplace(writer, *out.also);
+  Flight f = Fly(std::move(run), tee ? static_cast<sim::Recorder*>(&*tee) : &writer, cancel);
   writer.Close();
-  nlohmann::json summary = output::MakeSummary(f.run->scenario, *f.sim, f.record, f.wall_time_s);
-  AddDispersionSummary(out, *f.run, summary);
-  config::WriteTextFile(dir.File("summary.json"), summary.dump(2) + "\n");
+  config::WriteTextFile(dir.File("summary.json"), RunSummary(f, out).dump(2) + "\n");
   config::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
   dir.Commit();
   return f;

@@ -4,11 +4,15 @@
 // these; none loads, flies or writes by itself.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "output/run_record.hpp"
@@ -20,6 +24,10 @@ namespace rocket6::runner {
 /// What to load.
 struct Source {
   std::string file;  ///< a YAML scenario, or an original CADAC input deck (cadac::IsCadacDeck)
+  /// When not empty: the YAML scenario itself (`file` then only names it in messages, and
+  /// its data files resolve in `directory`).
+  std::string text;
+  std::string directory;
   std::vector<std::string> overrides;  ///< "dotted.key=value", as --set
   bool lenient = false;                ///< a deck's unknown variables are warnings
   std::string data_dir;  ///< rocket6's data/, to which a deck's AERO_DECK and WEATHER_DECK map
@@ -48,6 +56,21 @@ struct Loaded {
 /// Throws core::InputError (file, line, column, key) for bad input.
 Loaded Load(const Source& source);
 
+/// The overrides of --step S (simulation.step_s and control.period_s) and --integrator M
+/// (simulation.integrator), put before `overrides` so that an explicit --set has the last word.
+std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optional<double> step_s,
+                                  const std::optional<std::string>& integrator);
+
+/// An error message as every front end shows it: one line, a line break or other control
+/// character from the input (a quoted key may hold one) shown escaped.
+std::string OneLine(std::string_view message);
+
+/// Thrown by a flight or campaign whose cancel flag was set (a front end's Ctrl-C).
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
 /// The seed of run `index` of a campaign of master seed `master_seed`.
 uint64_t RunSeed(uint64_t master_seed, int64_t index);
 
@@ -75,7 +98,10 @@ struct Flight {
 };
 
 /// Flies a sampled run to its end; every recorded sample goes to `recorder` (may be null).
-Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder);
+/// When `cancel` (may be null) becomes true, the flight stops within 1000 steps and throws
+/// Interrupted.
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder,
+           const std::atomic<bool>* cancel = nullptr);
 
 /// Keeps every recorded sample in memory (a sink for in-process front ends).
 class MemoryRecorder : public sim::Recorder {
@@ -100,11 +126,18 @@ struct RunDirectory {
   std::string translation;        ///< written as imported_scenario.yaml when not empty
   std::optional<int64_t> mc_run;  ///< the campaign run it replays, for summary.json
   std::optional<uint64_t> master_seed;
+  sim::Recorder* also = nullptr;  ///< a second sink of the samples (may be null)
 };
+
+/// summary.json's content for a flown run: the outcome, events, envelope, insertion, final
+/// state and wall time, the dispersed values and, when `out` says so, the campaign run it
+/// replays.
+nlohmann::json RunSummary(const Flight& flight, const RunDirectory& out);
 
 /// Flies `run` into a directory that appears whole once the run has finished (an older one
 /// is replaced): trajectory.csv, summary.json, scenario_effective.yaml and, for a deck,
-/// imported_scenario.yaml.
-Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out);
+/// imported_scenario.yaml. `cancel` as for Fly (nothing is written then).
+Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
+                      const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace rocket6::runner

@@ -94,6 +94,10 @@ dynamics::PlantInputs VehicleSim::Inputs() const {
   return u;
 }
 
+dynamics::PlantEval VehicleSim::EvaluatePlant() const {
+  return dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, Inputs());
+}
+
 Observation VehicleSim::Observe() const {
   Observation o =
       sim::Observe(time_.Seconds(), state_, scenario_.plant, Inputs(), control_.rcs.output);

@@ -117,6 +117,10 @@ class VehicleSim {
   /// RCS thruster switchings per axis (roll, pitch, yaw) since the start.
   const std::array<int64_t, 3>& rcs_switch_count() const { return rcs_state_.switch_count; }
   Observation Observe() const;
+  /// The plant evaluated at the current time and state under the inputs held now (commands,
+  /// RCS moment, gust): what Observe shows, whole. For front ends that look inside a run; the
+  /// step does not call it.
+  dynamics::PlantEval EvaluatePlant() const;
   /// The navigation solution guidance and control fly on (the truth with an ideal INS).
   const gnc::NavSolution& nav() const { return nav_; }
   const gnc::Ins& ins() const { return ins_; }
