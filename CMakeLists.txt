@@ -13,12 +13,22 @@ option(ROCKET6_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(ROCKET6_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 option(ROCKET6_BUILD_TESTS "Build the test suite" ON)
 option(ROCKET6_BUILD_BENCH "Build the benchmarks" ON)
+option(ROCKET6_BUILD_PYTHON "Build the Python module rocket6 (python/, pybind11)" ON)
 option(ROCKET6_STATIC "Link the rocket6 executable statically (it starts about 4 ms sooner: no \
 shared libraries to map and relocate); not with sanitizers or fuzzing" ON)
 set(ROCKET6_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "The shared reference material (NESC check cases, original decks)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The Python module is a shared object holding the libraries: position-independent code, and
+# no interposition of their own functions (so that the compiler inlines them as before).
+if(ROCKET6_SANITIZE OR ROCKET6_FUZZ)
+  set(ROCKET6_BUILD_PYTHON OFF)
+endif()
+if(ROCKET6_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(ROCKET6_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -128,19 +138,27 @@ add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistic
                       src/mc/progress.cpp)
 target_link_libraries(rocket6_mc PUBLIC rocket6_runner Threads::Threads)
 
+# Trade studies: a scenario over a grid of key values (sweep.csv), above the campaigns.
+add_library(rocket6_sweep src/sweep/sweep.cpp)
+target_link_libraries(rocket6_sweep PUBLIC rocket6_mc)
+
 add_executable(rocket6 apps/rocket6_main.cpp)
-target_link_libraries(rocket6 PRIVATE rocket6_mc CLI11::CLI11)
+target_link_libraries(rocket6 PRIVATE rocket6_sweep CLI11::CLI11)
 if(ROCKET6_STATIC_EXE)
   set_target_properties(rocket6 PROPERTIES ROCKET6_STATIC_LINK ON)
   target_link_options(rocket6 PRIVATE -static)
 endif()
 target_compile_definitions(rocket6 PRIVATE
   ROCKET6_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_plot.py"
+  ROCKET6_SWEEP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_sweep_plot.py"
   ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 if(ROCKET6_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ROCKET6_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(ROCKET6_BUILD_BENCH)
   add_subdirectory(bench)

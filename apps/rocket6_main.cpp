@@ -18,6 +18,7 @@
 #include "output/plot.hpp"
 #include "runner/report.hpp"
 #include "runner/runner.hpp"
+#include "sweep/sweep.hpp"
 
 namespace {
 
@@ -164,6 +165,37 @@ int Run(const RunOptions& opt) {
     if (code == kExitRunFailed) status = kExitRunFailed;
   }
   return status;
+}
+
+struct SweepCliOptions {
+  std::string scenario;
+  std::vector<std::string> vary, sets;
+  int64_t runs = 0;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  std::string out_dir;
+  bool resume = false;
+  bool quiet = false;
+};
+
+// sweep: the grid of --vary values into sweep.csv (sweep/sweep.hpp), then its plots.
+int Sweep(const SweepCliOptions& opt) {
+  rocket6::sweep::SweepOptions o;
+  o.spec.source = SourceOf(opt.scenario, opt.sets, false);
+  for (const auto& v : opt.vary) o.spec.axes.push_back(rocket6::sweep::ParseAxis(v));
+  o.spec.runs = opt.runs;
+  o.spec.master_seed = opt.seed;
+  o.out_dir = OutDir(opt.out_dir, opt.scenario, "_sweep");
+  o.threads = opt.threads;
+  o.resume = opt.resume;
+  o.show_progress = !opt.quiet;
+  const rocket6::sweep::SweepResult r = rocket6::sweep::RunSweep(o);
+  if (!opt.quiet) {
+    fmt::print("rocket6 sweep: {} points of {}, {} flown now on {} threads in {:.1f} s: {}\n",
+               r.points, opt.scenario, r.ran, r.threads, r.wall_time_s, r.table);
+  }
+  const char* env = std::getenv("ROCKET6_SWEEP_PLOT_SCRIPT");
+  return rocket6::output::Plot(o.out_dir, env != nullptr ? env : ROCKET6_SWEEP_PLOT_SCRIPT);
 }
 
 struct ImportOptions {
@@ -313,6 +345,33 @@ int main(int argc, char** argv) {
       ->add_option("--out,-o", weather.out, "Table file to write (YAML), replaced atomically")
       ->required();
 
+  SweepCliOptions sweep;
+  std::optional<double> sweep_step;
+  std::optional<std::string> sweep_integrator;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "Trade study: fly the scenario at every point of the full factorial grid of the --vary "
+      "values (dispersed values at their means, or a --runs campaign per point); write "
+      "sweep.csv (a row per point), sweep.json and sweep_<key>.png into --out.");
+  sweep_cmd->add_option("scenario", sweep.scenario, "Scenario file (YAML)")->required();
+  sweep_cmd
+      ->add_option("--vary", sweep.vary,
+                   "A key and its values: KEY=START:STOP:COUNT (evenly spaced, both ends "
+                   "included) or KEY=V1,V2,... (repeatable: the grid of all)")
+      ->required();
+  sweep_cmd->add_option("--runs,-n", sweep.runs, "A Monte Carlo campaign of N runs per point")
+      ->check(CLI::Range(1, 100000000));
+  sweep_cmd->add_option("--seed", sweep.seed, "The campaigns' master seed (with --runs)");
+  sweep_cmd->add_option("--threads,-j", sweep.threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep directory (default out/<name>_sweep)");
+  sweep_cmd->add_flag("--resume", sweep.resume, "Continue the sweep in --out");
+  sweep_cmd->add_option("--set,-s", sweep.sets, "Override a scenario value, as for run");
+  sweep_cmd->add_option("--step", sweep_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
+  sweep_cmd->add_option("--integrator", sweep_integrator, kIntegratorHelp)
+      ->check(CLI::IsMember({"rk4", "heun"}));
+  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress and no summary");
+
   std::string plot_dir;
   CLI::App* plot_cmd = app.add_subcommand(
       "plot",
@@ -340,6 +399,7 @@ int main(int argc, char** argv) {
   };
   with_step(run.sets, run_step, run_integrator);
   with_step(mc.sets, mc_step, mc_integrator);
+  sweep.sets = rocket6::runner::WithStep(sweep.sets, sweep_step, sweep_integrator);
 
   try {
     if (*run_cmd) {
@@ -355,6 +415,7 @@ int main(int argc, char** argv) {
       std::_Exit(status);
     }
     if (*mc_cmd) return MonteCarlo(mc);
+    if (*sweep_cmd) return Sweep(sweep);
     if (*import_cmd) return ImportCadac(import);
     if (*aero_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kSlvAero, aero);
     if (*weather_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kWallopsWeather, weather);

@@ -9,6 +9,8 @@ DIR/insertion_errors.png: speed error against radius ("range") error of the runs
 insertion (completed or envelope_exceeded, the runs statistics.json summarizes) with
 the 50 % error ellipse of statistics.json, and the histogram of flight path angle error; and
 DIR/traces.png: altitude and inertial speed against time of the runs kept in DIR/traces/.
+A sweep directory of 'rocket6 sweep' (it holds sweep.csv) gets its figures of
+rocket6_sweep_plot.py.
 """
 import csv
 import glob
@@ -172,6 +174,10 @@ def main(argv):
         print("usage: rocket6_plot.py RUN_DIR", file=sys.stderr)
         return 2
     run_dir = argv[1]
+    if os.path.isfile(os.path.join(run_dir, "sweep.csv")):  # rocket6 sweep's directory
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import rocket6_sweep_plot
+        return rocket6_sweep_plot.main(argv)
     if os.path.isfile(os.path.join(run_dir, "runs.csv")):
         return plot_campaign(run_dir)
     traj = os.path.join(run_dir, "trajectory.csv")

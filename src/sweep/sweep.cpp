@@ -1,0 +1,480 @@
+#include "sweep/sweep.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "config/text_file.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "mc/campaign.hpp"
+#include "mc/progress.hpp"
+#include "mc/run_table.hpp"
+#include "mc/statistics.hpp"
+#include "output/fields.hpp"
+
+namespace rocket6::sweep {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int64_t kMaxCount = 100000;  ///< values of one axis
+constexpr int64_t kMaxPoints = 1000000;
+
+[[noreturn]] void BadVary(const std::string& option, const std::string& why) {
+  throw core::InputError({"--vary " + option, 0, 0, ""}, why);
+}
+
+double Number(const std::string& option, const std::string& text, const char* what) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) {
+    BadVary(option, fmt::format("{} '{}' is not a finite number", what, text));
+  }
+  return v;
+}
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = s.find(sep, start);
+    out.push_back(s.substr(start, at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
+  }
+}
+
+std::string ReadWholeFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("cannot read {}", file.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// sweep.csv opened for appending; each row is on disk (fsync) before Append returns.
+class RowWriter {
+ public:
+  explicit RowWriter(const fs::path& file) : file_(file.string()) {
+    fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(fmt::format("cannot write {}", file_));
+  }
+  ~RowWriter() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RowWriter(const RowWriter&) = delete;
+  RowWriter& operator=(const RowWriter&) = delete;
+
+  void Append(const std::string& line) {
+    const std::string text = line + "\n";
+    std::size_t written = 0;
+    while (written < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw std::runtime_error(fmt::format("error writing {}", file_));
+      written += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd_) != 0) throw std::runtime_error(fmt::format("error syncing {}", file_));
+  }
+
+ private:
+  std::string file_;
+  int fd_ = -1;
+};
+
+runner::Source PointSource(const SweepSpec& spec, const std::vector<std::size_t>& point) {
+  runner::Source s = spec.source;
+  const std::vector<std::string> own = PointOverrides(spec.axes, point);
+  s.overrides.insert(s.overrides.end(), own.begin(), own.end());
+  return s;
+}
+
+// The point's first cells: its index and its values.
+std::string PointCells(const SweepSpec& spec, int64_t k, const std::vector<std::size_t>& point) {
+  std::vector<std::string> cells = {fmt::format("{}", k)};
+  for (std::size_t a = 0; a < spec.axes.size(); ++a) cells.push_back(spec.axes[a].values[point[a]]);
+  return fmt::format("{}", fmt::join(cells, ","));
+}
+
+// A runs.csv row without its run and seed cells (the first two, which hold no comma).
+std::string ResultCells(const output::RunRecord& r) {
+  const std::string row = mc::RunTableRow(r, {});
+  return row.substr(row.find(',', row.find(',') + 1) + 1);
+}
+
+// The single run of a point: the dispersed values at their means. A failure to load or fly
+// is the point's outcome (error), as in a campaign; an interruption is not.
+std::string FlyPoint(const SweepSpec& spec, int64_t k, const std::vector<std::size_t>& point,
+                     const std::atomic<bool>* cancel) {
+  output::RunRecord r;
+  r.index = k;
+  try {
+    const runner::Loaded loaded = runner::Load(PointSource(spec, point));
+    r = runner::Fly(loaded.vehicles[0].scenario.Sample(std::nullopt), nullptr, cancel).record;
+  } catch (const runner::Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    r.outcome = output::RunOutcome::kError;
+    r.reason = e.what();
+  }
+  return PointCells(spec, k, point) + "," + ResultCells(r);
+}
+
+std::string Format(const std::optional<double>& v) {
+  return v ? fmt::format("{}", *v) : std::string();
+}
+
+// A campaign point's row from its runs.csv.
+std::string CampaignRow(const SweepSpec& spec, int64_t k, const std::vector<std::size_t>& point,
+                        const mc::RunTable& t) {
+  const int status = t.Column("status"), exceeded = t.Column("envelope_exceeded");
+  const std::string completed = output::OutcomeName(output::RunOutcome::kCompleted);
+  const std::string outside = output::OutcomeName(output::RunOutcome::kEnvelopeExceeded);
+  int64_t n_completed = 0, n_outside = 0;
+  std::vector<bool> inserted;
+  for (const auto& row : t.rows) {
+    const std::string& s = row[static_cast<std::size_t>(status)];
+    n_completed += s == completed ? 1 : 0;
+    n_outside += row[static_cast<std::size_t>(exceeded)].empty() ? 0 : 1;
+    inserted.push_back(s == completed || s == outside);
+  }
+  std::vector<std::string> cells = {
+      PointCells(spec, k, point), fmt::format("{}", t.rows.size()), fmt::format("{}", n_completed),
+      fmt::format("{}", static_cast<int64_t>(t.rows.size()) - n_completed),
+      fmt::format("{}", n_outside)};
+  for (const auto& f : output::kResultFields) {
+    if (f.runs_column == nullptr) continue;
+    // A number of the insertion (it has a summary.json key) over the runs that reached one.
+    const bool of_insertion = f.summary_key != nullptr;
+    const int col = t.Column(f.runs_column);
+    std::vector<double> v;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      if (of_insertion && !inserted[i]) continue;
+      if (const auto x = t.Number(i, col)) v.push_back(*x);
+    }
+    const mc::SampleSummary s = mc::Summarize(v);
+    cells.push_back(Format(s.mean));
+    cells.push_back(Format(s.sigma));
+  }
+  return fmt::format("{}", fmt::join(cells, ","));
+}
+
+std::string Fingerprint(const runner::Loaded& base, const SweepSpec& spec, uint64_t master_seed) {
+  std::string text = scenario::EmitYaml(base.vehicles[0].scenario.nominal().effective);
+  for (const auto& o : spec.source.overrides) text += "\n--set " + o;
+  for (const auto& a : spec.axes) text += fmt::format("\n--vary {}={}", a.key, fmt::join(a.values, ","));
+  text += fmt::format("\n--runs {} --seed {}", spec.runs, master_seed);
+  return fmt::format("{:016x}", core::Fnv1a64(text));
+}
+
+[[noreturn]] void NotThisSweep(const fs::path& file, const std::string& why) {
+  throw core::InputError({file.string(), 0, 0, ""},
+                         why + "; it belongs to another sweep (use another --out, or remove it "
+                               "to start over)");
+}
+
+// Checks the rows of an existing sweep.csv and drops a last line cut short by a kill.
+// Returns how many points it holds.
+int64_t AdoptExistingRows(const fs::path& file, const std::string& header, const SweepSpec& spec,
+                          const std::vector<std::vector<std::size_t>>& points) {
+  const std::string text = ReadWholeFile(file);
+  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (complete < text.size()) fs::resize_file(file, complete);
+  if (complete == 0) return 0;
+  const mc::RunTable table = mc::ParseRunTable(text.substr(0, complete));
+  const std::string found = fmt::format("{}", fmt::join(table.columns, ","));
+  if (found != header) {
+    NotThisSweep(file, fmt::format("its header differs from this sweep's: found '{}', expected "
+                                   "'{}'",
+                                   found, header));
+  }
+  const auto rows = static_cast<int64_t>(table.rows.size());
+  if (rows > static_cast<int64_t>(points.size())) {
+    NotThisSweep(file, fmt::format("it holds {} points, more than this sweep's {}", rows,
+                                   points.size()));
+  }
+  for (int64_t k = 0; k < rows; ++k) {
+    const auto& row = table.rows[static_cast<std::size_t>(k)];
+    const std::string expected = PointCells(spec, k, points[static_cast<std::size_t>(k)]);
+    const std::size_t n = spec.axes.size() + 1;
+    std::vector<std::string> first(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(
+                                                                  std::min(n, row.size())));
+    if (row.size() != table.columns.size() || fmt::format("{}", fmt::join(first, ",")) != expected) {
+      NotThisSweep(file, fmt::format("line {} is not point {} ({})", k + 2, k, expected));
+    }
+  }
+  return rows;
+}
+
+void CheckSweepJson(const fs::path& file, const std::string& fingerprint) {
+  if (!fs::exists(file)) return;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadWholeFile(file));
+  } catch (const nlohmann::json::exception&) {
+    return;  // unreadable: the checks of sweep.csv itself still apply
+  }
+  if (j.value("fingerprint", fingerprint) != fingerprint) {
+    NotThisSweep(file, "its scenario, --set, --vary, --runs or --seed options differ from this "
+                       "one's");
+  }
+}
+
+}  // namespace
+
+Axis ParseAxis(const std::string& option) {
+  const std::size_t eq = option.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == option.size()) {
+    BadVary(option, "expected KEY=START:STOP:COUNT or KEY=V1,V2,...");
+  }
+  Axis a;
+  a.key = option.substr(0, eq);
+  const std::string values = option.substr(eq + 1);
+  const std::vector<std::string> range = Split(values, ':');
+  if (values.find(',') == std::string::npos && range.size() == 3) {
+    const double start = Number(option, range[0], "START");
+    const double stop = Number(option, range[1], "STOP");
+    int64_t count = 0;
+    const char* end = range[2].data() + range[2].size();
+    const auto [ptr, ec] = std::from_chars(range[2].data(), end, count);
+    if (range[2].empty() || ec != std::errc() || ptr != end || count < 1 || count > kMaxCount) {
+      BadVary(option, fmt::format("COUNT '{}' is not a whole number in [1, {}]", range[2],
+                                  kMaxCount));
+    }
+    for (int64_t i = 0; i < count; ++i) {
+      // Both ends exactly as written; the values between evenly spaced.
+      const double v = i == count - 1 ? stop
+                                      : start + (stop - start) * static_cast<double>(i) /
+                                                    static_cast<double>(count - 1);
+      a.values.push_back(fmt::format("{}", v));
+    }
+    return a;
+  }
+  for (const std::string& v : Split(values, ',')) {
+    if (v.empty()) BadVary(option, "an empty value in the list V1,V2,...");
+    if (v.find_first_of("\"\n\r") != std::string::npos) {
+      BadVary(option, fmt::format("the value '{}' holds a quote or a line break", v));
+    }
+    a.values.push_back(v);
+  }
+  return a;
+}
+
+std::vector<std::vector<std::size_t>> GridPoints(const std::vector<Axis>& axes) {
+  std::vector<std::vector<std::size_t>> points = {{}};
+  for (const Axis& a : axes) {
+    std::vector<std::vector<std::size_t>> next;
+    for (const auto& p : points) {
+      for (std::size_t i = 0; i < a.values.size(); ++i) {
+        next.push_back(p);
+        next.back().push_back(i);
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+std::vector<std::string> PointOverrides(const std::vector<Axis>& axes,
+                                        const std::vector<std::size_t>& point) {
+  std::vector<std::string> out;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    out.push_back(axes[a].key + "=" + axes[a].values.at(point.at(a)));
+  }
+  return out;
+}
+
+std::vector<std::string> SweepColumns(const SweepSpec& spec) {
+  std::vector<std::string> c = {"point"};
+  for (const Axis& a : spec.axes) c.push_back(a.key);
+  if (spec.runs == 0) {
+    const std::vector<std::string> runs = mc::RunTableColumns({});
+    c.insert(c.end(), runs.begin() + 2, runs.end());  // without run and seed
+    return c;
+  }
+  c.insert(c.end(), {"runs", "completed", "not_completed", "outside_envelope"});
+  for (const auto& f : output::kResultFields) {
+    if (f.runs_column == nullptr) continue;
+    c.push_back(fmt::format("{}_mean", f.runs_column));
+    c.push_back(fmt::format("{}_sigma", f.runs_column));
+  }
+  return c;
+}
+
+SweepResult RunSweep(const SweepOptions& opt) {
+  const SweepSpec& spec = opt.spec;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (spec.axes.empty()) {
+    throw core::InputError({spec.source.file, 0, 0, ""}, "a sweep needs at least one --vary");
+  }
+  std::set<std::string> keys;
+  double grid = 1.0;
+  for (const Axis& a : spec.axes) {
+    if (!keys.insert(a.key).second) {
+      throw core::InputError({"--vary " + a.key, 0, 0, ""}, "the key is varied twice");
+    }
+    grid *= static_cast<double>(a.values.size());
+  }
+  if (grid > static_cast<double>(kMaxPoints)) {
+    throw core::InputError({spec.source.file, 0, 0, ""},
+                           fmt::format("the grid has {} points, more than {}", grid, kMaxPoints));
+  }
+  const runner::Loaded base = runner::Load(spec.source);
+  if (base.is_deck) {
+    throw core::InputError({spec.source.file, 0, 0, ""},
+                           "a sweep flies a YAML scenario: translate the deck first ('rocket6 "
+                           "import-cadac')");
+  }
+  const uint64_t master_seed = spec.master_seed.value_or(base.master_seed);
+  const std::vector<std::vector<std::size_t>> points = GridPoints(spec.axes);
+  // Every point is loaded (and so checked) before anything flies or is written.
+  for (const auto& p : points) runner::Load(PointSource(spec, p));
+
+  const std::string header = fmt::format("{}", fmt::join(SweepColumns(spec), ","));
+  const std::string fingerprint = Fingerprint(base, spec, master_seed);
+  const fs::path dir(opt.out_dir);
+  const fs::path table = dir / "sweep.csv";
+  fs::create_directories(dir);
+  int64_t done = 0;
+  if (fs::exists(table)) {
+    if (!opt.resume) {
+      throw core::InputError({table.string(), 0, 0, ""},
+                             "a sweep is already here: pass --resume to continue it, or use "
+                             "another --out");
+    }
+    CheckSweepJson(dir / "sweep.json", fingerprint);
+    done = AdoptExistingRows(table, header, spec, points);
+  }
+  RowWriter writer(table);
+  if (fs::file_size(table) == 0) writer.Append(header);
+
+  const auto total = static_cast<int64_t>(points.size());
+  const int64_t pending = total - done;
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
+  nlohmann::json j;
+  j["scenario"] = spec.source.file;
+  j["overrides"] = spec.source.overrides;
+  j["axes"] = nlohmann::json::array();
+  for (const Axis& a : spec.axes) j["axes"].push_back({{"key", a.key}, {"values", a.values}});
+  j["points"] = total;
+  j["runs_per_point"] = spec.runs;
+  if (spec.runs > 0) j["master_seed"] = master_seed;
+  j["threads"] = threads;
+  j["fingerprint"] = fingerprint;
+  config::WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
+
+  mc::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, total, done);
+  int64_t written = done;
+  if (spec.runs > 0) {
+    // A campaign per point, one after the other; each flies its runs on the threads.
+    for (; written < total; ++written) {
+      const auto& p = points[static_cast<std::size_t>(written)];
+      const runner::Loaded loaded = runner::Load(PointSource(spec, p));
+      const fs::path point_dir = dir / "points" / fmt::format("point_{}", written);
+      mc::CampaignOptions c;
+      c.spec.scenario = &loaded.vehicles[0].scenario;
+      c.spec.scenario_file = spec.source.file;
+      c.spec.overrides = PointSource(spec, p).overrides;
+      c.spec.master_seed = master_seed;
+      c.spec.runs = spec.runs;
+      c.out_dir = point_dir.string();
+      c.threads = threads;
+      c.resume = fs::exists(point_dir / "runs.csv");
+      c.trace_runs = 0;
+      c.show_progress = false;
+      c.cancel = opt.cancel;
+      mc::RunCampaign(c);
+      writer.Append(CampaignRow(spec, written, p,
+                                mc::ParseRunTable(ReadWholeFile(point_dir / "runs.csv"))));
+      if (opt.show_progress) progress.Update(written + 1, 0);
+    }
+  } else {
+    // Single runs on a pool of threads; finished rows wait in `ready` until every earlier one
+    // is written, so that sweep.csv is in point order whatever order they finish in.
+    std::mutex mu;
+    std::condition_variable cv;
+    std::map<int64_t, std::string> ready;
+    std::atomic<int64_t> next{done};
+    std::atomic<bool> stop{false};
+    std::exception_ptr failure;
+    const auto worker = [&] {
+      while (!stop) {
+        const int64_t k = next.fetch_add(1);
+        if (k >= total) return;
+        std::string row;
+        try {
+          row = FlyPoint(spec, k, points[static_cast<std::size_t>(k)], opt.cancel);
+        } catch (...) {
+          std::lock_guard lock(mu);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+          cv.notify_one();
+          return;
+        }
+        {
+          std::lock_guard lock(mu);
+          ready.emplace(k, std::move(row));
+        }
+        cv.notify_one();
+      }
+    };
+    std::vector<std::thread> pool;
+    const int64_t n_threads = std::max<int64_t>(1, std::min<int64_t>(threads, pending));
+    for (int64_t i = 0; i < n_threads && pending > 0; ++i) pool.emplace_back(worker);
+    try {
+      std::unique_lock lock(mu);
+      while (written < total) {
+        cv.wait_for(lock, std::chrono::milliseconds(200));
+        while (!ready.empty() && ready.begin()->first == written) {
+          auto node = ready.extract(ready.begin());
+          lock.unlock();
+          writer.Append(node.mapped());
+          lock.lock();
+          ++written;
+        }
+        if (opt.show_progress) progress.Update(written + static_cast<int64_t>(ready.size()), 0);
+        if (failure) std::rethrow_exception(failure);
+        if (opt.cancel != nullptr && *opt.cancel && written < total) throw runner::Interrupted();
+      }
+    } catch (...) {
+      stop = true;
+      for (auto& t : pool) t.join();
+      // The points finished in order are kept, so that the sweep resumes from them.
+      for (; !ready.empty() && ready.begin()->first == written; ++written) {
+        writer.Append(ready.begin()->second);
+        ready.erase(ready.begin());
+      }
+      throw;
+    }
+    for (auto& t : pool) t.join();
+  }
+  if (opt.show_progress) progress.Finish(written, 0);
+
+  SweepResult r;
+  r.points = total;
+  r.ran = pending;
+  r.threads = threads;
+  r.table = table.string();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace rocket6::sweep

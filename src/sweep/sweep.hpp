@@ -1,0 +1,88 @@
+// Trade studies: a scenario flown over the full factorial grid of some of its keys' values,
+// each point a plain run (the dispersed values at their means) or a small Monte Carlo
+// campaign, into one table, sweep.csv, with a row per point written as soon as it and every
+// point before it are known, so that a killed sweep resumes where it stopped.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runner/runner.hpp"
+
+namespace rocket6::sweep {
+
+/// One varied key and the values it takes, in order, as the text of a --set value (so that
+/// each is read, checked and written exactly as the loader reads a --set).
+struct Axis {
+  std::string key;  ///< dotted key path, e.g. guidance.target.speed_mps
+  std::vector<std::string> values;
+};
+
+/// Parses one --vary option: KEY=START:STOP:COUNT (COUNT values evenly spaced from START to
+/// STOP, both included; COUNT = 1 is START alone) or KEY=V1,V2,... (the values as written).
+/// Throws core::InputError naming the option for anything else.
+Axis ParseAxis(const std::string& option);
+
+/// The points of the full factorial grid of `axes`: for each point the index of each axis's
+/// value, in row-major order (the last axis varies fastest).
+std::vector<std::vector<std::size_t>> GridPoints(const std::vector<Axis>& axes);
+
+/// The --set overrides of point `point` (the source's own come first).
+std::vector<std::string> PointOverrides(const std::vector<Axis>& axes,
+                                        const std::vector<std::size_t>& point);
+
+/// What a sweep flies.
+struct SweepSpec {
+  runner::Source source;  ///< the scenario (YAML) and its overrides, applied before a point's
+  std::vector<Axis> axes;
+  /// 0: each point is one run with every dispersed value at its mean (simulation.seed's
+  /// noise); N > 0: each point is a campaign of N runs (mc::RunCampaign).
+  int64_t runs = 0;
+  /// The campaigns' master seed (default: the scenario's simulation.seed).
+  std::optional<uint64_t> master_seed;
+};
+
+/// sweep.csv's columns. Single runs: point, the varied keys, then the columns of a runs.csv
+/// row after run and seed (status, reason, envelope_exceeded, BECO, the insertion errors, fuel
+/// left, the envelope maxima, ...). Campaigns: point, the varied keys, runs, completed,
+/// not_completed, outside_envelope, then <figure>_mean and <figure>_sigma of each figure of
+/// runs.csv (the insertion's over the runs that reached one, completed or envelope_exceeded;
+/// the others over every run that has the figure).
+std::vector<std::string> SweepColumns(const SweepSpec& spec);
+
+struct SweepOptions {
+  SweepSpec spec;
+  std::string out_dir;
+  int threads = 0;     ///< 0: the hardware's concurrency
+  bool resume = false; ///< continue the sweep in out_dir
+  bool show_progress = false;
+  /// As mc::CampaignOptions::cancel: the points finished in order are kept, then
+  /// runner::Interrupted is thrown.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct SweepResult {
+  int64_t points = 0;
+  int64_t ran = 0;  ///< flown by this invocation (the others were in sweep.csv)
+  int threads = 0;
+  double wall_time_s = 0.0;
+  std::string table;  ///< sweep.csv's path
+};
+
+/// Loads every point (each one checked before anything is flown: a bad value throws
+/// core::InputError naming its key), then flies the points into out_dir:
+///  - sweep.csv: header, then one row per point in point order, each on disk (fsync) as soon
+///    as it and every earlier point are known;
+///  - sweep.json: the scenario, its overrides, the axes, runs and master seed, and the
+///    fingerprint --resume checks;
+///  - with runs > 0, points/point_<k>/: each point's campaign (runs.csv, statistics.json, ...),
+///    itself resumed when a sweep is.
+/// An existing sweep.csv is an error unless resume; with resume it must be this sweep's
+/// (header, points in order with these values, fingerprint) and only the missing points fly.
+/// Single-run points fly in parallel on `threads`; a campaign point's runs do.
+SweepResult RunSweep(const SweepOptions& options);
+
+}  // namespace rocket6::sweep
