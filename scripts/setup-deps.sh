@@ -13,6 +13,8 @@ packages=(
   libgtest-dev              # unit tests
   libbenchmark-dev          # benchmarks
   python3-matplotlib        # plots (run with /usr/bin/python3)
+  pybind11-dev python3-pybind11  # the Python module rocket6 (python/)
+  python3-dev python3-numpy python3-pandas python3-pytest  # its arrays, tables and tests
   clang libclang-rt-14-dev  # fuzzing: libFuzzer with ASan and UBSan (scripts/fuzz.sh)
 )
 

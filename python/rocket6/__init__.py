@@ -1,0 +1,386 @@
+"""rocket6: six-degree-of-freedom simulation of a three-stage solid rocket's ascent to orbit.
+
+The Python front end of the rocket6 library (the same layers the ``rocket6`` command calls):
+
+    import rocket6
+    sc = rocket6.load("scenarios/slv_insertion_ideal.yaml",
+                      overrides={"guidance.target.speed_mps": 6650.0}, step=0.005,
+                      integrator="heun")
+    r = rocket6.run(sc)                 # in memory; nothing is written unless out= is given
+    r.status, r.summary["insertion"]["radius_error_m"], r.trajectory["alt_m"]
+    df = r.to_pandas()                  # the trajectory as a DataFrame (pandas installed)
+
+    c = rocket6.mc(sc, runs=100, seed=1234, threads=2)   # runs.csv and statistics.json
+    c.to_pandas(), c.statistics["metrics"]["radius_error_m"]["sigma"]
+
+    s = rocket6.sweep(sc, vary={"payload": ...}, threads=2)   # sweep.csv's table
+
+    sim = rocket6.Simulation(sc)        # a run stepped from Python, looked into read-only
+    sim.run_until(10.0); sim.time_s, sim.state, sim.plant()["qbar_pa"]
+
+Units are SI with the unit in each name (``alt_m``, ``qbar_pa``), as in the files. A bad
+scenario raises ScenarioError with the command line's one-line message (file:line:column,
+key, what was expected). Long calls release the GIL and stop on Ctrl-C (KeyboardInterrupt).
+See docs/python.md.
+"""
+import csv
+import io
+import json
+import math
+import os
+import tempfile
+
+import numpy as np
+
+from . import _rocket6
+from ._rocket6 import ScenarioError
+
+__all__ = [
+    "ScenarioError", "Scenario", "Result", "Campaign", "SweepTable", "Simulation", "load", "run",
+    "mc", "sweep", "trajectory_columns",
+]
+
+ScenarioError.__doc__ = (
+    "A scenario, deck or option that rocket6 refuses. str(e) is the command line's one line "
+    "(after 'rocket6: error: '): file:line:column: key: what was expected.")
+
+
+def _yaml_value(value):
+    """The --set text of a Python value: numbers exactly (repr is round-trip), booleans as
+    YAML's, lists and dicts as JSON (which YAML reads), strings as they are."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    if isinstance(value, (list, tuple, dict)):
+        return json.dumps(value)
+    return str(value)
+
+
+def _overrides(overrides):
+    if overrides is None:
+        return []
+    if isinstance(overrides, dict):
+        return [f"{k}={_yaml_value(v)}" for k, v in overrides.items()]
+    return [str(o) for o in overrides]
+
+
+class Scenario:
+    """A scenario (or CADAC input deck) loaded and checked once; runs are sampled from it.
+
+    Made by rocket6.load. Attributes: file, overrides (the --set list it was loaded with),
+    master_seed (a campaign's default seed), vehicles (a deck's vehicle names), is_deck.
+    """
+
+    def __init__(self, native):
+        self._native = native
+
+    file = property(lambda self: self._native.file)
+    overrides = property(lambda self: list(self._native.overrides))
+    master_seed = property(lambda self: self._native.master_seed)
+    vehicles = property(lambda self: list(self._native.vehicles))
+    is_deck = property(lambda self: self._native.is_deck)
+
+    def effective_yaml(self, vehicle=0):
+        """scenario_effective.yaml's text: every parameter as used, the dispersed at their
+        means."""
+        return self._native.effective_yaml(vehicle)
+
+    def dispersed(self, vehicle=0):
+        """The dispersed keys and their means, {key: mean}."""
+        return dict(self._native.dispersed(vehicle))
+
+    def __repr__(self):
+        extra = f", overrides={self.overrides}" if self.overrides else ""
+        return f"rocket6.Scenario({self.file!r}{extra})"
+
+
+def load(source, overrides=None, step=None, integrator=None, lenient=False, directory=None):
+    """Loads and checks a scenario; returns a Scenario.
+
+    source: a scenario file (YAML), an original CADAC input deck (.asc), or the YAML text
+    itself (a string holding a line break, or one with ':' that names no file).
+    overrides: {"dotted.key": value} or ["dotted.key=value", ...], as --set (validated like
+    the file; a value may be a distribution, {"gauss": {"mean": 1, "sigma": 0.1}}).
+    step: the integration step and control period (s), as --step; integrator: "rk4" or
+    "heun", as --integrator. lenient: a deck's unknown variables are warnings.
+    directory: where a YAML text's relative data files are found (default: the current one).
+    Raises ScenarioError for a bad scenario, with the command line's message.
+    """
+    text = os.fspath(source) if isinstance(source, os.PathLike) else source
+    is_text = not isinstance(source, os.PathLike) and (
+        "\n" in text or (":" in text and not os.path.exists(text)))
+    native = _rocket6.load(text, is_text, directory or os.getcwd(), _overrides(overrides),
+                           None if step is None else float(step), integrator, bool(lenient))
+    return Scenario(native)
+
+
+def _scenario(scenario):
+    if isinstance(scenario, Scenario):
+        return scenario
+    return load(scenario)
+
+
+class Result:
+    """One run's outcome.
+
+    status: "completed", "target_not_reached", "envelope_exceeded" or "failed"; exit_status:
+    what `rocket6 run` would exit with; reason: why, when not completed. summary: the content
+    of summary.json (a dict). events: [{"name", "time_s"[, "fuel_left_kg"]}, ...]. warnings:
+    lines. trajectory: {column: numpy array} by trajectory.csv's names, full double precision
+    (the file shows 12 significant digits). out: the directory written, or None.
+    """
+
+    def __init__(self, d):
+        self.status = d["status"]
+        self.exit_status = d["exit_status"]
+        self.reason = d["reason"]
+        self.summary = json.loads(d["summary_json"])
+        self.events = list(d["events"])
+        self.warnings = list(d["warnings"])
+        self.trajectory = dict(d["trajectory"])
+        self.wall_time_s = d["wall_time_s"]
+        self.out = d["out"]
+
+    def to_pandas(self):
+        """The trajectory as a pandas DataFrame (needs pandas: python3-pandas)."""
+        import pandas as pd
+        return pd.DataFrame(self.trajectory)
+
+    def __repr__(self):
+        return (f"rocket6.Result(status={self.status!r}, "
+                f"samples={len(self.trajectory.get('time_s', []))})")
+
+
+def run(scenario, out=None, mc_run=None, seed=None, vehicle=None):
+    """Flies one run of a scenario; returns a Result.
+
+    scenario: a Scenario (or a file name, loaded with rocket6.load). The dispersed values take
+    their means unless mc_run or seed is given: then it is run mc_run (default 0) of the
+    campaign of master seed `seed` (default the scenario's), as `rocket6 run --mc-run K
+    --seed S`. out: a directory to write as `rocket6 run --out` does (trajectory.csv,
+    summary.json, scenario_effective.yaml), else nothing is written. vehicle: which of a deck's
+    vehicles. Releases the GIL; Ctrl-C stops it (KeyboardInterrupt).
+    """
+    sc = _scenario(scenario)
+    return Result(_rocket6.run(sc._native, mc_run, seed, None if out is None else os.fspath(out),
+                               vehicle))
+
+
+_INT_COLUMNS = {"run", "point", "runs", "completed", "not_completed", "outside_envelope"}
+_TEXT_COLUMNS = {"status", "reason", "envelope_exceeded"}
+
+
+def _read_table(path):
+    """A runs.csv or sweep.csv as {column: numpy array}: run numbers as int64, seeds as
+    uint64, text as str, numbers as float64 (empty cells NaN), parsed exactly."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    cols = {}
+    for i, name in enumerate(header):
+        cells = [r[i] for r in body]
+        if name in _INT_COLUMNS:
+            cols[name] = np.array([int(c) for c in cells], dtype=np.int64)
+        elif name == "seed":
+            cols[name] = np.array([int(c) for c in cells], dtype=np.uint64)
+        elif name in _TEXT_COLUMNS:
+            cols[name] = np.array(cells, dtype=object)
+        else:
+            try:
+                cols[name] = np.array([float(c) if c else math.nan for c in cells],
+                                      dtype=np.float64)
+            except ValueError:  # a varied key with text values
+                cols[name] = np.array(cells, dtype=object)
+    return cols
+
+
+class Campaign:
+    """A Monte Carlo campaign's results, as `rocket6 mc` writes them.
+
+    runs: runs.csv as {column: numpy array} (run, seed, status, reason, envelope_exceeded,
+    BECO time, insertion errors, fuel left, envelope maxima, the drawn values, ...).
+    statistics: statistics.json (a dict). master_seed, threads, wall_time_s; out: the
+    campaign directory, or None when it was a temporary one.
+    """
+
+    def __init__(self, d, runs, out):
+        self.runs = runs
+        self.statistics = json.loads(d["statistics_json"])
+        self.master_seed = d["master_seed"]
+        self.threads = d["threads"]
+        self.wall_time_s = d["wall_time_s"]
+        self.out = out
+
+    def to_pandas(self):
+        """runs.csv as a pandas DataFrame, one row per run."""
+        import pandas as pd
+        return pd.DataFrame(self.runs)
+
+    def __repr__(self):
+        return (f"rocket6.Campaign(runs={len(self.runs['run'])}, "
+                f"completed={self.statistics['completed']})")
+
+
+def mc(scenario, runs, seed=None, threads=0, out=None, resume=False, traces=0, progress=False):
+    """A Monte Carlo campaign, as `rocket6 mc`; returns a Campaign.
+
+    runs: how many; seed: the master seed (default the scenario's simulation.seed); run k
+    flies with MixSeed(seed, k), so the results are the same on any number of threads.
+    threads: 0 for all cores. out: the campaign directory (runs.csv, statistics.json,
+    campaign.json, scenario_effective.yaml, traces/ of the first `traces` runs); without it,
+    a temporary directory removed afterwards. resume: continue the campaign in out.
+    progress: the progress line on stderr. Releases the GIL; Ctrl-C stops it after the runs
+    in flight (the finished ones stay in out's runs.csv: resume=True continues).
+    """
+    sc = _scenario(scenario)
+    with tempfile.TemporaryDirectory(prefix="rocket6_mc_") as tmp:
+        d = os.fspath(out) if out is not None else os.path.join(tmp, "campaign")
+        r = _rocket6.mc(sc._native, int(runs), seed, int(threads), d, bool(resume), int(traces),
+                        bool(progress))
+        table = _read_table(os.path.join(d, "runs.csv"))
+    return Campaign(r, table, None if out is None else d)
+
+
+class SweepTable:
+    """A sweep's results: table is sweep.csv as {column: numpy array}, one entry per grid point
+    (point, the varied keys, status, BECO time, insertion errors, fuel left, envelope maxima;
+    with runs per point their means and sigmas). out: the sweep directory, or None; plots: the
+    figures drawn (sweep_<key>.png)."""
+
+    def __init__(self, d, table, out, plots):
+        self.table = table
+        self.points = d["points"]
+        self.threads = d["threads"]
+        self.wall_time_s = d["wall_time_s"]
+        self.out = out
+        self.plots = plots
+
+    def to_pandas(self):
+        """sweep.csv as a pandas DataFrame."""
+        import pandas as pd
+        return pd.DataFrame(self.table)
+
+    def __repr__(self):
+        return f"rocket6.SweepTable(points={self.points})"
+
+
+def _vary(key, values):
+    if isinstance(values, str):
+        return f"{key}={values}"
+    if isinstance(values, range):
+        values = list(values)
+    if isinstance(values, tuple) and len(values) == 3 and isinstance(values[2], (int, np.integer)) \
+            and not isinstance(values[2], bool):
+        start, stop, count = values
+        return f"{key}={_yaml_value(float(start))}:{_yaml_value(float(stop))}:{int(count)}"
+    return f"{key}=" + ",".join(_yaml_value(v) for v in values)
+
+
+def sweep(scenario, vary, runs=0, seed=None, threads=0, out=None, resume=False, plot=True,
+          progress=False):
+    """A trade study, as `rocket6 sweep`: the scenario at every point of the full factorial
+    grid of `vary`; returns a SweepTable.
+
+    vary: {key: (start, stop, count)} (count values evenly spaced, both ends included), {key:
+    [v1, v2, ...]}, or {key: "START:STOP:COUNT" / "V1,V2"}; the last key varies fastest.
+    runs: 0 flies each point once with its dispersed values at their means; N > 0 flies a
+    campaign of N runs per point (master seed `seed`). threads: 0 for all cores. out: the
+    sweep directory (sweep.csv, sweep.json, points/ and, with plot, sweep_<key>.png); without
+    it a temporary one, removed. resume: continue the sweep in out. Ctrl-C stops it; the
+    finished points stay in out's sweep.csv.
+    """
+    sc = _scenario(scenario)
+    options = [_vary(k, v) for k, v in vary.items()]
+    with tempfile.TemporaryDirectory(prefix="rocket6_sweep_") as tmp:
+        d = os.fspath(out) if out is not None else os.path.join(tmp, "sweep")
+        r = _rocket6.sweep(sc._native, options, int(runs), seed, int(threads), d, bool(resume),
+                           bool(progress))
+        table = _read_table(os.path.join(d, "sweep.csv"))
+        plots = []
+        if plot and out is not None:
+            if _rocket6.plot(d, True) != 0:
+                raise RuntimeError(f"rocket6: the sweep's plots of {d} could not be drawn")
+            plots = sorted(os.path.join(d, f) for f in os.listdir(d)
+                           if f.startswith("sweep_") and f.endswith(".png"))
+    return SweepTable(r, table, None if out is None else d, plots)
+
+
+def _read_only(a):
+    a = np.asarray(a)
+    a.setflags(write=False)
+    return a
+
+
+class Simulation:
+    """One run stepped from Python, to look inside it. Everything it shows is a copy, read-only.
+
+    Simulation(scenario, mc_run=None, seed=None, vehicle=None, record=True): the run as
+    rocket6.run would fly it. step(n=1) and run_until(time_s) advance it (they return whether
+    the run has ended); finish() flies it to its end. time_s, steps, done, status,
+    failure_reason; state: the continuous state vector (24: r_BI_I m, v_BI_I m/s, q_IB (w, x,
+    y, z), w_BI_B rad/s, the vehicle model's states, the smoothed wind, the sensed velocity);
+    r_BI_I, v_BI_I, q_IB, w_BI_B: its parts. observe(): the trajectory columns now (a dict);
+    plant(): the plant evaluated now (frames, geodetic position, air, air data, mass
+    properties, loads, specific force, gravity; SI, angles in rad). events; trajectory(): the
+    samples recorded so far by column (with record=True).
+    """
+
+    def __init__(self, scenario, mc_run=None, seed=None, vehicle=None, record=True):
+        sc = _scenario(scenario)
+        self._scenario = sc
+        self._native = _rocket6.Simulation(sc._native, mc_run, seed, vehicle, bool(record))
+
+    def step(self, n=1):
+        """Advances n integration steps (fewer when the run ends); True once it has ended."""
+        return self._native.step(int(n))
+
+    def run_until(self, time_s):
+        """Advances until the simulation time reaches time_s or the run ends."""
+        return self._native.run_until(float(time_s))
+
+    def finish(self):
+        """Flies to the run's end (and records its final state, as rocket6.run does)."""
+        self._native.finish()
+
+    time_s = property(lambda self: self._native.time_s, doc="simulation time, s")
+    steps = property(lambda self: self._native.steps, doc="integration steps so far")
+    done = property(lambda self: self._native.done, doc="whether the run has ended")
+    status = property(lambda self: self._native.status,
+                      doc="'running', 'completed' or 'failed'")
+    failure_reason = property(lambda self: self._native.failure_reason)
+    events = property(lambda self: list(self._native.events),
+                      doc="the events so far: [{'name', 'time_s'[, 'fuel_left_kg']}]")
+    state = property(lambda self: _read_only(self._native.state),
+                     doc="the continuous state vector (24 numbers, SI)")
+    r_BI_I = property(lambda self: self.state[0:3], doc="position wrt Earth's centre, inertial, m")
+    v_BI_I = property(lambda self: self.state[3:6], doc="inertial velocity, inertial axes, m/s")
+    q_IB = property(lambda self: self.state[6:10], doc="attitude quaternion (w, x, y, z)")
+    w_BI_B = property(lambda self: self.state[10:13], doc="body rate wrt inertial, body, rad/s")
+
+    def observe(self):
+        """The trajectory columns at this instant, {name: value} (trajectory.csv's names)."""
+        return dict(self._native.observe())
+
+    def plant(self):
+        """The plant evaluated at this instant under the inputs held now: T_DI, T_BI, lat_rad,
+        lon_rad, alt_m, v_BE_D_mps, w_BE_B_radps, v_WE_D_mps, density_kgpm3, pressure_pa,
+        temperature_k, speed_of_sound_mps, v_BA_B_mps, airspeed_mps, alpha_rad, beta_rad,
+        alpha_total_rad, phi_aero_rad, mach, qbar_pa, mass_kg, xcg_m, roll_moi_kgm2,
+        trans_moi_kgm2, f_aero_B_N, m_aero_B_Nm, f_B_N, m_B_Nm, f_sp_B_mps2, g_I_mps2."""
+        return {k: (_read_only(v) if isinstance(v, np.ndarray) else v)
+                for k, v in dict(self._native.plant()).items()}
+
+    def trajectory(self):
+        """The samples recorded so far, {column: numpy array}."""
+        return dict(self._native.trajectory())
+
+    def __repr__(self):
+        return f"rocket6.Simulation(time_s={self.time_s}, status={self.status!r})"
+
+
+def trajectory_columns():
+    """trajectory.csv's column names, in order."""
+    return list(_rocket6.trajectory_columns())
