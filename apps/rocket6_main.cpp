@@ -194,6 +194,7 @@ int Sweep(const SweepCliOptions& opt) {
     fmt::print("rocket6 sweep: {} points of {}, {} flown now on {} threads in {:.1f} s: {}\n",
                r.points, opt.scenario, r.ran, r.threads, r.wall_time_s, r.table);
   }
+  std::fflush(stdout);  // before the plot script's lines
   const char* env = std::getenv("ROCKET6_SWEEP_PLOT_SCRIPT");
   return rocket6::output::Plot(o.out_dir, env != nullptr ? env : ROCKET6_SWEEP_PLOT_SCRIPT);
 }

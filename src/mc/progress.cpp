@@ -19,12 +19,15 @@ std::string Duration(double s) {
 
 }  // namespace
 
-Progress::Progress(std::FILE* out, bool tty, int64_t total, int64_t already_done)
+Progress::Progress(std::FILE* out, bool tty, int64_t total, int64_t already_done,
+                   const char* command, const char* unit)
     : out_(out),
       tty_(tty),
       total_(total),
       already_done_(already_done),
-      start_(std::chrono::steady_clock::now()) {}
+      start_(std::chrono::steady_clock::now()),
+      command_(command),
+      unit_(unit) {}
 
 void Progress::Update(int64_t done, int64_t failed) {
   const auto now = std::chrono::steady_clock::now();
@@ -55,13 +58,13 @@ void Progress::Draw(int64_t done, int64_t failed, bool final) {
     constexpr int kWidth = 30;
     const int filled =
         total_ > 0 ? static_cast<int>(kWidth * std::min<int64_t>(done, total_) / total_) : kWidth;
-    fmt::print(out_, "\r[{}{}] {}/{} runs{}  {:.2f} runs/s  {} {}\x1b[K", std::string(filled, '#'),
-               std::string(kWidth - filled, '.'), done, total_, failed_text, rate,
+    fmt::print(out_, "\r[{}{}] {}/{} {}{}  {:.2f} {}/s  {} {}\x1b[K", std::string(filled, '#'),
+               std::string(kWidth - filled, '.'), done, total_, unit_, failed_text, rate, unit_,
                final ? "elapsed" : "ETA", Duration(final ? elapsed : eta));
     if (final) fmt::print(out_, "\n");
   } else {
-    fmt::print(out_, "rocket6 mc: {}/{} runs{}, {:.2f} runs/s, {} {}\n", done, total_, failed_text,
-               rate, final ? "elapsed" : "ETA", Duration(final ? elapsed : eta));
+    fmt::print(out_, "{}: {}/{} {}{}, {:.2f} {}/s, {} {}\n", command_, done, total_, unit_,
+               failed_text, rate, unit_, final ? "elapsed" : "ETA", Duration(final ? elapsed : eta));
   }
   std::fflush(out_);
 }

@@ -12,7 +12,9 @@ class Progress {
  public:
   /// total runs of the campaign, of which already_done were finished before (resume).
   /// tty: redraw one bar line in place; else print a line at every 5 % and at the end.
-  Progress(std::FILE* out, bool tty, int64_t total, int64_t already_done);
+  /// `command` and `unit` name the lines ("rocket6 mc: 5/100 runs", "rocket6 sweep: 2/9 points").
+  Progress(std::FILE* out, bool tty, int64_t total, int64_t already_done,
+           const char* command = "rocket6 mc", const char* unit = "runs");
 
   /// done: runs finished in all (including already_done); failed: those not completed.
   /// Draws at most every 0.2 s on a terminal.
@@ -30,6 +32,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_{};
   int64_t last_step_ = -1;  ///< last 5 % step printed (plain lines)
+  const char* command_;
+  const char* unit_;
 };
 
 }  // namespace rocket6::mc

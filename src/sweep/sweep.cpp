@@ -381,7 +381,8 @@ SweepResult RunSweep(const SweepOptions& opt) {
   j["fingerprint"] = fingerprint;
   config::WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
 
-  mc::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, total, done);
+  mc::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, total, done, "rocket6 sweep",
+                        "points");
   int64_t written = done;
   if (spec.runs > 0) {
     // A campaign per point, one after the other; each flies its runs on the threads.
