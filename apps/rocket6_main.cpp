@@ -25,6 +25,7 @@
 #include "output/plot.hpp"
 #include "runner/report.hpp"
 #include "runner/runner.hpp"
+#include "sweep/sweep.hpp"
 
 namespace {
 
@@ -230,6 +231,38 @@ int Run(const RunOptions& opt) {
   return status;
 }
 
+struct SweepCliOptions {
+  std::string scenario;
+  std::vector<std::string> vary, sets;
+  int64_t runs = 0;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  std::string out_dir;
+  bool resume = false;
+  bool quiet = false;
+};
+
+// sweep: the grid of --vary values into sweep.csv (sweep/sweep.hpp), then its plots.
+int Sweep(const SweepCliOptions& opt) {
+  rocket6::sweep::SweepOptions o;
+  o.spec.source = SourceOf(opt.scenario, opt.sets, false);
+  for (const auto& v : opt.vary) o.spec.axes.push_back(rocket6::sweep::ParseAxis(v));
+  o.spec.runs = opt.runs;
+  o.spec.master_seed = opt.seed;
+  o.out_dir = OutDir(opt.out_dir, opt.scenario, "_sweep");
+  o.threads = opt.threads;
+  o.resume = opt.resume;
+  o.show_progress = !opt.quiet;
+  const rocket6::sweep::SweepResult r = rocket6::sweep::RunSweep(o);
+  if (!opt.quiet) {
+    fmt::print("rocket6 sweep: {} points of {}, {} flown now on {} threads in {:.1f} s: {}\n",
+               r.points, opt.scenario, r.ran, r.threads, r.wall_time_s, r.table);
+  }
+  std::fflush(stdout);  // before the plot script's lines
+  const char* env = std::getenv("ROCKET6_SWEEP_PLOT_SCRIPT");
+  return rocket6::output::Plot(o.out_dir, env != nullptr ? env : ROCKET6_SWEEP_PLOT_SCRIPT);
+}
+
 struct ImportOptions {
   std::string deck;
   std::string out;
@@ -412,6 +445,34 @@ int main(int argc, char** argv) {
       ->add_option("--out,-o", weather.out, "Table file to write (YAML), replaced atomically")
       ->required();
 
+  SweepCliOptions sweep;
+  std::optional<double> sweep_step;
+  std::optional<std::string> sweep_integrator;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "Trade study: fly the scenario at every point of the full factorial grid of the --vary "
+      "values (dispersed values at their means, or a --runs campaign per point); write "
+      "sweep.csv (a row per point), sweep.json and sweep_<key>.png into --out.");
+  sweep_cmd->add_option("scenario", sweep.scenario, "Scenario file (YAML)")->required();
+  sweep_cmd
+      ->add_option("--vary", sweep.vary,
+                   "A key and its values: KEY=START:STOP:COUNT (evenly spaced, both ends "
+                   "included) or KEY=V1,V2,... (repeatable: the grid of all)")
+      ->required();
+  sweep_cmd->add_option("--runs,-n", sweep.runs, "A Monte Carlo campaign of N runs per point")
+      ->check(CLI::Range(int64_t{1}, rocket6::runner::kMaxCampaignRuns));
+  std::optional<std::string> sweep_seed_text;  // checked by WholeNumber, as mc's
+  sweep_cmd->add_option("--seed", sweep_seed_text, "The campaigns' master seed (with --runs)");
+  sweep_cmd->add_option("--threads,-j", sweep.threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep directory (default out/<name>_sweep)");
+  sweep_cmd->add_flag("--resume", sweep.resume, "Continue the sweep in --out");
+  sweep_cmd->add_option("--set,-s", sweep.sets, "Override a scenario value, as for run");
+  sweep_cmd->add_option("--step", sweep_step, kStepHelp)->check(CLI::Range(1e-6, 1.0));
+  sweep_cmd->add_option("--integrator", sweep_integrator, kIntegratorHelp)
+      ->check(CLI::IsMember({"rk4", "heun"}));
+  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress and no summary");
+
   std::string plot_dir;
   CLI::App* plot_cmd = app.add_subcommand(
       "plot",
@@ -442,6 +503,7 @@ int main(int argc, char** argv) {
   };
   with_step(run.sets, run_step, run_integrator);
   with_step(mc.sets, mc_step, mc_integrator);
+  sweep.sets = rocket6::runner::WithStep(sweep.sets, sweep_step, sweep_integrator);
 
   // Lives until the process exits: the interrupt thread may use it at any time.
   rocket6::output::InterruptCleanup interrupts;
@@ -449,6 +511,7 @@ int main(int argc, char** argv) {
     constexpr uint64_t kMaxSeed = std::numeric_limits<uint64_t>::max();
     if (run_seed_text) run.seed = WholeNumber("--seed", *run_seed_text, kMaxSeed);
     if (mc_seed_text) mc.seed = WholeNumber("--seed", *mc_seed_text, kMaxSeed);
+    if (sweep_seed_text) sweep.seed = WholeNumber("--seed", *sweep_seed_text, kMaxSeed);
     // A run of a campaign of at most --runs' largest count; runner::ReplaySeed checks a
     // deck's own MONTE count.
     if (run_mc_run_text) {
@@ -476,6 +539,7 @@ int main(int argc, char** argv) {
       fmt::print("rocket6 mc-merge: {} runs from {} shards into {}\n", m.runs, m.shards, merge_out);
       return m.statistics["failed"].get<int64_t>() > 0 ? kExitSomeRunsNotCompleted : 0;
     }
+    if (*sweep_cmd) return Sweep(sweep);
     if (*import_cmd) return ImportCadac(import);
     if (*aero_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kSlvAero, aero);
     if (*weather_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kWallopsWeather, weather);

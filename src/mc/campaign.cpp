@@ -418,6 +418,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       }
       // Finished runs still waiting for an earlier one count as done in the progress.
       if (opt.show_progress) progress.Update(written + queue.waiting(), failed);
+      if (opt.cancel != nullptr && *opt.cancel && written < range.size()) {
+        throw runner::Interrupted();
+      }
     }
   } catch (const core::OutputError& e) {
     queue.Stop();
@@ -427,6 +430,13 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   } catch (...) {
     queue.Stop();
     for (auto& t : pool) t.join();
+    // The runs finished in order are kept, so that the campaign resumes from them.
+    for (RowBatch batch = queue.TakeReady(std::chrono::milliseconds(0)); batch.rows > 0;
+         batch = queue.TakeReady(std::chrono::milliseconds(0))) {
+      batch.text.pop_back();
+      writer.Append(batch.text);
+      written += batch.rows;
+    }
     throw;
   }
   for (auto& t : pool) t.join();

@@ -2,6 +2,7 @@
 // master seed, run index), on a pool of threads, with results written as they are known.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -42,6 +43,10 @@ struct CampaignOptions {
   output::InterruptCleanup* interrupt = nullptr;  ///< says on a signal how many runs are on disk
   /// Other processes flying runs too (MPI ranks), driven by this one; may be null.
   RemoteWorkers* remote = nullptr;
+  /// When it becomes true (may be null): no further run is started, the finished rows in
+  /// order are written (the campaign resumes from them), and RunCampaign throws
+  /// runner::Interrupted.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct CampaignResult {

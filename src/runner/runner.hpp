@@ -4,11 +4,15 @@
 // these; none loads, flies or writes by itself.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "output/output_place.hpp"
@@ -21,6 +25,10 @@ namespace rocket6::runner {
 /// What to load.
 struct Source {
   std::string file;  ///< a YAML scenario, or an original CADAC input deck (cadac::IsCadacDeck)
+  /// When not empty: the YAML scenario itself (`file` then only names it in messages, and
+  /// its data files resolve in `directory`).
+  std::string text;
+  std::string directory;
   std::vector<std::string> overrides;  ///< "dotted.key=value", as --set
   bool lenient = false;                ///< a deck's unknown variables are warnings
   /// A deck flies rocket6's own physics, not the original's (cadac::CadacImportOptions).
@@ -55,6 +63,20 @@ Loaded Load(const Source& source);
 
 /// The most runs a campaign may have (mc --runs); a replayed run's index is below it.
 inline constexpr int64_t kMaxCampaignRuns = 100000000;
+/// The overrides of --step S (simulation.step_s and control.period_s) and --integrator M
+/// (simulation.integrator), put before `overrides` so that an explicit --set has the last word.
+std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optional<double> step_s,
+                                  const std::optional<std::string>& integrator);
+
+/// An error message as every front end shows it: one line, a line break or other control
+/// character from the input (a quoted key may hold one) shown escaped.
+std::string OneLine(std::string_view message);
+
+/// Thrown by a flight or campaign whose cancel flag was set (a front end's Ctrl-C).
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
 
 /// The seed of run `index` of a campaign of master seed `master_seed`.
 uint64_t RunSeed(uint64_t master_seed, int64_t index);
@@ -84,7 +106,10 @@ struct Flight {
 };
 
 /// Flies a sampled run to its end; every recorded sample goes to `recorder` (may be null).
-Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder);
+/// When `cancel` (may be null) becomes true, the flight stops within 1000 steps and throws
+/// Interrupted.
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder,
+           const std::atomic<bool>* cancel = nullptr);
 
 /// Keeps every recorded sample in memory (a sink for in-process front ends).
 class MemoryRecorder : public sim::Recorder {
@@ -113,15 +138,22 @@ struct RunDirectory {
   std::vector<std::string> inputs;  ///< files no output may replace (Loaded::inputs)
   bool overwrite = false;           ///< write beside the user's files (output_place.hpp)
   output::InterruptCleanup* interrupt = nullptr;  ///< removes the staging directory on a signal
+  sim::Recorder* also = nullptr;  ///< a second sink of the samples (may be null)
 };
 
 /// Checks that `out.dir` may receive the run (output::CheckResultDirectory), before anything
 /// is flown; FlyToDirectory checks again when it writes.
 void CheckRunDirectory(const RunDirectory& out);
 
+/// summary.json's content for a flown run: the outcome, events, envelope, insertion, final
+/// state and wall time, the dispersed values and, when `out` says so, the campaign run it
+/// replays.
+nlohmann::json RunSummary(const Flight& flight, const RunDirectory& out);
+
 /// Flies `run` into a directory that appears whole once the run has finished (an older one
 /// is replaced): trajectory.csv, summary.json, scenario_effective.yaml and, for a deck,
-/// imported_scenario.yaml.
-Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out);
+/// imported_scenario.yaml. `cancel` as for Fly (nothing is written then).
+Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
+                      const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace rocket6::runner
