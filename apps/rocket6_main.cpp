@@ -3,19 +3,18 @@
 #include <malloc.h>
 #include <pthread.h>
 
-#include <csignal>
-#include <cstring>
-#include <thread>
-
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "cadac/deck_convert.hpp"
@@ -70,11 +69,11 @@ struct RunOptions {
   std::string out_dir;
   std::vector<std::string> sets;
   bool quiet = false;
-  std::optional<int64_t> mc_run;  ///< replay this run of a campaign
-  std::optional<uint64_t> seed;   ///< the campaign's master seed
-  bool lenient = false;           ///< a CADAC deck's unknown variables are warnings
+  std::optional<int64_t> mc_run;     ///< replay this run of a campaign
+  std::optional<uint64_t> seed;      ///< the campaign's master seed
+  bool lenient = false;              ///< a CADAC deck's unknown variables are warnings
   std::string physics = "original";  ///< a CADAC deck's: the original's or rocket6's
-  bool overwrite = false;         ///< write beside the user's files in --out
+  bool overwrite = false;            ///< write beside the user's files in --out
   rocket6::output::InterruptCleanup* interrupt = nullptr;
 };
 
@@ -106,8 +105,9 @@ void HandleInterrupts(rocket6::output::InterruptCleanup* cleanup) {
     int sig = 0;
     if (sigwait(&set, &sig) != 0) return;
     const std::vector<std::string> lines = cleanup->CleanUp();
-    std::string text = fmt::format("rocket6: interrupted by {}",
-                                   sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP");
+    std::string text = fmt::format("rocket6: interrupted by {}", sig == SIGINT    ? "SIGINT"
+                                                                 : sig == SIGTERM ? "SIGTERM"
+                                                                                  : "SIGHUP");
     for (const auto& l : lines) text += "; " + l;
     fmt::print(stderr, "{}\n", OneLine(text));
     std::fflush(stderr);
@@ -273,7 +273,8 @@ struct ImportOptions {
 // import-cadac: a CADAC input deck to rocket6 scenario files, checked by loading them.
 int ImportCadac(const ImportOptions& opt) {
   rocket6::config::CheckNotAnInput(opt.out, {opt.deck});  // before the deck is even read
-  const rocket6::runner::Loaded loaded = rocket6::runner::Load(SourceOf(opt.deck, {}, opt.lenient, opt.physics));
+  const rocket6::runner::Loaded loaded =
+      rocket6::runner::Load(SourceOf(opt.deck, {}, opt.lenient, opt.physics));
   if (!loaded.is_deck) {
     throw rocket6::core::InputError({opt.deck, 0, 0, ""},
                                     "not a CADAC input deck (expected a .asc file or one whose "
@@ -424,8 +425,7 @@ int main(int argc, char** argv) {
       "mc-merge",
       "Merge the shard directories of one campaign ('rocket6 mc --shard I/N') into --out: the "
       "runs.csv and statistics.json one process would have written.");
-  merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' directories, each once")
-      ->required();
+  merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' directories, each once")->required();
   merge_cmd->add_option("--out,-o", merge_out, "Directory of the merged campaign")->required();
 
   ConvertOptions aero, weather;

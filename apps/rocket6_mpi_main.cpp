@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
-#include <limits>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -139,9 +139,9 @@ int main(int argc, char** argv) {
     c.spec.scenario_file = mc.scenario;
     c.spec.overrides = mc.sets;
     c.spec.runs = mc.runs;
-    c.spec.master_seed =
-        mc.seed ? WholeNumber("--seed", *mc.seed, std::numeric_limits<uint64_t>::max())
-                : loaded->master_seed;
+    c.spec.master_seed = mc.seed
+                             ? WholeNumber("--seed", *mc.seed, std::numeric_limits<uint64_t>::max())
+                             : loaded->master_seed;
     c.inputs = loaded->inputs;
     c.spec.translation = loaded->vehicles[0].translation;
     if (!mc.shard.empty()) c.spec.shard = rocket6::mc::ParseShard(mc.shard, mc.runs);

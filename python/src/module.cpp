@@ -169,7 +169,7 @@ py::dict Run(const Scenario& s, std::optional<int64_t> mc_run, std::optional<uin
   py::dict r;
   r["status"] = output::OutcomeName(flight.record.outcome);
   r["reason"] = flight.sim->status() == sim::RunStatus::kFailed ? flight.sim->failure_reason()
-                                                                 : flight.record.reason;
+                                                                : flight.record.reason;
   r["exit_status"] = output::ExitStatusOf(flight.record.outcome);
   r["summary_json"] = runner::RunSummary(flight, dir).dump();
   r["events"] = Events(*flight.sim);
@@ -418,8 +418,7 @@ PYBIND11_MODULE(_rocket6, m) {
       .def("step", &Simulation::Step, py::arg("n"))
       .def("run_until", &Simulation::RunUntil, py::arg("time_s"))
       .def("finish", &Simulation::Finish)
-      .def_property_readonly("time_s",
-                             [](const Simulation& s) { return s.sim().time().Seconds(); })
+      .def_property_readonly("time_s", [](const Simulation& s) { return s.sim().time().Seconds(); })
       .def_property_readonly("steps", [](const Simulation& s) { return s.sim().steps(); })
       .def_property_readonly("done", [](const Simulation& s) { return s.sim().Done(); })
       .def_property_readonly("status",

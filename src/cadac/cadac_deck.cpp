@@ -1249,9 +1249,8 @@ class Translator {
         set.push_back(fmt::format("rcs_lead_time_s: {}", Num(s.Get("rcs_tau", 1))));
       }
       if (opt_.rocket6_physics && control == "rcs_thrust_direction" &&
-          !set_here.count("dead_zone") &&
-          !set_here.count("hysteresis") && s.Get("dead_zone", 0.4) == 0.4 &&
-          s.Get("hysteresis", 0.1) == 0.1) {
+          !set_here.count("dead_zone") && !set_here.count("hysteresis") &&
+          s.Get("dead_zone", 0.4) == 0.4 && s.Get("hysteresis", 0.1) == 0.1) {
         // docs/deviations.md 23: a 0.4 deg pointing band is a 0.4 deg thrust-direction error
         // at cut-off; the native scenarios narrow it for the guided upper stages.
         notes.push_back(

@@ -233,7 +233,8 @@ std::string ConvertDeckToYaml(const CadacTableDeck& deck, DeckKind kind,
 
 scenario::TableSet ReadTablesOrCadacDeck(const std::string& file) {
   std::string ext = fs::path(file).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".asc") return scenario::LoadTableFile(file);
   const CadacTableDeck deck = ReadCadacTableDeck(file);
   // An AERO_DECK has the SLV's tables, a WEATHER_DECK the weather's; ConvertDeckToYaml names
@@ -241,7 +242,8 @@ scenario::TableSet ReadTablesOrCadacDeck(const std::string& file) {
   const DeckKind kind = deck.Find("ca0slv3_vs_mach") || !deck.Find("density")
                             ? DeckKind::kSlvAero
                             : DeckKind::kWallopsWeather;
-  return scenario::ParseTableFile(ConvertDeckToYaml(deck, kind, fs::path(file).filename().string()), file);
+  return scenario::ParseTableFile(ConvertDeckToYaml(deck, kind, fs::path(file).filename().string()),
+                                  file);
 }
 
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,

@@ -175,8 +175,8 @@ void WriteFileAtomically(const std::string& file, const std::string& text,
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw core::OutputError(fmt::format("cannot write {}: {}", temp.string(),
-                                          std::strerror(errno)));
+      throw core::OutputError(
+          fmt::format("cannot write {}: {}", temp.string(), std::strerror(errno)));
     }
     out << text;
     out.close();
@@ -207,15 +207,15 @@ void WriteTextFile(const std::string& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw core::OutputError(fmt::format("error writing {}: {}", file, std::strerror(errno)));
+  if (!out)
+    throw core::OutputError(fmt::format("error writing {}: {}", file, std::strerror(errno)));
 }
 
 void CheckNotAnInput(const std::string& out, const std::vector<std::string>& inputs) {
   std::error_code ec;
   for (const auto& in : inputs) {
-    const bool same = fs::equivalent(out, in, ec) ||
-                      fs::weakly_canonical(fs::absolute(out), ec) ==
-                          fs::weakly_canonical(fs::absolute(in), ec);
+    const bool same = fs::equivalent(out, in, ec) || fs::weakly_canonical(fs::absolute(out), ec) ==
+                                                         fs::weakly_canonical(fs::absolute(in), ec);
     if (same) {
       throw core::InputError({out, 0, 0, ""},
                              fmt::format("is an input ({}): refusing to replace it with an output "

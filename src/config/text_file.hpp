@@ -27,9 +27,9 @@ void CheckText(std::string_view text, const std::string& file);
 
 /// Writes text to file through a temporary file in the same directory and a rename, so that
 /// readers see the old file or the whole new one. An existing target that is not a regular file
-/// (a device such as /dev/full, a FIFO) is refused with core::InputError. verify, when given, is called with the
-/// temporary file's path before the rename; whatever it throws aborts the write (the temporary
-/// file is removed). A missing directory is an InputError.
+/// (a device such as /dev/full, a FIFO) is refused with core::InputError. verify, when given, is
+/// called with the temporary file's path before the rename; whatever it throws aborts the write
+/// (the temporary file is removed). A missing directory is an InputError.
 void WriteFileAtomically(const std::string& file, const std::string& text,
                          const std::function<void(const std::string&)>& verify = {});
 

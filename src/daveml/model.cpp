@@ -83,7 +83,8 @@ bool Model::DependsOn(int of, int on) const {
     seen[v] = true;
     const Variable& var = variables_[v];
     if (var.function >= 0) {
-      for (const IndependentVar& in : functions_[var.function].inputs) pending.push_back(in.variable);
+      for (const IndependentVar& in : functions_[var.function].inputs)
+        pending.push_back(in.variable);
     }
     if (var.calculation >= 0) {
       std::vector<uint32_t> nodes{static_cast<uint32_t>(var.calculation)};

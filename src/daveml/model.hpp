@@ -77,8 +77,11 @@ struct IndependentVar {
   double min = -1e300, max = 1e300;  ///< the input is limited to [min, max] first (attributes)
   bool extrapolate_low = false;      ///< extrapolate="min" or "both"; else held at the end
   bool extrapolate_high = false;     ///< extrapolate="max" or "both"
-  enum class Interpolation : uint8_t { kLinear, kFloor, kCeiling } interpolation =
-      Interpolation::kLinear;
+  enum class Interpolation : uint8_t {
+    kLinear,
+    kFloor,
+    kCeiling
+  } interpolation = Interpolation::kLinear;
 };
 
 /// Most dimensions of one table (the NASA models use at most two).
@@ -89,7 +92,7 @@ inline constexpr int kMaxTableDims = 8;
 /// fastest (S-119's order).
 struct TableFunction {
   std::string name;
-  std::vector<IndependentVar> inputs;           ///< one per dimension, in the table's order
+  std::vector<IndependentVar> inputs;            ///< one per dimension, in the table's order
   std::vector<std::vector<double>> breakpoints;  ///< per dimension, strictly increasing
   std::vector<double> data;
   int output = -1;
@@ -103,8 +106,8 @@ struct Variable {
   int line = 0;       ///< line of its definition, for messages
   double initial = 0.0;
   bool has_initial = false;
-  bool is_input = false;   ///< <isInput/>
-  bool is_output = false;  ///< <isOutput/>
+  bool is_input = false;           ///< <isInput/>
+  bool is_output = false;          ///< <isOutput/>
   std::optional<double> min, max;  ///< minValue, maxValue: the value is limited to them
   int calculation = -1;            ///< root node of its calculation, or -1
   int function = -1;               ///< the function that writes it, or -1

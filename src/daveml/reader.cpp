@@ -221,15 +221,16 @@ ModelBuilder::Table ModelBuilder::ReadTable(const pugi::xml_node& n) const {
   if (!refs) Fail(n, "<griddedTableDef> without <breakpointRefs>");
   for (const pugi::xml_node r : refs.children()) {
     if (r.type() != pugi::node_element) continue;
-    if (!Is(r, "bpRef")) Fail(r, fmt::format("unknown element <{}> in <breakpointRefs>", LocalName(r)));
+    if (!Is(r, "bpRef"))
+      Fail(r, fmt::format("unknown element <{}> in <breakpointRefs>", LocalName(r)));
     const std::string id = RequiredAttribute(r, "bpID");
     if (breakpoints_.count(id) == 0) Fail(r, fmt::format("unknown breakpoint set '{}'", id));
     t.bp_ids.push_back(id);
   }
   if (t.bp_ids.empty()) Fail(refs, "a table needs at least one <bpRef>");
   if (t.bp_ids.size() > static_cast<std::size_t>(kMaxTableDims)) {
-    Fail(refs, fmt::format("{} dimensions; at most {} are supported", t.bp_ids.size(),
-                           kMaxTableDims));
+    Fail(refs,
+         fmt::format("{} dimensions; at most {} are supported", t.bp_ids.size(), kMaxTableDims));
   }
   const pugi::xml_node data = n.child("dataTable");
   if (!data) Fail(n, "<griddedTableDef> without <dataTable>");
@@ -354,8 +355,8 @@ void ModelBuilder::ReadCheckData(const pugi::xml_node& n) {
   for (const pugi::xml_node shot : n.children()) {
     if (shot.type() != pugi::node_element) continue;
     if (!Is(shot, "staticShot")) {
-      Fail(shot, fmt::format("unknown element <{}> in <checkData> (staticShot only)",
-                             LocalName(shot)));
+      Fail(shot,
+           fmt::format("unknown element <{}> in <checkData> (staticShot only)", LocalName(shot)));
     }
     StaticShot s;
     s.name = shot.attribute("name").value();
@@ -411,7 +412,8 @@ uint32_t ModelBuilder::Emit(ExprNode node, const std::vector<uint32_t>& args) {
 }
 
 uint32_t ModelBuilder::Compile(const pugi::xml_node& n, int depth) {
-  if (depth > kMaxMathDepth) Fail(n, fmt::format("MathML nested deeper than {} levels", kMaxMathDepth));
+  if (depth > kMaxMathDepth)
+    Fail(n, fmt::format("MathML nested deeper than {} levels", kMaxMathDepth));
   const std::string_view name = LocalName(n);
   ExprNode node;
   if (name == "cn") {
@@ -507,22 +509,38 @@ uint32_t ModelBuilder::CompileApply(const pugi::xml_node& n, int depth) {
     int min_args, max_args;  // max -1: any number
   };
   static constexpr OpSpec kOps[] = {
-      {"plus", Operator::kPlus, 1, -1},       {"minus", Operator::kMinus, 1, 2},
-      {"times", Operator::kTimes, 1, -1},     {"divide", Operator::kDivide, 2, 2},
-      {"power", Operator::kPower, 2, 2},      {"root", Operator::kRoot, 1, 1},
-      {"quotient", Operator::kQuotient, 2, 2}, {"rem", Operator::kRem, 2, 2},
-      {"abs", Operator::kAbs, 1, 1},          {"floor", Operator::kFloor, 1, 1},
-      {"ceiling", Operator::kCeiling, 1, 1},  {"exp", Operator::kExp, 1, 1},
-      {"ln", Operator::kLn, 1, 1},            {"log", Operator::kLog, 1, 1},
-      {"sin", Operator::kSin, 1, 1},          {"cos", Operator::kCos, 1, 1},
-      {"tan", Operator::kTan, 1, 1},          {"arcsin", Operator::kArcsin, 1, 1},
-      {"arccos", Operator::kArccos, 1, 1},    {"arctan", Operator::kArctan, 1, 1},
-      {"min", Operator::kMin, 1, -1},         {"max", Operator::kMax, 1, -1},
-      {"eq", Operator::kEq, 2, 2},            {"neq", Operator::kNeq, 2, 2},
-      {"lt", Operator::kLt, 2, 2},            {"leq", Operator::kLeq, 2, 2},
-      {"gt", Operator::kGt, 2, 2},            {"geq", Operator::kGeq, 2, 2},
-      {"and", Operator::kAnd, 1, -1},         {"or", Operator::kOr, 1, -1},
-      {"xor", Operator::kXor, 1, -1},         {"not", Operator::kNot, 1, 1},
+      {"plus", Operator::kPlus, 1, -1},
+      {"minus", Operator::kMinus, 1, 2},
+      {"times", Operator::kTimes, 1, -1},
+      {"divide", Operator::kDivide, 2, 2},
+      {"power", Operator::kPower, 2, 2},
+      {"root", Operator::kRoot, 1, 1},
+      {"quotient", Operator::kQuotient, 2, 2},
+      {"rem", Operator::kRem, 2, 2},
+      {"abs", Operator::kAbs, 1, 1},
+      {"floor", Operator::kFloor, 1, 1},
+      {"ceiling", Operator::kCeiling, 1, 1},
+      {"exp", Operator::kExp, 1, 1},
+      {"ln", Operator::kLn, 1, 1},
+      {"log", Operator::kLog, 1, 1},
+      {"sin", Operator::kSin, 1, 1},
+      {"cos", Operator::kCos, 1, 1},
+      {"tan", Operator::kTan, 1, 1},
+      {"arcsin", Operator::kArcsin, 1, 1},
+      {"arccos", Operator::kArccos, 1, 1},
+      {"arctan", Operator::kArctan, 1, 1},
+      {"min", Operator::kMin, 1, -1},
+      {"max", Operator::kMax, 1, -1},
+      {"eq", Operator::kEq, 2, 2},
+      {"neq", Operator::kNeq, 2, 2},
+      {"lt", Operator::kLt, 2, 2},
+      {"leq", Operator::kLeq, 2, 2},
+      {"gt", Operator::kGt, 2, 2},
+      {"geq", Operator::kGeq, 2, 2},
+      {"and", Operator::kAnd, 1, -1},
+      {"or", Operator::kOr, 1, -1},
+      {"xor", Operator::kXor, 1, -1},
+      {"not", Operator::kNot, 1, 1},
   };
   const OpSpec* spec = nullptr;
   static constexpr OpSpec kAtan2{"atan2", Operator::kAtan2, 2, 2};
@@ -562,10 +580,10 @@ uint32_t ModelBuilder::CompileApply(const pugi::xml_node& n, int depth) {
   }
   const int given = static_cast<int>(children.size() - first_arg);
   if (given < spec->min_args || (spec->max_args >= 0 && given > spec->max_args)) {
-    const std::string expected =
-        spec->max_args < 0 ? fmt::format("at least {}", spec->min_args)
-        : spec->min_args == spec->max_args ? fmt::format("{}", spec->min_args)
-                                           : fmt::format("{} or {}", spec->min_args, spec->max_args);
+    const std::string expected = spec->max_args < 0 ? fmt::format("at least {}", spec->min_args)
+                                 : spec->min_args == spec->max_args
+                                     ? fmt::format("{}", spec->min_args)
+                                     : fmt::format("{} or {}", spec->min_args, spec->max_args);
     Fail(n, fmt::format("<{}> takes {} argument{}, not {}", name, expected,
                         spec->max_args == 1 ? "" : "s", given));
   }
@@ -692,7 +710,8 @@ Model ModelBuilder::Build() {
     if (!expr) Fail(math, "empty <math>");
     Variable& v = m_.variables_[index];
     if (v.function >= 0) {
-      FailAt(v.line, fmt::format("variable '{}' has a calculation and is a function's output", v.id));
+      FailAt(v.line,
+             fmt::format("variable '{}' has a calculation and is a function's output", v.id));
     }
     const uint32_t node = Compile(expr, 1);
     m_.variables_[index].calculation = static_cast<int>(node);

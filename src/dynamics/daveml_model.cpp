@@ -29,9 +29,15 @@ double Get(std::span<const double> v, const DaveMlSignal& s, double absent = 0.0
 void SetFlight(const DaveMlPart& part, const PlantEval& e, const ContinuousState& s,
                std::span<double> v) {
   const auto& a = e.air_data;
-  const double values[kDaveMlFlightInputs] = {
-      a.alpha_rad,         a.beta_rad,   a.airspeed_mps, a.mach, a.qbar_pa, e.geodetic.alt_m,
-      s.x[ContinuousState::kW], s.x[ContinuousState::kW + 1], s.x[ContinuousState::kW + 2]};
+  const double values[kDaveMlFlightInputs] = {a.alpha_rad,
+                                              a.beta_rad,
+                                              a.airspeed_mps,
+                                              a.mach,
+                                              a.qbar_pa,
+                                              e.geodetic.alt_m,
+                                              s.x[ContinuousState::kW],
+                                              s.x[ContinuousState::kW + 1],
+                                              s.x[ContinuousState::kW + 2]};
   for (int i = 0; i < kDaveMlFlightInputs; ++i) Set(v, part.flight[i], values[i]);
 }
 
@@ -39,9 +45,9 @@ void SetFlight(const DaveMlPart& part, const PlantEval& e, const ContinuousState
 
 const char* DaveMlFlightInputName(int input) {
   static constexpr const char* kNames[kDaveMlFlightInputs] = {
-      "angleOfAttack",        "angleOfSideslip",       "trueAirspeed",
-      "mach",                 "dynamicPressure",       "altitudeMSL",
-      "bodyAngularRate_Roll", "bodyAngularRate_Pitch", "bodyAngularRate_Yaw"};
+      "angleOfAttack",      "angleOfSideslip", "trueAirspeed",         "mach",
+      "dynamicPressure",    "altitudeMSL",     "bodyAngularRate_Roll", "bodyAngularRate_Pitch",
+      "bodyAngularRate_Yaw"};
   return kNames[input];
 }
 

@@ -28,15 +28,15 @@ struct DaveMlSignal {
 /// The flight-condition inputs the rocket gives any of its DAVE-ML files that declares them,
 /// by their AIAA S-119 standard names (DaveMlFlightInputName).
 enum class DaveMlFlightInput {
-  kAngleOfAttack,   ///< angleOfAttack: alpha
-  kAngleOfSideslip, ///< angleOfSideslip: beta
-  kTrueAirspeed,    ///< trueAirspeed
-  kMach,            ///< mach
-  kDynamicPressure, ///< dynamicPressure
-  kAltitudeMsl,     ///< altitudeMSL: geodetic altitude
-  kRollRate,        ///< bodyAngularRate_Roll: p (wrt inertial)
-  kPitchRate,       ///< bodyAngularRate_Pitch: q
-  kYawRate,         ///< bodyAngularRate_Yaw: r
+  kAngleOfAttack,    ///< angleOfAttack: alpha
+  kAngleOfSideslip,  ///< angleOfSideslip: beta
+  kTrueAirspeed,     ///< trueAirspeed
+  kMach,             ///< mach
+  kDynamicPressure,  ///< dynamicPressure
+  kAltitudeMsl,      ///< altitudeMSL: geodetic altitude
+  kRollRate,         ///< bodyAngularRate_Roll: p (wrt inertial)
+  kPitchRate,        ///< bodyAngularRate_Pitch: q
+  kYawRate,          ///< bodyAngularRate_Yaw: r
   kCount
 };
 inline constexpr int kDaveMlFlightInputs = static_cast<int>(DaveMlFlightInput::kCount);
@@ -60,9 +60,9 @@ inline constexpr int kDaveMlMaxVariables = 1024;
 struct DaveMlRocketParams {
   DaveMlPart aero, propulsion, inertia;
   struct Stage {
-    DaveMlSignal firing;         ///< propulsion input: 1 while this stage burns, else 0
-    DaveMlSignal fuel_used;      ///< inertia input: fuel burned from this stage, kg
-    DaveMlSignal fuel_fraction;  ///< inertia output: fraction of its fuel left (0: depleted)
+    DaveMlSignal firing;            ///< propulsion input: 1 while this stage burns, else 0
+    DaveMlSignal fuel_used;         ///< inertia input: fuel burned from this stage, kg
+    DaveMlSignal fuel_fraction;     ///< inertia output: fraction of its fuel left (0: depleted)
     double fuel_capacity_kg = 0.0;  ///< fuel used at which fuel_fraction reaches 0
     double fuel_flow_kgps = 0.0;    ///< massDot while it burns (depends on the flags only)
   };
@@ -75,7 +75,7 @@ struct DaveMlRocketParams {
   std::array<DaveMlSignal, 3> force_coef;   ///< body X, Y, Z; or lift, side force, drag
   std::array<DaveMlSignal, 3> moment_coef;  ///< roll, pitch, yaw
   std::array<DaveMlSignal, 3> thrust_force, thrust_moment;  ///< body axes, N and N m
-  DaveMlSignal mass_flow;                                     ///< massDot, kg/s
+  DaveMlSignal mass_flow;                                   ///< massDot, kg/s
   DaveMlSignal mass;
   std::array<DaveMlSignal, 3> moment_of_inertia;   ///< roll, pitch, yaw
   std::array<DaveMlSignal, 3> product_of_inertia;  ///< XY, YZ, ZX (positive integrals)
@@ -105,7 +105,7 @@ struct DaveMlRocketModel {
   struct Eval {
     Eigen::Matrix3d J_B_kgm2 = Eigen::Matrix3d::Identity();  ///< about the centre of mass
     Eigen::Vector3d r_cm_mrc_B_m = Eigen::Vector3d::Zero();  ///< centre of mass wrt the MRC
-    double thrust_n = 0.0;                                    ///< along body x
+    double thrust_n = 0.0;                                   ///< along body x
     double mass_flow_kgps = 0.0;
   };
 

@@ -43,9 +43,8 @@ struct RigidBodyModel {
   void Burnout(ContinuousState&, const VehicleCommands&) const {}
   double FuelExpendedKg(const ContinuousState&) const { return 0.0; }
   double FuelRemainingKg(const ContinuousState&, const VehicleCommands&) const { return 0.0; }
-  std::optional<vehicle::AirframeDerivatives> ControlDerivatives(const PlantEval&,
-                                                                 const PlantInputs&,
-                                                                 const vehicle::AirframeDerivatives*) const {
+  std::optional<vehicle::AirframeDerivatives> ControlDerivatives(
+      const PlantEval&, const PlantInputs&, const vehicle::AirframeDerivatives*) const {
     return std::nullopt;
   }
   VehicleTelemetry Telemetry(const PlantEval&, const ContinuousState&, const PlantInputs&) const {

@@ -53,7 +53,9 @@ concept VehicleModelType = requires(const M m, const ContinuousState& cs, Contin
   m.Burnout(s, c);
   { m.FuelExpendedKg(cs) } -> std::same_as<double>;
   { m.FuelRemainingKg(cs, c) } -> std::same_as<double>;
-  { m.ControlDerivatives(ce, u, held) } -> std::same_as<std::optional<vehicle::AirframeDerivatives>>;
+  {
+    m.ControlDerivatives(ce, u, held)
+    } -> std::same_as<std::optional<vehicle::AirframeDerivatives>>;
   { m.Telemetry(ce, cs, u) } -> std::same_as<VehicleTelemetry>;
   { m.StateParts() } -> std::same_as<std::span<const StatePart>>;
 };

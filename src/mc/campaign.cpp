@@ -3,20 +3,19 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <unistd.h>
-
 #include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <cstring>
-#include <exception>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
+#include <ctime>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,10 +30,10 @@
 #include "core/random.hpp"
 #include "mc/campaign_statistics.hpp"
 #include "mc/progress.hpp"
-#include "mc/statistics.hpp"
-#include "output/output_place.hpp"
 #include "mc/run_queue.hpp"
 #include "mc/shard.hpp"
+#include "mc/statistics.hpp"
+#include "output/output_place.hpp"
 #include "output/run_output.hpp"
 #include "runner/runner.hpp"
 
@@ -162,8 +161,8 @@ std::pair<int64_t, int64_t> AdoptExistingRows(const fs::path& file, const std::s
                                       found_header, header));
   }
   const std::vector<std::string>& columns = reader.columns();
-  const auto status = static_cast<std::size_t>(
-      std::find(columns.begin(), columns.end(), "status") - columns.begin());
+  const auto status = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), "status") -
+                                               columns.begin());
   constexpr std::size_t kFirstNumber = 5;  // after run, seed, status, reason, envelope_exceeded
   std::vector<std::string> row;
   int64_t rows = 0, not_completed = 0;
@@ -176,8 +175,9 @@ std::pair<int64_t, int64_t> AdoptExistingRows(const fs::path& file, const std::s
     const std::string seed = fmt::format("{}", runner::RunSeed(spec.master_seed, k));
     const auto bad_row = [&](const std::string& why) {
       throw core::InputError({file.string(), static_cast<int>(rows) + 2, 0, ""},
-                             why + "; --resume keeps only rows that are results (remove the "
-                                   "directory to start over)");
+                             why +
+                                 "; --resume keeps only rows that are results (remove the "
+                                 "directory to start over)");
     };
     if (row.size() != columns.size()) {
       bad_row(fmt::format("{} cells, expected {}", row.size(), columns.size()));
@@ -220,7 +220,9 @@ std::pair<int64_t, int64_t> AdoptExistingRows(const fs::path& file, const std::s
 nlohmann::json ShardJson(const CampaignSpec& spec) {
   if (!spec.shard) return nullptr;
   const RunRange r = ShardRuns(spec.runs, spec.shard);
-  return {{"index", spec.shard->index}, {"count", spec.shard->count}, {"first_run", r.begin},
+  return {{"index", spec.shard->index},
+          {"count", spec.shard->count},
+          {"first_run", r.begin},
           {"end_run", r.end}};
 }
 
@@ -230,8 +232,9 @@ void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
                        const std::string& fingerprint) {
   const auto unusable = [&](const std::string& why) {
     throw core::InputError({file.string(), 0, 0, ""},
-                           why + ": --resume cannot tell whether runs.csv belongs to this "
-                                 "campaign (remove the directory to start over)");
+                           why +
+                               ": --resume cannot tell whether runs.csv belongs to this "
+                               "campaign (remove the directory to start over)");
   };
   if (!fs::exists(file)) unusable("missing");
   nlohmann::json j;
@@ -304,9 +307,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   std::error_code mkdir_ec;
   fs::create_directories(dir, mkdir_ec);
   if (mkdir_ec) {
-    throw core::InputError({dir.string(), 0, 0, ""},
-                           fmt::format("cannot create the campaign directory: {}",
-                                       mkdir_ec.message()));
+    throw core::InputError(
+        {dir.string(), 0, 0, ""},
+        fmt::format("cannot create the campaign directory: {}", mkdir_ec.message()));
   }
   const CampaignLock campaign_lock(dir);
   if (!fs::exists(dir / output::kMarkerFile)) {
@@ -425,8 +428,8 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   } catch (const core::OutputError& e) {
     queue.Stop();
     for (auto& t : pool) t.join();
-    throw core::OutputError(fmt::format("{}; {}: free space and continue with --resume", e.what(),
-                                        on_disk()));
+    throw core::OutputError(
+        fmt::format("{}; {}: free space and continue with --resume", e.what(), on_disk()));
   } catch (...) {
     queue.Stop();
     for (auto& t : pool) t.join();
@@ -453,8 +456,8 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       std::rethrow_exception(write_error);
     } catch (const core::OutputError& e) {
       if (opt.show_progress) progress.Finish(written, failed);
-      throw core::OutputError(fmt::format("{}; {}: free space and continue with --resume",
-                                          e.what(), on_disk()));
+      throw core::OutputError(
+          fmt::format("{}; {}: free space and continue with --resume", e.what(), on_disk()));
     }
   }
   if (opt.show_progress) progress.Finish(written, failed);
@@ -470,8 +473,10 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   cj["wall_time_s"] = result.wall_time_s;
   cj["peak_rss_kib"] = output::PeakResidentKib();
   cj["ran_in_this_invocation"] = pending;
-  cj["writer"] = {{"rows", written - done}, {"cpu_s", ThreadCpuSeconds() - cpu0},
-                  {"write_s", write_s}, {"writes", writes}};
+  cj["writer"] = {{"rows", written - done},
+                  {"cpu_s", ThreadCpuSeconds() - cpu0},
+                  {"write_s", write_s},
+                  {"writes", writes}};
   cj["completed"] = result.statistics["completed"];
   cj["failed"] = result.statistics["failed"];
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");

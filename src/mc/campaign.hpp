@@ -51,8 +51,8 @@ struct CampaignOptions {
 
 struct CampaignResult {
   int64_t runs = 0;  ///< of this shard, with --shard
-  int64_t ran = 0;  ///< flown by this invocation (the others were in runs.csv)
-  int threads = 0;  ///< in all processes
+  int64_t ran = 0;   ///< flown by this invocation (the others were in runs.csv)
+  int threads = 0;   ///< in all processes
   double wall_time_s = 0.0;
   nlohmann::json statistics;
 };

@@ -64,7 +64,8 @@ void Progress::Draw(int64_t done, int64_t failed, bool final) {
     if (final) fmt::print(out_, "\n");
   } else {
     fmt::print(out_, "{}: {}/{} {}{}, {:.2f} {}/s, {} {}\n", command_, done, total_, unit_,
-               failed_text, rate, unit_, final ? "elapsed" : "ETA", Duration(final ? elapsed : eta));
+               failed_text, rate, unit_, final ? "elapsed" : "ETA",
+               Duration(final ? elapsed : eta));
   }
   std::fflush(out_);
 }

@@ -77,8 +77,8 @@ bool Within(const fs::path& inner, const fs::path& outer) {
 std::string Listed(std::vector<std::string> names) {
   std::sort(names.begin(), names.end());
   constexpr std::size_t kShown = 3;
-  std::string s = fmt::format("{}", fmt::join(names.begin(),
-                                              names.begin() + std::min(kShown, names.size()), ", "));
+  std::string s = fmt::format(
+      "{}", fmt::join(names.begin(), names.begin() + std::min(kShown, names.size()), ", "));
   if (names.size() > kShown) s += fmt::format(" and {} more", names.size() - kShown);
   return s;
 }
@@ -86,13 +86,22 @@ std::string Listed(std::vector<std::string> names) {
 }  // namespace
 
 const std::vector<std::string>& OwnedNames(ResultKind kind) {
-  static const std::vector<std::string> kRun = {
-      kMarkerFile,    "trajectory.csv", "summary.json", "scenario_effective.yaml",
-      "imported_scenario.yaml", "trajectory.png"};
-  static const std::vector<std::string> kCampaign = {
-      kMarkerFile,       ".rocket6.lock",          "runs.csv",          "statistics.json",
-      "campaign.json",   "scenario_effective.yaml", "imported_scenario.yaml", "traces",
-      "insertion_errors.png", "traces.png"};
+  static const std::vector<std::string> kRun = {kMarkerFile,
+                                                "trajectory.csv",
+                                                "summary.json",
+                                                "scenario_effective.yaml",
+                                                "imported_scenario.yaml",
+                                                "trajectory.png"};
+  static const std::vector<std::string> kCampaign = {kMarkerFile,
+                                                     ".rocket6.lock",
+                                                     "runs.csv",
+                                                     "statistics.json",
+                                                     "campaign.json",
+                                                     "scenario_effective.yaml",
+                                                     "imported_scenario.yaml",
+                                                     "traces",
+                                                     "insertion_errors.png",
+                                                     "traces.png"};
   return kind == ResultKind::kRun ? kRun : kCampaign;
 }
 
@@ -111,9 +120,7 @@ bool SamePath(const std::string& a, const std::string& b) {
 
 Place CheckResultDirectory(const std::string& dir, ResultKind kind,
                            const std::vector<std::string>& inputs, bool overwrite) {
-  const auto refuse = [&](const std::string& why) {
-    throw core::InputError({dir, 0, 0, ""}, why);
-  };
+  const auto refuse = [&](const std::string& why) { throw core::InputError({dir, 0, 0, ""}, why); };
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dir, ec);
   if (!fs::exists(st)) {
@@ -126,9 +133,10 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
     return Place::kNew;
   }
   if (!fs::is_directory(st)) {
-    refuse(fmt::format("is {}, not an output directory: refusing to replace it (use another "
-                       "--out)",
-                       KindOfFile(st.type())));
+    refuse(
+        fmt::format("is {}, not an output directory: refusing to replace it (use another "
+                    "--out)",
+                    KindOfFile(st.type())));
   }
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir, ec)) names.push_back(e.path().filename());
@@ -138,16 +146,15 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
     const fs::path in = Absolute(input);
     if (!overwrite && Within(in, here)) {
       refuse(fmt::format("{} the input {}: refusing to replace it (use another --out)",
-                         in.parent_path() == here ? "is the directory of" : "holds",
-                         input));
+                         in.parent_path() == here ? "is the directory of" : "holds", input));
     }
   }
   const std::vector<ResultKind> kinds = KindsOf(dir, names);
   const ResultKind other = kind == ResultKind::kRun ? ResultKind::kCampaign : ResultKind::kRun;
   if (std::find(kinds.begin(), kinds.end(), other) != kinds.end() &&
       std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
-    refuse(fmt::format("is {}, not {}: refusing to replace it (use another --out)",
-                       KindName(other), KindName(kind)));
+    refuse(fmt::format("is {}, not {}: refusing to replace it (use another --out)", KindName(other),
+                       KindName(kind)));
   }
   const bool marked = std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
   const std::vector<std::string>& owned = OwnedNames(kind);
@@ -161,15 +168,16 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
   if (names.empty()) return Place::kNew;
   if (foreign.empty()) return Place::kOurs;
   if (!overwrite) {
-    refuse(fmt::format("holds files rocket6 did not write ({}): refusing to replace them "
-                       "(use another --out{})",
-                       Listed(foreign),
-                       kind == ResultKind::kRun ? ", or --overwrite to write beside them" : ""));
+    refuse(fmt::format(
+        "holds files rocket6 did not write ({}): refusing to replace them "
+        "(use another --out{})",
+        Listed(foreign), kind == ResultKind::kRun ? ", or --overwrite to write beside them" : ""));
   }
   if (!clash.empty()) {
-    refuse(fmt::format("holds {}, which rocket6 did not write: even --overwrite never replaces "
-                       "a file of the user's",
-                       Listed(clash)));
+    refuse(
+        fmt::format("holds {}, which rocket6 did not write: even --overwrite never replaces "
+                    "a file of the user's",
+                    Listed(clash)));
   }
   return Place::kShared;
 }

@@ -76,9 +76,8 @@ void OutputDirectory::Commit() {
     for (const auto& f : files) {
       fs::rename(f, fs::path(final_dir_) / f.filename(), ec);
       if (ec) {
-        throw core::OutputError(fmt::format("cannot write {}: {}",
-                                             (fs::path(final_dir_) / f.filename()).string(),
-                                             ec.message()));
+        throw core::OutputError(fmt::format(
+            "cannot write {}: {}", (fs::path(final_dir_) / f.filename()).string(), ec.message()));
       }
     }
     fs::remove(staging_dir_, ec);

@@ -129,8 +129,7 @@ std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::stri
   return written;
 }
 
-Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder,
-           const std::atomic<bool>* cancel) {
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder, const std::atomic<bool>* cancel) {
   Flight f;
   f.run = std::make_unique<const scenario::LoadedScenario>(std::move(run));
   const auto t0 = std::chrono::steady_clock::now();

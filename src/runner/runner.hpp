@@ -138,7 +138,7 @@ struct RunDirectory {
   std::vector<std::string> inputs;  ///< files no output may replace (Loaded::inputs)
   bool overwrite = false;           ///< write beside the user's files (output_place.hpp)
   output::InterruptCleanup* interrupt = nullptr;  ///< removes the staging directory on a signal
-  sim::Recorder* also = nullptr;  ///< a second sink of the samples (may be null)
+  sim::Recorder* also = nullptr;                  ///< a second sink of the samples (may be null)
 };
 
 /// Checks that `out.dir` may receive the run (output::CheckResultDirectory), before anything

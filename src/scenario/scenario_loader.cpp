@@ -63,8 +63,8 @@ const core::Table1D& PhysicalTable(const TableSet& t, std::string_view name, Axi
     const TableRecord* rec = t.Find(name);
     throw core::InputError(
         {t.file(), rec->line, rec->column, fmt::format("tables.{}.values[{}]", name, i)},
-        fmt::format("{} at {} {} is not physical: expected {}", table.y()[i], x.name,
-                    table.x()[i], allowed.Describe()));
+        fmt::format("{} at {} {} is not physical: expected {}", table.y()[i], x.name, table.x()[i],
+                    allowed.Describe()));
   }
   return table;
 }
@@ -138,9 +138,9 @@ void ReadWind(MapReader r, env::WindParams& w, DataFiles& files) {
     const TableSet& t = files.Tables(r.ExistingFile("file"));
     // A factor on the deck's speeds, so that the wind can be dispersed (1: the deck's wind).
     const double speed_scale = r.Number("speed_scale", 1.0, Between(0.0, 10.0, "-"));
-    w.weather.speed_mps = Scaled(
-        PhysicalTable(t, "speed", {"alt_m", "m"}, "m/s", Between(0.0, kMaxWindMps, "m/s")),
-        speed_scale);
+    w.weather.speed_mps =
+        Scaled(PhysicalTable(t, "speed", {"alt_m", "m"}, "m/s", Between(0.0, kMaxWindMps, "m/s")),
+               speed_scale);
     const core::Table1D& dir = t.Require1D("direction", {"alt_m", "m"}, "deg");
     std::vector<double> dir_rad = dir.y();
     for (double& d : dir_rad) d *= kDegToRad;
@@ -163,8 +163,7 @@ void ReadAtmosphere(MapReader a, dynamics::PlantParams& p, DataFiles& files) {
     // A factor on the deck's density, so that it can be dispersed (1: the deck's density).
     const double density_scale = a.Number("density_scale", 1.0, Between(0.5, 2.0, "-"));
     p.table_atmosphere.density_kgpm3 =
-        Scaled(PhysicalTable(t, "density", {"alt_m", "m"}, "kg/m^3",
-                             Between(0.0, 100.0, "kg/m^3")),
+        Scaled(PhysicalTable(t, "density", {"alt_m", "m"}, "kg/m^3", Between(0.0, 100.0, "kg/m^3")),
                density_scale);
     // Zero is vacuum: the Wallops deck ends with density and pressure 0 at 50 km.
     p.table_atmosphere.pressure_pa =
@@ -920,8 +919,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadRun(top.Map("simulation"), s.run);
   // The smoothed wind is a first-order lag integrated with the step: a time constant below the
   // step makes the explicit integration diverge (1e14 m/s within a tenth of a second).
-  if (s.plant.wind.smoothing_time_s > 0.0 &&
-      s.plant.wind.smoothing_time_s < s.run.step.Seconds()) {
+  if (s.plant.wind.smoothing_time_s > 0.0 && s.plant.wind.smoothing_time_s < s.run.step.Seconds()) {
     const YAML::Node wind = root["wind"];
     throw core::InputError(
         ctx.Locate(wind.IsMap() ? wind["smoothing_time_s"] : wind, "wind.smoothing_time_s"),

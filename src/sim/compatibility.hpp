@@ -12,17 +12,18 @@ namespace rocket6::sim {
 
 /// One switch per restored behaviour; the comment names its deviation (docs/deviations.md).
 struct Compatibility {
-  bool autopilot_derivatives_at_alpha = false;  ///< 8: slopes at the current alpha, kept near the limit
-  bool aero_roll_angle_dangling_else = false;   ///< 5: phi' = 180 deg whenever alpha < 0
-  bool pitch_damping_rate_in_deg = false;       ///< 6: clmq times the rate in deg/s
-  bool yaw_gain_dnb = false;                    ///< 9: yaw gain k1 with dnb/V
-  bool rcs_original_trigger = false;            ///< 10: Schmitt trigger on the previous sample and trend
-  bool rcs_euler_angle_errors = false;          ///< 11: attitude hold on Euler-angle differences
-  bool air_data_lag_one_step = false;           ///< 36: airspeed one step old in alpha', Mach, q
-  bool us76_vacuum_above_84852_m = false;       ///< 3: no air above atmosphere76's last layer
-  bool ltg_series_integrals = false;            ///< 20: LTG's series thrust integrals, J's 2/3 = 0
-  bool ltg_cutoff_ten_steps = false;            ///< 22: cut-off when tgo < 10 steps, no freeze
-  bool ltg_oblique_range_to_go = false;         ///< 35: range to go along ud and uy as if orthogonal
+  bool autopilot_derivatives_at_alpha =
+      false;  ///< 8: slopes at the current alpha, kept near the limit
+  bool aero_roll_angle_dangling_else = false;  ///< 5: phi' = 180 deg whenever alpha < 0
+  bool pitch_damping_rate_in_deg = false;      ///< 6: clmq times the rate in deg/s
+  bool yaw_gain_dnb = false;                   ///< 9: yaw gain k1 with dnb/V
+  bool rcs_original_trigger = false;       ///< 10: Schmitt trigger on the previous sample and trend
+  bool rcs_euler_angle_errors = false;     ///< 11: attitude hold on Euler-angle differences
+  bool air_data_lag_one_step = false;      ///< 36: airspeed one step old in alpha', Mach, q
+  bool us76_vacuum_above_84852_m = false;  ///< 3: no air above atmosphere76's last layer
+  bool ltg_series_integrals = false;       ///< 20: LTG's series thrust integrals, J's 2/3 = 0
+  bool ltg_cutoff_ten_steps = false;       ///< 22: cut-off when tgo < 10 steps, no freeze
+  bool ltg_oblique_range_to_go = false;    ///< 35: range to go along ud and uy as if orthogonal
   bool operator==(const Compatibility&) const = default;
 };
 

@@ -119,7 +119,7 @@ struct Scenario {
   GuidanceParams guidance;
   NavigationParams navigation;
   TurbulenceParams turbulence;
-  EnvelopeLimits envelope;          ///< what the run is checked against (sim/envelope.hpp)
+  EnvelopeLimits envelope;  ///< what the run is checked against (sim/envelope.hpp)
   /// The original's behaviours restored (sim/compatibility.hpp); each is also in the parameters
   /// of the module it changes.
   Compatibility compatibility;

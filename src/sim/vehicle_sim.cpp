@@ -519,9 +519,9 @@ void VehicleSim::Step() {
   // floor, above the fastest departure ever flown (New Horizons, 16.26 km/s), keeps a
   // scenario with a weak or no gravity field (a test's) from counting as absurd.
   constexpr double kAbsurdSpeedFloorMps = 16.6e3;
-  const double v_escape_mps = std::max(
-      kAbsurdSpeedFloorMps,
-      std::sqrt(2.0 * scenario_.plant.earth.gm_m3ps2 / state_.r_BI_I().norm()));
+  const double v_escape_mps =
+      std::max(kAbsurdSpeedFloorMps,
+               std::sqrt(2.0 * scenario_.plant.earth.gm_m3ps2 / state_.r_BI_I().norm()));
   if (state_.v_BI_I().norm() > v_escape_mps) {
     Fail(last_good, fmt::format("|v_BI| {:.6g} m/s beyond the escape speed {:.6g} m/s",
                                 state_.v_BI_I().norm(), v_escape_mps));
@@ -562,9 +562,8 @@ void VehicleSim::Fail(const dynamics::ContinuousState& last_good, const std::str
       "state became {} at t = {:.6f} s ({}); last good state at t = {:.6f} s: alt {:.3f} "
       "m, |v_BI| {:.4f} m/s, body rates [{:.4g}, {:.4g}, {:.4g}] rad/s, fuel expended {:.3f} kg",
       absurd.empty() ? "non-finite" : "absurd", time_.Seconds(), absurd.empty() ? bad : absurd,
-      time_.Seconds() - scenario_.run.step.Seconds(), g.alt_m,
-      last_good.v_BI_I().norm(), w.x(), w.y(), w.z(),
-      dynamics::FuelExpendedKg(scenario_.plant.vehicle, last_good));
+      time_.Seconds() - scenario_.run.step.Seconds(), g.alt_m, last_good.v_BI_I().norm(), w.x(),
+      w.y(), w.z(), dynamics::FuelExpendedKg(scenario_.plant.vehicle, last_good));
   state_ = last_good;  // the outputs show the last finite state
   time_ = time_ - scenario_.run.step;
   events_.push_back({"failed", time_.Seconds()});

@@ -179,15 +179,17 @@ std::string CampaignRow(const SweepSpec& spec, int64_t k, const std::vector<std:
 std::string Fingerprint(const runner::Loaded& base, const SweepSpec& spec, uint64_t master_seed) {
   std::string text = scenario::EmitYaml(base.vehicles[0].scenario.nominal().effective);
   for (const auto& o : spec.source.overrides) text += "\n--set " + o;
-  for (const auto& a : spec.axes) text += fmt::format("\n--vary {}={}", a.key, fmt::join(a.values, ","));
+  for (const auto& a : spec.axes)
+    text += fmt::format("\n--vary {}={}", a.key, fmt::join(a.values, ","));
   text += fmt::format("\n--runs {} --seed {}", spec.runs, master_seed);
   return fmt::format("{:016x}", core::Fnv1a64(text));
 }
 
 [[noreturn]] void NotThisSweep(const fs::path& file, const std::string& why) {
   throw core::InputError({file.string(), 0, 0, ""},
-                         why + "; it belongs to another sweep (use another --out, or remove it "
-                               "to start over)");
+                         why +
+                             "; it belongs to another sweep (use another --out, or remove it "
+                             "to start over)");
 }
 
 // Checks the rows of an existing sweep.csv and drops a last line cut short by a kill.
@@ -207,16 +209,17 @@ int64_t AdoptExistingRows(const fs::path& file, const std::string& header, const
   }
   const auto rows = static_cast<int64_t>(table.rows.size());
   if (rows > static_cast<int64_t>(points.size())) {
-    NotThisSweep(file, fmt::format("it holds {} points, more than this sweep's {}", rows,
-                                   points.size()));
+    NotThisSweep(file,
+                 fmt::format("it holds {} points, more than this sweep's {}", rows, points.size()));
   }
   for (int64_t k = 0; k < rows; ++k) {
     const auto& row = table.rows[static_cast<std::size_t>(k)];
     const std::string expected = PointCells(spec, k, points[static_cast<std::size_t>(k)]);
     const std::size_t n = spec.axes.size() + 1;
-    std::vector<std::string> first(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(
-                                                                  std::min(n, row.size())));
-    if (row.size() != table.columns.size() || fmt::format("{}", fmt::join(first, ",")) != expected) {
+    std::vector<std::string> first(
+        row.begin(), row.begin() + static_cast<std::ptrdiff_t>(std::min(n, row.size())));
+    if (row.size() != table.columns.size() ||
+        fmt::format("{}", fmt::join(first, ",")) != expected) {
       NotThisSweep(file, fmt::format("line {} is not point {} ({})", k + 2, k, expected));
     }
   }
@@ -232,8 +235,9 @@ void CheckSweepJson(const fs::path& file, const std::string& fingerprint) {
     return;  // unreadable: the checks of sweep.csv itself still apply
   }
   if (j.value("fingerprint", fingerprint) != fingerprint) {
-    NotThisSweep(file, "its scenario, --set, --vary, --runs or --seed options differ from this "
-                       "one's");
+    NotThisSweep(file,
+                 "its scenario, --set, --vary, --runs or --seed options differ from this "
+                 "one's");
   }
 }
 
@@ -255,8 +259,8 @@ Axis ParseAxis(const std::string& option) {
     const char* end = range[2].data() + range[2].size();
     const auto [ptr, ec] = std::from_chars(range[2].data(), end, count);
     if (range[2].empty() || ec != std::errc() || ptr != end || count < 1 || count > kMaxCount) {
-      BadVary(option, fmt::format("COUNT '{}' is not a whole number in [1, {}]", range[2],
-                                  kMaxCount));
+      BadVary(option,
+              fmt::format("COUNT '{}' is not a whole number in [1, {}]", range[2], kMaxCount));
     }
     for (int64_t i = 0; i < count; ++i) {
       // Both ends exactly as written; the values between evenly spaced.
@@ -403,8 +407,8 @@ SweepResult RunSweep(const SweepOptions& opt) {
       c.show_progress = false;
       c.cancel = opt.cancel;
       mc::RunCampaign(c);
-      writer.Append(CampaignRow(spec, written, p,
-                                mc::ParseRunTable(ReadWholeFile(point_dir / "runs.csv"))));
+      writer.Append(
+          CampaignRow(spec, written, p, mc::ParseRunTable(ReadWholeFile(point_dir / "runs.csv"))));
       if (opt.show_progress) progress.Update(written + 1, 0);
     }
   } else {

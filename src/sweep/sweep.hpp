@@ -56,8 +56,8 @@ std::vector<std::string> SweepColumns(const SweepSpec& spec);
 struct SweepOptions {
   SweepSpec spec;
   std::string out_dir;
-  int threads = 0;     ///< 0: the hardware's concurrency
-  bool resume = false; ///< continue the sweep in out_dir
+  int threads = 0;      ///< 0: the hardware's concurrency
+  bool resume = false;  ///< continue the sweep in out_dir
   bool show_progress = false;
   /// As mc::CampaignOptions::cancel: the points finished in order are kept, then
   /// runner::Interrupted is thrown.

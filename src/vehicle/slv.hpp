@@ -83,7 +83,7 @@ struct SlvParams {
   double load_limit_g = 5.0;  ///< alimitx, structural
   ActuatorParams tvc;         ///< per nozzle axis
   double tvc_gain = 1.0;      ///< gtvc
-  SlvOriginalWays original;  ///< the original's ways restored; none by default
+  SlvOriginalWays original;   ///< the original's ways restored; none by default
 };
 
 /// Mass properties of the vehicle about its centre of mass, body axes.

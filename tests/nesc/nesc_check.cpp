@@ -17,8 +17,6 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -29,6 +27,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -372,9 +371,9 @@ ReferenceSim LoadReferenceSim(const fs::path& path) {
     if (column == nullptr && x != nullptr && y != nullptr && z != nullptr) {
       // A vector's magnitude from its three components.
       for (std::size_t i = 0; i < x->size(); ++i) {
-        sim.values[q].push_back(std::sqrt((*x)[i] * (*x)[i] + (*y)[i] * (*y)[i] +
-                                          (*z)[i] * (*z)[i]) *
-                                kQuantities[q].ref_scale);
+        sim.values[q].push_back(
+            std::sqrt((*x)[i] * (*x)[i] + (*y)[i] * (*y)[i] + (*z)[i] * (*z)[i]) *
+            kQuantities[q].ref_scale);
       }
       continue;
     }
@@ -483,11 +482,15 @@ std::optional<Options> ParseCommandLine(int argc, char** argv) {
   std::string event_tolerance;
   std::string until;
   const std::map<std::string, std::string*> targets = {
-      {"--thrust-events", &thrust_events}, {"--event-tolerance", &event_tolerance},
+      {"--thrust-events", &thrust_events},
+      {"--event-tolerance", &event_tolerance},
       {"--until", &until},
-      {"--rocket6", &options.rocket6}, {"--scenario", &options.scenario},
-      {"--refdir", &options.refdir},   {"--out", &options.out},
-      {"--report", &options.report},   {"--quantities", &quantities},
+      {"--rocket6", &options.rocket6},
+      {"--scenario", &options.scenario},
+      {"--refdir", &options.refdir},
+      {"--out", &options.out},
+      {"--report", &options.report},
+      {"--quantities", &quantities},
       {"--tolerances", &tolerances},
   };
   for (int i = 1; i < argc; ++i) {
@@ -509,9 +512,9 @@ std::optional<Options> ParseCommandLine(int argc, char** argv) {
     *target->second = value;
   }
   for (const auto& [name, target] : targets) {
-    const bool optional = name == "--report" || name == "--quantities" ||
-                          name == "--tolerances" || name == "--thrust-events" ||
-                          name == "--event-tolerance" || name == "--until";
+    const bool optional = name == "--report" || name == "--quantities" || name == "--tolerances" ||
+                          name == "--thrust-events" || name == "--event-tolerance" ||
+                          name == "--until";
     if (!optional && target->empty()) throw UsageError(fmt::format("{} is required", name));
   }
   options.quantities = ParseQuantities(quantities);
@@ -799,10 +802,10 @@ void CompareEvents(const Options& options, const fs::path& summary,
         result.failures.push_back(fmt::format("event {}: {} shows only {} thrust events", name,
                                               sim.name, sim.thrust_events.size()));
       } else if (std::abs(row.ours_s - row.reference_s) > options.event_tolerance_s) {
-        result.failures.push_back(fmt::format("event {}: ours at {:.4f} s, {} at {:.4f} s, more "
-                                              "than {} s apart",
-                                              name, row.ours_s, sim.name, row.reference_s,
-                                              options.event_tolerance_s));
+        result.failures.push_back(
+            fmt::format("event {}: ours at {:.4f} s, {} at {:.4f} s, more "
+                        "than {} s apart",
+                        name, row.ours_s, sim.name, row.reference_s, options.event_tolerance_s));
       }
       result.events.push_back(row);
     }
@@ -908,9 +911,9 @@ void WriteReport(const std::string& path, const Options& options, const CheckRes
   json += fmt::format("  \"failures\": [{}],\n", fmt::join(failures, ", "));
   std::vector<std::string> events;
   for (const auto& e : result.events) {
-    events.push_back(fmt::format("{{\"name\": {}, \"ours_s\": {}, \"reference_s\": {}, \"sim\": {}}}",
-                                 JsonString(e.name), JsonNumber(e.ours_s),
-                                 JsonNumber(e.reference_s), JsonString(e.sim)));
+    events.push_back(fmt::format(
+        "{{\"name\": {}, \"ours_s\": {}, \"reference_s\": {}, \"sim\": {}}}", JsonString(e.name),
+        JsonNumber(e.ours_s), JsonNumber(e.reference_s), JsonString(e.sim)));
   }
   json += fmt::format("  \"events\": [{}],\n", fmt::join(events, ", "));
   json += "  \"quantities\": {";

@@ -76,7 +76,7 @@ TEST(Compatibility, Us76OriginalTopHasNoAirAboveItsLastLayer) {
 // the dropped a1x (2/3) term: 14 % at tb / tau = 0.5 (docs/deviations.md 20).
 TEST(Compatibility, SeriesThrustIntegralsDropTwoThirdsInJ) {
   gnc::LtgParams p;
-  p.stages = {{3000.0, 100.0, 50.0}};  // tau 100 s, tb 50 s: x = 0.5
+  p.stages = {{3000.0, 100.0, 50.0}};          // tau 100 s, tb 50 s: x = 0.5
   const double vgo = -3000.0 * std::log(0.5);  // what the stage gives: tb = 50 s
   const gnc::ThrustIntegrals exact = gnc::ComputeThrustIntegrals(p, 0.0, 0.0, vgo);
   p.series_integrals = true;
@@ -121,8 +121,8 @@ TEST(Compatibility, SlopesAreKeptNearTheAlphaLimit) {
   EXPECT_EQ(near.cla_per_deg, 1.0);
   const double dclm =
       (stage.aero.clm0.Eval(air.mach, 21.0) - stage.aero.clm0.Eval(air.mach, 15.0)) / 6.0;
-  EXPECT_NEAR(near.cma_per_deg,
-              dclm - 1.0 * (stage.xcg_ref_m - mass.xcg_m) / slv.ref_length_m, 1e-12);
+  EXPECT_NEAR(near.cma_per_deg, dclm - 1.0 * (stage.xcg_ref_m - mass.xcg_m) / slv.ref_length_m,
+              1e-12);
   const auto beyond = at(21.0);  // both kept
   EXPECT_EQ(beyond.cla_per_deg, 1.0);
   EXPECT_EQ(beyond.cma_per_deg, -1.0);

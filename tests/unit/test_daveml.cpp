@@ -237,9 +237,9 @@ TEST(DaveMl, TablesAndOperatorsAgainstHandValues) {
     m.Evaluate(v);
     return v[*m.Find(out)];
   };
-  EXPECT_DOUBLE_EQ(at(15, "grid"), 15.5);  // between x = 10 and 20, y = 0.5
-  EXPECT_DOUBLE_EQ(at(-5, "grid"), 0.5);   // held at x = 0
-  EXPECT_DOUBLE_EQ(at(30, "grid"), 20.5);  // held at x = 20
+  EXPECT_DOUBLE_EQ(at(15, "grid"), 15.5);   // between x = 10 and 20, y = 0.5
+  EXPECT_DOUBLE_EQ(at(-5, "grid"), 0.5);    // held at x = 0
+  EXPECT_DOUBLE_EQ(at(30, "grid"), 20.5);   // held at x = 20
   EXPECT_DOUBLE_EQ(at(-5, "extra"), -4.5);  // extrapolated below
   EXPECT_DOUBLE_EQ(at(30, "extra"), 25.5);  // limited to max = 25, then extrapolated
   EXPECT_DOUBLE_EQ(at(15, "stair"), 10.5);  // floor: x = 10

@@ -204,8 +204,8 @@ TEST(NoAlloc, FullErrorInsertionAfterStartup) {
 // NESC case 17: the three DAVE-ML files evaluated four times a step, through both burns, the
 // coast and the staging, without an allocation.
 TEST(NoAlloc, DaveMlRocketAfterStartup) {
-  const CountResult r = CountAfterStartup(
-      ROCKET6_SOURCE_DIR "/scenarios/nesc/atmos_17_two_stage_rocket.yaml", 1.0);
+  const CountResult r =
+      CountAfterStartup(ROCKET6_SOURCE_DIR "/scenarios/nesc/atmos_17_two_stage_rocket.yaml", 1.0);
   EXPECT_DOUBLE_EQ(r.end_time_s, 200.0);
   EXPECT_EQ(r.allocations, 0) << "heap allocations over " << r.steps << " steps from 1 s to "
                               << r.end_time_s << " s; distinct call stacks:\n"
