@@ -206,7 +206,7 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
 
   std::mutex mu;
   std::condition_variable cv;
-  std::deque<int64_t> todo;
+  std::deque<int64_t> queued;
   std::vector<FinishedRun> outbox;
   int64_t in_flight = 0;
   bool no_more = false;
@@ -214,10 +214,10 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
   const auto worker = [&] {
     std::unique_lock lock(mu);
     while (true) {
-      cv.wait(lock, [&] { return stop || !todo.empty() || no_more; });
-      if (stop || todo.empty()) return;
-      const int64_t k = todo.front();
-      todo.pop_front();
+      cv.wait(lock, [&] { return stop || !queued.empty() || no_more; });
+      if (stop || queued.empty()) return;
+      const int64_t k = queued.front();
+      queued.pop_front();
       ++in_flight;
       lock.unlock();
       const std::string trace =
@@ -264,7 +264,7 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
         no_more = true;
         asked = 0;
       } else {
-        for (int64_t k = v[0]; k < v[1]; ++k) todo.push_back(k);
+        for (int64_t k = v[0]; k < v[1]; ++k) queued.push_back(k);
         asked -= v[1] - v[0];
       }
       cv.notify_all();
@@ -275,14 +275,14 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
     {
       std::lock_guard lock(mu);
       if (stop) break;
-      const int64_t held = static_cast<int64_t>(todo.size()) + in_flight + asked;
-      starving = todo.empty();
+      const int64_t held = static_cast<int64_t>(queued.size()) + in_flight + asked;
+      starving = queued.empty();
       if (!no_more) want = capacity - held;
       const bool ask = want >= (capacity + 1) / 2 || (starving && want > 0);
       if (!ask) want = 0;
       const auto now = std::chrono::steady_clock::now();
       if (!outbox.empty() &&
-          (ask || now - last_send > std::chrono::milliseconds(5) || (no_more && todo.empty()))) {
+          (ask || now - last_send > std::chrono::milliseconds(5) || (no_more && queued.empty()))) {
         rows.swap(outbox);
       }
     }
