@@ -33,36 +33,9 @@ constexpr int kExitRunFailed = 3;
 // run's target_not_reached (4) and envelope_exceeded (5): output::ExitStatusOf.
 constexpr int kExitSomeRunsNotCompleted = 6;  ///< mc: a run's status was not completed
 
-// A message as one line: a line break or other control character from the input (a quoted
-// key may hold one) is shown escaped, so that every error is exactly one line.
-std::string OneLine(std::string_view message) {
-  std::string out;
-  for (const char c : message) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u == '\n') {
-      out += "\\n";
-    } else if (u < 0x20 || u == 0x7F) {
-      out += fmt::format("\\x{:02x}", u);
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+using rocket6::runner::OneLine;
 
-// A whole number in [0, hi] given to a command-line option, refused like the same mistake in a
-// file: a sign, text after the digits or a number beyond hi (a seed beyond 64 bits) is an
-// error naming the option, never wrapped or clamped.
-uint64_t WholeNumber(const char* option, const std::string& text, uint64_t hi) {
-  uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || ptr != end || v > hi) {
-    throw rocket6::core::InputError({fmt::format("{} {}", option, text), 0, 0, ""},
-                                    fmt::format("expected a whole number in [0, {}]", hi));
-  }
-  return v;
-}
+using rocket6::runner::WholeNumber;
 
 struct RunOptions {
   std::string scenario;

@@ -25,33 +25,9 @@ namespace {
 constexpr int kExitInputError = 2;
 constexpr int kExitSomeRunsNotCompleted = 6;
 
-// A message as one line (as rocket6's): control characters shown escaped.
-std::string OneLine(std::string_view message) {
-  std::string out;
-  for (const char c : message) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u == '\n') {
-      out += "\\n";
-    } else if (u < 0x20 || u == 0x7F) {
-      out += fmt::format("\\x{:02x}", u);
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+using rocket6::runner::OneLine;
 
-// A whole number in [0, hi], as rocket6's --seed (CLI11 wraps a negative or too large one).
-uint64_t WholeNumber(const char* option, const std::string& text, uint64_t hi) {
-  uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || ptr != end || v > hi) {
-    throw rocket6::core::InputError({fmt::format("{} {}", option, text), 0, 0, ""},
-                                    fmt::format("expected a whole number in [0, {}]", hi));
-  }
-  return v;
-}
+using rocket6::runner::WholeNumber;
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -85,6 +86,17 @@ std::string OneLine(std::string_view message) {
     }
   }
   return out;
+}
+
+uint64_t WholeNumber(const char* option, const std::string& text, uint64_t hi) {
+  uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || v > hi) {
+    throw core::InputError({fmt::format("{} {}", option, text), 0, 0, ""},
+                           fmt::format("expected a whole number in [0, {}]", hi));
+  }
+  return v;
 }
 
 uint64_t RunSeed(uint64_t master_seed, int64_t index) {

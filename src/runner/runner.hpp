@@ -72,6 +72,11 @@ std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optio
 /// character from the input (a quoted key may hold one) shown escaped.
 std::string OneLine(std::string_view message);
 
+/// A whole number in [0, hi] given to a command-line option, refused like the same mistake in a
+/// file: a sign, text after the digits or a number beyond hi (a seed beyond 64 bits) throws
+/// core::InputError naming the option, never wrapped or clamped.
+uint64_t WholeNumber(const char* option, const std::string& text, uint64_t hi);
+
 /// Thrown by a flight or campaign whose cancel flag was set (a front end's Ctrl-C).
 class Interrupted : public std::runtime_error {
  public:
