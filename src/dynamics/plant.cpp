@@ -62,7 +62,8 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
       p.vehicle);
   SetRcsMoment(e, u.m_rcs_B_Nm);
   e.f_sp_B = e.loads.f_B_N / e.mass.mass_kg;
-  e.g_I = env::Gravitation(r_BI_I, p.earth);
+  e.g_I = p.gravity_original_north_sign ? env::GravitationOriginalNorthSign(r_BI_I, p.earth)
+                                        : env::Gravitation(r_BI_I, p.earth);
   return e;
 }
 

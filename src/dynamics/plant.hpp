@@ -24,6 +24,8 @@ struct PlantParams {
   AtmosphereModel atmosphere = AtmosphereModel::kUs76;
   /// US76 as the original's atmosphere76: no air from 84.852 km (docs/deviations.md 3).
   bool us76_original_top = false;
+  /// Gravity's J2 north component with the original's sign (docs/deviations.md 37).
+  bool gravity_original_north_sign = false;
   env::WeatherAtmosphereParams table_atmosphere;
   env::WindParams wind;
   VehicleModel vehicle;  ///< the vehicle model flown, with its parameters

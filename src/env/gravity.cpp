@@ -16,4 +16,14 @@ Eigen::Vector3d Gravitation(const Eigen::Vector3d& r, const frames::EarthParams&
   return {-mu_r3 * f_xy * r.x(), -mu_r3 * f_xy * r.y(), -mu_r3 * f_z * r.z()};
 }
 
+Eigen::Vector3d GravitationOriginalNorthSign(const Eigen::Vector3d& r,
+                                             const frames::EarthParams& earth) {
+  const Eigen::Vector3d g = Gravitation(r, earth);
+  // Split the field into its radial part and the rest, which lies along the meridian (the J2
+  // field has no east component), and reverse the rest.
+  const Eigen::Vector3d u_r = r.normalized();
+  const Eigen::Vector3d g_radial = g.dot(u_r) * u_r;
+  return g_radial - (g - g_radial);
+}
+
 }  // namespace rocket6::env

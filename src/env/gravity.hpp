@@ -13,4 +13,10 @@ namespace rocket6::env {
 ///   g_z = -GM z / |r|^3 * [1 + 1.5 J2 (a/|r|)^2 (3 - 5 z^2/|r|^2)].
 Eigen::Vector3d Gravitation(const Eigen::Vector3d& r, const frames::EarthParams& earth);
 
+/// The original's cad_grav84: the same J2 field with its north (along-meridian) component
+/// reversed, so that it points to the pole instead of the equator (its g1 = -3 sqrt5 C20 ...
+/// with C20 < 0; docs/deviations.md 37). The radial component is the J2 field's.
+Eigen::Vector3d GravitationOriginalNorthSign(const Eigen::Vector3d& r,
+                                             const frames::EarthParams& earth);
+
 }  // namespace rocket6::env

@@ -456,6 +456,7 @@ void ReadCompatibility(MapReader r, sim::Scenario& s) {
   s.guidance.original_cutoff = c.ltg_cutoff_ten_steps;
   if (c.ltg_cutoff_ten_steps) s.guidance.ltg.freeze_tgo_s = 0.0;
   s.plant.us76_original_top = c.us76_vacuum_above_84852_m;
+  s.plant.gravity_original_north_sign = c.gravity_j2_north_reversed;
   s.control.rcs_trigger.original_previous_sample = c.rcs_original_trigger;
   s.control.rcs_euler_angle_errors = c.rcs_euler_angle_errors;
   if (auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle)) {

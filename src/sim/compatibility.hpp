@@ -21,6 +21,7 @@ struct Compatibility {
   bool rcs_euler_angle_errors = false;     ///< 11: attitude hold on Euler-angle differences
   bool air_data_lag_one_step = false;      ///< 36: airspeed one step old in alpha', Mach, q
   bool us76_vacuum_above_84852_m = false;  ///< 3: no air above atmosphere76's last layer
+  bool gravity_j2_north_reversed = false;  ///< 37: J2's north component toward the pole
   bool ltg_series_integrals = false;       ///< 20: LTG's series thrust integrals, J's 2/3 = 0
   bool ltg_cutoff_ten_steps = false;       ///< 22: cut-off when tgo < 10 steps, no freeze
   bool ltg_oblique_range_to_go = false;    ///< 35: range to go along ud and uy as if orthogonal
@@ -45,6 +46,7 @@ inline constexpr std::array kCompatibilitySwitches = {
     CompatibilitySwitch{"rcs_euler_angle_errors", &Compatibility::rcs_euler_angle_errors, 11},
     CompatibilitySwitch{"air_data_lag_one_step", &Compatibility::air_data_lag_one_step, 36},
     CompatibilitySwitch{"us76_vacuum_above_84852_m", &Compatibility::us76_vacuum_above_84852_m, 3},
+    CompatibilitySwitch{"gravity_j2_north_reversed", &Compatibility::gravity_j2_north_reversed, 37},
     CompatibilitySwitch{"ltg_series_integrals", &Compatibility::ltg_series_integrals, 20},
     CompatibilitySwitch{"ltg_cutoff_ten_steps", &Compatibility::ltg_cutoff_ten_steps, 22},
     CompatibilitySwitch{"ltg_oblique_range_to_go", &Compatibility::ltg_oblique_range_to_go, 35},

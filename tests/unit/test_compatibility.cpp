@@ -8,6 +8,7 @@
 #include "core/constants.hpp"
 #include "dynamics/slv_model.hpp"
 #include "env/atmosphere_us76.hpp"
+#include "env/gravity.hpp"
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -69,6 +70,33 @@ TEST(Compatibility, Us76OriginalTopHasNoAirAboveItsLastLayer) {
   EXPECT_EQ(above.temperature_k, 186.946);
   EXPECT_NEAR(above.speed_of_sound_mps, std::sqrt(1.4 * 287.053 * 186.946), 1e-12);
   EXPECT_GT(env::Us76(90000.0).density_kgpm3, 0.0);  // rocket6's own US76 has air there
+}
+
+// The original's cad_grav84 written out (MODELS.md 10.1) in its geocentric north-east-down axes,
+// with C20 = -J2 / sqrt(5): g1 = -(GM/r^2) 3 sqrt5 C20 (a/r)^2 sin latc cos latc (north),
+// g2 = 0, g3 = (GM/r^2) (1 + 1.5 sqrt5 C20 (a/r)^2 (3 sin^2 latc - 1)) (down). Its north
+// component points to the pole, the J2 field's (rocket6's) to the equator: equal and opposite.
+TEST(Compatibility, GravityNorthSignIsTheOriginalsCadGrav84) {
+  const frames::EarthParams earth;
+  const double c20 = -earth.j2 / std::sqrt(5.0);
+  for (const double latc_deg : {-60.0, -20.0, 10.0, 34.5, 45.0, 80.0}) {
+    const double latc = latc_deg * kDegToRad, lon = 0.7, r = 6.5e6;
+    const Eigen::Vector3d u_r(std::cos(latc) * std::cos(lon), std::cos(latc) * std::sin(lon),
+                              std::sin(latc));
+    const Eigen::Vector3d u_north(-std::sin(latc) * std::cos(lon), -std::sin(latc) * std::sin(lon),
+                                  std::cos(latc));
+    const double mu_r2 = earth.gm_m3ps2 / (r * r);
+    const double a_r2 = std::pow(earth.semi_major_axis_m / r, 2);
+    const double g1 = -mu_r2 * 3.0 * std::sqrt(5.0) * c20 * a_r2 * std::sin(latc) * std::cos(latc);
+    const double g3 =
+        mu_r2 * (1.0 + 1.5 * std::sqrt(5.0) * c20 * a_r2 * (3.0 * std::pow(std::sin(latc), 2) - 1));
+    const Eigen::Vector3d original = g1 * u_north - g3 * u_r;
+    const Eigen::Vector3d got = env::GravitationOriginalNorthSign(r * u_r, earth);
+    EXPECT_LT((got - original).norm(), 1e-12 * mu_r2) << latc_deg;
+    const Eigen::Vector3d ours = env::Gravitation(r * u_r, earth);
+    EXPECT_NEAR(ours.dot(u_north), -g1, 1e-12 * mu_r2) << latc_deg;
+    EXPECT_NEAR(ours.dot(u_r), -g3, 1e-12 * mu_r2) << latc_deg;
+  }
 }
 
 // The original's series integrals against the exact ones (which match quadrature,
