@@ -131,7 +131,7 @@ target_link_libraries(rocket6_cadac PUBLIC rocket6_scenario)
 
 add_library(rocket6_output src/output/run_output.cpp src/output/output_place.cpp
                            src/output/run_record.cpp
-                           src/output/fields.cpp src/output/plot.cpp)
+                           src/output/fields.cpp src/output/plot.cpp src/output/export.cpp)
 target_link_libraries(rocket6_output PUBLIC rocket6_scenario nlohmann_json::nlohmann_json
                                             Threads::Threads)
 
@@ -143,7 +143,7 @@ target_link_libraries(rocket6_runner PUBLIC rocket6_cadac rocket6_output)
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
 add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistics.cpp
                       src/mc/progress.cpp src/mc/run_queue.cpp src/mc/shard.cpp
-                      src/mc/campaign_statistics.cpp src/mc/column_spill.cpp)
+                      src/mc/campaign_statistics.cpp src/mc/column_spill.cpp src/mc/replay.cpp)
 target_link_libraries(rocket6_mc PUBLIC rocket6_runner Threads::Threads)
 
 # Trade studies: a scenario over a grid of key values (sweep.csv), above the campaigns.

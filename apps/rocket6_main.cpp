@@ -1,5 +1,6 @@
 // rocket6 command line: the application's edge, where errors become messages and exit codes.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <malloc.h>
 #include <pthread.h>
 
@@ -21,6 +22,8 @@
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "mc/campaign.hpp"
+#include "mc/replay.hpp"
+#include "output/export.hpp"
 #include "output/plot.hpp"
 #include "runner/report.hpp"
 #include "runner/runner.hpp"
@@ -48,6 +51,7 @@ struct RunOptions {
   std::string physics = "original";  ///< a CADAC deck's: the original's or rocket6's
   bool overwrite = false;            ///< write beside the user's files in --out
   rocket6::output::InterruptCleanup* interrupt = nullptr;
+  std::string program = "rocket6";  ///< argv[0], for the command that resumes a deck's campaign
 };
 
 struct McOptions {
@@ -62,7 +66,8 @@ struct McOptions {
   bool quiet = false;
   std::string physics = "original";  ///< a CADAC deck's: the original's or rocket6's
   rocket6::output::InterruptCleanup* interrupt = nullptr;
-  std::string shard;  ///< "I/N": only shard I of N (mc::ShardRuns)
+  std::string shard;                ///< "I/N": only shard I of N (mc::ShardRuns)
+  std::string program = "rocket6";  ///< argv[0], for the command that resumes
 };
 
 // The clean-up of an interrupted run or campaign (output::InterruptCleanup), and the thread
@@ -129,9 +134,17 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
   c.inputs = loaded.inputs;
   c.interrupt = opt.interrupt;
   c.spec.translation = loaded.vehicles[0].translation;
+  if (loaded.is_deck) c.spec.physics = opt.physics;
+  c.program = opt.program;
   if (!opt.shard.empty()) c.spec.shard = rocket6::mc::ParseShard(opt.shard, opt.runs);
   const rocket6::mc::CampaignResult r = rocket6::mc::RunCampaign(c);
   if (!opt.quiet) rocket6::mc::PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
+  // Plots drawn earlier (of an interrupted campaign, or before --resume) are redrawn.
+  if (std::filesystem::exists(std::filesystem::path(c.out_dir) / "insertion_errors.png")) {
+    std::fflush(stdout);
+    const char* env = std::getenv("ROCKET6_PLOT_SCRIPT");
+    rocket6::output::Plot(c.out_dir, env != nullptr ? env : ROCKET6_PLOT_SCRIPT);
+  }
   const auto not_completed = r.statistics["failed"].get<int64_t>();
   if (not_completed > 0) {
     fmt::print(stderr, "rocket6 mc: {} of {} runs did not complete (statistics.json by_status)\n",
@@ -162,7 +175,16 @@ int Run(const RunOptions& opt) {
     mc.quiet = opt.quiet;
     mc.physics = opt.physics;
     mc.interrupt = opt.interrupt;
+    mc.program = opt.program;
     return Campaign(mc, loaded);
+  }
+  if (replay) {
+    fmt::print(stderr,
+               "rocket6: warning: {} flies the campaign's run only if the campaign flew this "
+               "scenario, unchanged, with the same --set, --step and --integrator options, "
+               "which cannot be checked here: 'rocket6 replay CAMPAIGN_DIR K' flies run K "
+               "with the campaign's own settings and checks it against its runs.csv\n",
+               opt.mc_run ? fmt::format("--mc-run {}", *opt.mc_run) : std::string("--seed"));
   }
   // Without --mc-run and --seed, the dispersed values take their means.
   const std::optional<uint64_t> run_seed =
@@ -180,6 +202,7 @@ int Run(const RunOptions& opt) {
     out.inputs = loaded.inputs;
     out.overwrite = opt.overwrite;
     out.interrupt = opt.interrupt;
+    out.show_progress = !opt.quiet;
     rocket6::runner::CheckRunDirectory(out);
   }
   int status = 0;
@@ -276,10 +299,77 @@ int ConvertDeck(rocket6::cadac::DeckKind kind, const ConvertOptions& opt) {
   return 0;
 }
 
+struct PlotOptions {
+  std::vector<std::string> dirs;
+  std::string columns;  ///< "a,b,c": these columns of each run, overlaid
+  std::string out;      ///< the --columns figure (default FIRST_DIR/columns.png)
+  bool overwrite = false;
+};
+
 // plot: tools/rocket6_plot.py, or the script ROCKET6_PLOT_SCRIPT names.
-int Plot(const std::string& dir) {
+int Plot(const PlotOptions& opt) {
   const char* env = std::getenv("ROCKET6_PLOT_SCRIPT");
-  return rocket6::output::Plot(dir, env != nullptr ? env : ROCKET6_PLOT_SCRIPT);
+  const std::string script = env != nullptr ? env : ROCKET6_PLOT_SCRIPT;
+  if (opt.columns.empty()) {
+    if (opt.dirs.size() != 1 || !opt.out.empty()) {
+      throw rocket6::core::InputError({"plot", 0, 0, ""},
+                                      "several directories and --out go with --columns");
+    }
+    return rocket6::output::Plot(opt.dirs[0], script);
+  }
+  std::vector<std::string> args = opt.dirs;
+  args.insert(args.end(), {"--columns", opt.columns});
+  if (!opt.out.empty()) {
+    // The figure goes where it was asked for, never over a file it did not draw.
+    if (std::filesystem::exists(opt.out) && !opt.overwrite) {
+      throw rocket6::core::InputError(
+          {opt.out, 0, 0, ""}, "exists: refusing to replace it (another --out, or --overwrite)");
+    }
+    args.insert(args.end(), {"--out", opt.out});
+  }
+  return rocket6::output::PlotWith(args, script);
+}
+
+struct ReplayCliOptions {
+  std::string campaign_dir;
+  std::string run_text;
+  std::string out_dir;
+  bool overwrite = false;
+  bool quiet = false;
+};
+
+// replay: run K of a campaign with the campaign's own settings, checked against runs.csv.
+int Replay(const ReplayCliOptions& opt, rocket6::output::InterruptCleanup* interrupt) {
+  rocket6::mc::ReplayOptions o;
+  o.campaign_dir = opt.campaign_dir;
+  o.run = static_cast<int64_t>(
+      WholeNumber("replay K", opt.run_text, rocket6::runner::kMaxCampaignRuns - 1));
+  o.out_dir = opt.out_dir;
+  o.overwrite = opt.overwrite;
+  o.base = SourceOf("", {}, false);
+  o.interrupt = interrupt;
+  const rocket6::mc::ReplayResult r = rocket6::mc::ReplayCampaignRun(o);
+  if (!opt.quiet) rocket6::runner::PrintRunSummary(stdout, r.flight, r.out_dir);
+  std::fflush(stdout);
+  if (!r.campaign_row) {
+    fmt::print(stderr,
+               "rocket6 replay: run {} is not in {}/runs.csv yet (an interrupted campaign): "
+               "nothing to compare\n",
+               o.run, opt.campaign_dir);
+  } else if (!r.differing.empty()) {
+    fmt::print(stderr, "rocket6 replay: run {} differs from its row in {}/runs.csv in {}\n", o.run,
+               opt.campaign_dir, fmt::join(r.differing, ", "));
+    return 1;
+  } else {
+    fmt::print("rocket6 replay: run {} of {} matches its runs.csv row bit for bit\n", o.run,
+               opt.campaign_dir);
+  }
+  return rocket6::output::ExitStatusOf(r.flight.record.outcome);
+}
+
+int Export(const rocket6::output::ExportOptions& o) {
+  for (const auto& f : rocket6::output::ExportRun(o)) fmt::print("rocket6: wrote {}\n", f);
+  return 0;
 }
 
 }  // namespace
@@ -446,15 +536,53 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"rk4", "heun"}));
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress and no summary");
 
-  std::string plot_dir;
+  PlotOptions plot;
   CLI::App* plot_cmd = app.add_subcommand(
       "plot",
       "Draw the trajectory traces of a run directory into RUN_DIR/trajectory.png; of a "
       "campaign directory ('rocket6 mc'), the insertion scatter with its 50 % error ellipse and "
       "the flight path angle histogram into DIR/insertion_errors.png and the first runs' traces "
-      "into DIR/traces.png (matplotlib, via /usr/bin/python3).");
-  plot_cmd->add_option("run_dir", plot_dir, "Output directory of 'rocket6 run' or 'rocket6 mc'")
+      "into DIR/traces.png; with --columns, those columns of one or more runs, overlaid "
+      "(matplotlib, via /usr/bin/python3; docs/visualisation.md).");
+  plot_cmd
+      ->add_option("run_dir", plot.dirs,
+                   "Output directory of 'rocket6 run' or 'rocket6 mc' "
+                   "(several with --columns)")
       ->required();
+  plot_cmd->add_option("--columns,-c", plot.columns,
+                       "Comma-separated trajectory.csv columns, one panel each against time_s, "
+                       "every RUN_DIR overlaid (written to FIRST_RUN_DIR/columns.png)");
+  plot_cmd->add_option("--out,-o", plot.out, "The --columns figure's file (PNG)");
+  plot_cmd->add_flag("--overwrite", plot.overwrite, "Replace an existing --out file");
+
+  ReplayCliOptions replay;
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay",
+      "Fly run K of a Monte Carlo campaign again, alone, with the campaign's own scenario and "
+      "settings (campaign.json: overrides, --step, --integrator, physics, master seed), write "
+      "its full outputs as 'rocket6 run' does, and check its result against the campaign's "
+      "runs.csv row (exit 1 if it differs).");
+  replay_cmd->add_option("campaign_dir", replay.campaign_dir, "Directory of 'rocket6 mc'")
+      ->required();
+  replay_cmd->add_option("run", replay.run_text, "The run's index K")->required();
+  replay_cmd->add_option("--out,-o", replay.out_dir,
+                         "Output directory (default out/<campaign directory name>_run<K>), as "
+                         "for run");
+  replay_cmd->add_flag("--overwrite", replay.overwrite, "As for run");
+  replay_cmd->add_flag("--quiet,-q", replay.quiet, "Print only the comparison");
+
+  rocket6::output::ExportOptions exp;
+  CLI::App* export_cmd = app.add_subcommand(
+      "export",
+      "Export a run's trajectory for visualisation: --kml writes RUN_DIR/trajectory.kml (Google "
+      "Earth: the path extruded to the ground, a placemark per event), --czml writes "
+      "RUN_DIR/trajectory.czml (Cesium: position and attitude over time); docs/visualisation.md.");
+  export_cmd->add_option("run_dir", exp.run_dir, "Output directory of 'rocket6 run'")->required();
+  export_cmd->add_flag("--kml", exp.kml, "Write trajectory.kml");
+  export_cmd->add_flag("--czml", exp.czml, "Write trajectory.czml");
+  export_cmd->add_flag("--overwrite", exp.overwrite,
+                       "Write into a run directory that also holds the user's files (a file of "
+                       "an export's name rocket6 did not write is still refused)");
 
   try {
     app.parse(argc, argv);
@@ -491,7 +619,8 @@ int main(int argc, char** argv) {
       run.mc_run = static_cast<int64_t>(
           WholeNumber("--mc-run", *run_mc_run_text, rocket6::runner::kMaxCampaignRuns - 1));
     }
-    if (*run_cmd || *mc_cmd) HandleInterrupts(&interrupts);
+    if (*run_cmd || *mc_cmd || *replay_cmd) HandleInterrupts(&interrupts);
+    run.program = mc.program = argv[0];
     run.interrupt = &interrupts;
     mc.interrupt = &interrupts;
     if (*run_cmd) {
@@ -516,7 +645,9 @@ int main(int argc, char** argv) {
     if (*import_cmd) return ImportCadac(import);
     if (*aero_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kSlvAero, aero);
     if (*weather_cmd) return ConvertDeck(rocket6::cadac::DeckKind::kWallopsWeather, weather);
-    if (*plot_cmd) return Plot(plot_dir);
+    if (*plot_cmd) return Plot(plot);
+    if (*replay_cmd) return Replay(replay, &interrupts);
+    if (*export_cmd) return Export(exp);
   } catch (const rocket6::core::InputError& e) {
     fmt::print(stderr, "rocket6: error: {}\n", OneLine(e.what()));
     return kExitInputError;

@@ -34,6 +34,7 @@
 #include "mc/shard.hpp"
 #include "mc/statistics.hpp"
 #include "output/output_place.hpp"
+#include "output/plot.hpp"
 #include "output/run_output.hpp"
 #include "runner/runner.hpp"
 
@@ -127,14 +128,6 @@ class CampaignLock {
  private:
   int fd_ = -1;
 };
-
-// Hash of what a campaign flies (the effective mean configuration and the overrides), kept in
-// campaign.json so that --resume refuses a scenario changed in between.
-std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal, const CampaignSpec& spec) {
-  std::string text = scenario::EmitYaml(nominal.effective);
-  for (const auto& o : spec.overrides) text += "\n--set " + o;
-  return fmt::format("{:016x}", core::Fnv1a64(text));
-}
 
 [[noreturn]] void NotThisCampaign(const fs::path& file, const std::string& why) {
   throw core::InputError({file.string(), 0, 0, ""},
@@ -264,7 +257,10 @@ nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& finge
   nlohmann::json j;
   j["scenario"] = opt.spec.scenario_file;
   j["scenario_name"] = scenario_name;
+  j["scenario_path"] = fs::absolute(opt.spec.scenario_file).lexically_normal().string();
   j["overrides"] = opt.spec.overrides;
+  if (!opt.spec.physics.empty()) j["physics"] = opt.spec.physics;
+  j["resume_command"] = ResumeCommand(opt);
   j["scenario_fingerprint"] = fingerprint;
   j["master_seed"] = opt.spec.master_seed;
   j["runs"] = opt.spec.runs;
@@ -288,6 +284,25 @@ std::string TraceFile(const fs::path& dir, int64_t k) {
 
 }  // namespace
 
+std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal,
+                                const std::vector<std::string>& overrides) {
+  std::string text = scenario::EmitYaml(nominal.effective);
+  for (const auto& o : overrides) text += "\n--set " + o;
+  return fmt::format("{:016x}", core::Fnv1a64(text));
+}
+
+std::string ResumeCommand(const CampaignOptions& opt) {
+  using output::ShellQuote;
+  const CampaignSpec& spec = opt.spec;
+  std::string c = fmt::format("{} mc {} --runs {} --seed {} --out {} --traces {}",
+                              ShellQuote(opt.program), ShellQuote(spec.scenario_file), spec.runs,
+                              spec.master_seed, ShellQuote(opt.out_dir), opt.trace_runs);
+  if (spec.physics == "rocket6") c += " --physics rocket6";
+  if (spec.shard) c += fmt::format(" --shard {}/{}", spec.shard->index, spec.shard->count);
+  for (const auto& o : spec.overrides) c += " --set " + ShellQuote(o);
+  return c + " --resume";
+}
+
 CampaignResult RunCampaign(const CampaignOptions& opt) {
   const CampaignSpec& spec = opt.spec;
   const auto t0 = std::chrono::steady_clock::now();
@@ -298,7 +313,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   std::vector<std::string> keys;
   for (const auto& d : nominal.dispersed) keys.push_back(d.key);
   const std::string header = RunTableHeader(keys);
-  const std::string fingerprint = ScenarioFingerprint(nominal, spec);
+  const std::string fingerprint = ScenarioFingerprint(nominal, spec.overrides);
 
   const fs::path dir(opt.out_dir);
   const fs::path runs_csv = dir / "runs.csv";
@@ -333,7 +348,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
   if (opt.interrupt != nullptr) {
     // Interrupted, the campaign leaves its complete rows (each on disk) and no partial trace.
-    opt.interrupt->SetReport([dir, runs_csv, runs = range.size()] {
+    opt.interrupt->SetReport([dir, runs_csv, runs = range.size(), resume = ResumeCommand(opt)] {
       std::error_code ec;
       for (const auto& e : fs::directory_iterator(dir / "traces", ec)) {
         if (e.path().extension() == ".partial") fs::remove(e.path(), ec);
@@ -341,9 +356,9 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
       int64_t lines = 0;
       std::ifstream in(runs_csv, std::ios::binary);
       for (std::string line; std::getline(in, line) && !in.eof();) ++lines;
-      return std::vector<std::string>{fmt::format(
-          "{} holds {} of {} runs; continue the campaign with the same command and --resume",
-          runs_csv.string(), std::max<int64_t>(0, lines - 1), runs)};
+      return std::vector<std::string>{
+          fmt::format("{} holds {} of {} runs; continue the campaign with: {}", runs_csv.string(),
+                      std::max<int64_t>(0, lines - 1), runs, resume)};
     });
   }
 

@@ -30,6 +30,9 @@ struct CampaignSpec {
   uint64_t master_seed = 1;
   int64_t runs = 0;
   std::optional<Shard> shard;  ///< fly only this shard's runs (mc::ShardRuns)
+  /// A deck's --physics ("original" or "rocket6"), for campaign.json and replay; empty for a
+  /// YAML scenario.
+  std::string physics;
 };
 
 struct CampaignOptions {
@@ -47,7 +50,17 @@ struct CampaignOptions {
   /// order are written (the campaign resumes from them), and RunCampaign throws
   /// runner::Interrupted.
   const std::atomic<bool>* cancel = nullptr;
+  std::string program = "rocket6";  ///< the command that resumes it (argv[0])
 };
+
+/// The command that continues this campaign (rocket6 mc ... --resume), every setting spelled
+/// out; printed when the campaign is interrupted and kept in campaign.json.
+std::string ResumeCommand(const CampaignOptions& options);
+
+/// Hash of what a campaign flies (the effective mean configuration and the overrides), kept
+/// in campaign.json: --resume and replay refuse a scenario changed since.
+std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal,
+                                const std::vector<std::string>& overrides);
 
 struct CampaignResult {
   int64_t runs = 0;  ///< of this shard, with --shard

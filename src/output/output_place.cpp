@@ -91,7 +91,10 @@ const std::vector<std::string>& OwnedNames(ResultKind kind) {
                                                 "summary.json",
                                                 "scenario_effective.yaml",
                                                 "imported_scenario.yaml",
-                                                "trajectory.png"};
+                                                "trajectory.png",
+                                                "columns.png",
+                                                "trajectory.kml",
+                                                "trajectory.czml"};
   static const std::vector<std::string> kCampaign = {kMarkerFile,
                                                      ".rocket6.lock",
                                                      "runs.csv",

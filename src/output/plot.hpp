@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace rocket6::output {
 
@@ -10,5 +11,11 @@ namespace rocket6::output {
 /// Returns the script's exit status (1 when it could not be run or is missing, with a
 /// message on stderr).
 int Plot(const std::string& dir, const std::string& script);
+
+/// Runs `script` with `args` (RUN_DIR..., options) as Plot does.
+int PlotWith(const std::vector<std::string>& args, const std::string& script);
+
+/// `s` as one word of the POSIX shell: as it is when it needs no quotes, else in single quotes.
+std::string ShellQuote(const std::string& s);
 
 }  // namespace rocket6::output

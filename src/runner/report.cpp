@@ -57,3 +57,31 @@ void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& di
 }
 
 }  // namespace rocket6::runner
+
+namespace rocket6::runner {
+
+RunProgress::RunProgress(std::FILE* out, double end_time_s)
+    : out_(out), end_time_s_(end_time_s), start_(std::chrono::steady_clock::now()) {}
+
+void RunProgress::Update(const sim::VehicleSim& sim) {
+  const auto now = std::chrono::steady_clock::now();
+  const double wall_s = std::chrono::duration<double>(now - start_).count();
+  if (wall_s < 0.5 || now - last_draw_ < std::chrono::milliseconds(200)) return;
+  last_draw_ = now;
+  drawn_ = true;
+  const double t = sim.time().Seconds();
+  // The run ends at its end time at the latest (cut-off or impact come earlier).
+  fmt::print(out_,
+             "\r\x1b[Krocket6 run: t = {:.1f} s of at most {:.0f} s ({:.0f} %), stage {}, {:.1f} s",
+             t, end_time_s_, end_time_s_ > 0 ? 100.0 * t / end_time_s_ : 0.0, sim.mode().stage + 1,
+             wall_s);
+  std::fflush(out_);
+}
+
+void RunProgress::Finish() {
+  if (!drawn_) return;
+  fmt::print(out_, "\r\x1b[K");
+  std::fflush(out_);
+}
+
+}  // namespace rocket6::runner

@@ -1,6 +1,7 @@
 #include "runner/runner.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <charconv>
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "output/run_output.hpp"
+#include "runner/report.hpp"
 
 namespace rocket6::runner {
 namespace fs = std::filesystem;
@@ -141,16 +143,18 @@ std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::stri
   return written;
 }
 
-Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder, const std::atomic<bool>* cancel) {
+Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder, const std::atomic<bool>* cancel,
+           const FlightProgress& progress) {
   Flight f;
   f.run = std::make_unique<const scenario::LoadedScenario>(std::move(run));
   const auto t0 = std::chrono::steady_clock::now();
   f.sim = std::make_unique<sim::VehicleSim>(f.run->scenario, recorder);
-  if (cancel != nullptr) {
+  if (cancel != nullptr || progress) {
     // Looked at every 1000 steps (a few milliseconds); RunToEnd then records the end.
     while (!f.sim->Done()) {
       for (int i = 0; i < 1000 && !f.sim->Done(); ++i) f.sim->Step();
-      if (cancel->load(std::memory_order_relaxed)) throw Interrupted();
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw Interrupted();
+      if (progress) progress(*f.sim);
     }
   }
   f.sim->RunToEnd();
@@ -258,7 +262,15 @@ Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
       std::launch::async, [&effective_tree] { return scenario::EmitYaml(effective_tree); });
   std::optional<TeeRecorder> tee;
   if (out.also != nullptr) tee.emplace(writer, *out.also);
-  Flight f = Fly(std::move(run), tee ? static_cast<sim::Recorder*>(&*tee) : &writer, cancel);
+  std::optional<RunProgress> shown;
+  if (out.show_progress && ::isatty(STDERR_FILENO) != 0) {
+    shown.emplace(stderr, run.scenario.run.end_time.Seconds());
+  }
+  FlightProgress progress;
+  if (shown) progress = [&shown](const sim::VehicleSim& s) { shown->Update(s); };
+  Flight f =
+      Fly(std::move(run), tee ? static_cast<sim::Recorder*>(&*tee) : &writer, cancel, progress);
+  if (shown) shown->Finish();
   writer.Close();
   config::WriteTextFile(dir.File("summary.json"), RunSummary(f, out).dump(2) + "\n");
   config::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());

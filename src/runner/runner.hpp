@@ -110,11 +110,14 @@ struct Flight {
   output::RunRecord record;  ///< its outcome (seed and draws included)
 };
 
+/// Called every 1000 steps of a flight with its simulation (a progress display).
+using FlightProgress = std::function<void(const sim::VehicleSim&)>;
+
 /// Flies a sampled run to its end; every recorded sample goes to `recorder` (may be null).
 /// When `cancel` (may be null) becomes true, the flight stops within 1000 steps and throws
-/// Interrupted.
+/// Interrupted. `progress` (may be empty) is called every 1000 steps; neither changes the run.
 Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder,
-           const std::atomic<bool>* cancel = nullptr);
+           const std::atomic<bool>* cancel = nullptr, const FlightProgress& progress = {});
 
 /// Keeps every recorded sample in memory (a sink for in-process front ends).
 class MemoryRecorder : public sim::Recorder {
@@ -144,6 +147,8 @@ struct RunDirectory {
   bool overwrite = false;           ///< write beside the user's files (output_place.hpp)
   output::InterruptCleanup* interrupt = nullptr;  ///< removes the staging directory on a signal
   sim::Recorder* also = nullptr;                  ///< a second sink of the samples (may be null)
+  /// Draw the flight's progress on stderr when it is a terminal (runner::RunProgress).
+  bool show_progress = false;
 };
 
 /// Checks that `out.dir` may receive the run (output::CheckResultDirectory), before anything

@@ -1,0 +1,165 @@
+#include "mc/replay.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "mc/campaign.hpp"
+#include "mc/run_queue.hpp"
+#include "mc/run_table.hpp"
+#include "mc/shard.hpp"
+
+namespace rocket6::mc {
+namespace fs = std::filesystem;
+namespace {
+
+nlohmann::json ReadCampaignJson(const fs::path& file) {
+  const auto bad = [&](const std::string& why) {
+    throw core::InputError({file.string(), 0, 0, ""},
+                           why + ": cannot replay a run without the campaign's settings");
+  };
+  std::ifstream in(file, std::ios::binary);
+  if (!in) bad("missing (expected a campaign directory of 'rocket6 mc')");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    bad(fmt::format("not valid JSON ({})", e.what()));
+  }
+  const bool ok = j.is_object() && j.contains("scenario") && j["scenario"].is_string() &&
+                  j.contains("overrides") && j["overrides"].is_array() &&
+                  j.contains("master_seed") && j["master_seed"].is_number_unsigned() &&
+                  j.contains("runs") && j["runs"].is_number_integer() &&
+                  j.contains("scenario_fingerprint") && j["scenario_fingerprint"].is_string();
+  if (!ok) bad("no scenario, overrides, master_seed, runs or scenario_fingerprint");
+  for (const auto& o : j["overrides"]) {
+    if (!o.is_string()) bad("an override that is not text");
+  }
+  return j;
+}
+
+// The scenario as the campaign named it: its absolute path when recorded and present (a replay
+// from another directory), else the name as given (relative to where mc was started).
+std::string ScenarioOf(const nlohmann::json& j, const fs::path& campaign_json) {
+  const auto named = j["scenario"].get<std::string>();
+  if (j.contains("scenario_path") && j["scenario_path"].is_string()) {
+    const auto absolute = j["scenario_path"].get<std::string>();
+    std::error_code ec;
+    if (fs::is_regular_file(absolute, ec)) return absolute;
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(named, ec)) {
+    throw core::InputError({campaign_json.string(), 0, 0, "scenario"},
+                           fmt::format("the campaign's scenario '{}' is not found", named));
+  }
+  return named;
+}
+
+// The campaign's row of run k, if runs.csv holds it.
+std::optional<std::string> CampaignRow(const fs::path& runs_csv, int64_t k,
+                                       const std::string& header) {
+  if (!fs::exists(runs_csv)) return std::nullopt;
+  RunTableReader reader(runs_csv.string());
+  const std::string found = fmt::format("{}", fmt::join(reader.columns(), ","));
+  if (found != header) {
+    throw core::InputError({runs_csv.string(), 1, 0, ""},
+                           "its header is not this scenario's: cannot compare the replay");
+  }
+  std::vector<std::string> cells;
+  const std::string first = fmt::format("{}", k);
+  while (reader.Next(cells)) {
+    if (!cells.empty() && cells[0] == first) return reader.line();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+ReplayResult ReplayCampaignRun(const ReplayOptions& opt) {
+  const fs::path dir(opt.campaign_dir);
+  const fs::path campaign_json = dir / "campaign.json";
+  const nlohmann::json j = ReadCampaignJson(campaign_json);
+  const auto master_seed = j["master_seed"].get<uint64_t>();
+  const auto runs = j["runs"].get<int64_t>();
+  RunRange range{0, runs};
+  if (j.contains("shard") && j["shard"].is_object()) {
+    range = {j["shard"].value("first_run", int64_t{0}), j["shard"].value("end_run", runs)};
+  }
+  if (opt.run < range.begin || opt.run >= range.end) {
+    throw core::InputError(
+        {fmt::format("replay {} {}", opt.campaign_dir, opt.run), 0, 0, ""},
+        fmt::format("the campaign holds runs {} to {}", range.begin, range.end - 1));
+  }
+  runner::Source source = opt.base;
+  source.file = ScenarioOf(j, campaign_json);
+  source.overrides = j["overrides"].get<std::vector<std::string>>();
+  source.rocket6_physics = j.value("physics", std::string()) == "rocket6";
+  const runner::Loaded loaded = runner::Load(source);
+  if (loaded.vehicles.size() != 1) {
+    throw core::InputError({source.file, 0, 0, ""}, "not a campaign's scenario (several vehicles)");
+  }
+  const scenario::ScenarioTemplate& tmpl = loaded.vehicles[0].scenario;
+  if (ScenarioFingerprint(tmpl.nominal(), source.overrides) !=
+      j["scenario_fingerprint"].get<std::string>()) {
+    throw core::InputError({source.file, 0, 0, ""},
+                           fmt::format("differs from the scenario campaign {} flew (changed "
+                                       "since?): its run {} cannot be replayed from it",
+                                       opt.campaign_dir, opt.run));
+  }
+  std::vector<std::string> keys;
+  for (const auto& d : tmpl.nominal().dispersed) keys.push_back(d.key);
+
+  ReplayResult r;
+  r.scenario_file = source.file;
+  r.out_dir = !opt.out_dir.empty()
+                  ? opt.out_dir
+                  : (fs::path("out") /
+                     fmt::format("{}_run{}",
+                                 fs::absolute(dir).lexically_normal().filename().string(), opt.run))
+                        .string();
+  r.campaign_row = CampaignRow(dir / "runs.csv", opt.run, RunTableHeader(keys));
+
+  // Inside the campaign's directory a run's files would make it hold files no campaign writes.
+  const fs::path out_abs = fs::absolute(r.out_dir).lexically_normal();
+  const fs::path dir_abs = fs::absolute(dir).lexically_normal();
+  const auto inside = std::mismatch(dir_abs.begin(), dir_abs.end(), out_abs.begin(), out_abs.end());
+  if (inside.first == dir_abs.end()) {
+    throw core::InputError({r.out_dir, 0, 0, ""},
+                           "is inside the campaign's directory: refusing to write a run there "
+                           "(use another --out)");
+  }
+  runner::RunDirectory out;
+  out.dir = r.out_dir;
+  out.translation = loaded.vehicles[0].translation;
+  out.mc_run = opt.run;
+  out.master_seed = master_seed;
+  out.inputs = loaded.inputs;
+  out.inputs.push_back((dir / "runs.csv").string());
+  out.inputs.push_back(campaign_json.string());
+  out.overwrite = opt.overwrite;
+  out.interrupt = opt.interrupt;
+  runner::CheckRunDirectory(out);
+  r.flight = runner::FlyToDirectory(tmpl.Sample(runner::RunSeed(master_seed, opt.run)), out);
+  r.flight.record.index = opt.run;
+  r.row = RunTableRow(r.flight.record, keys);
+  if (r.campaign_row && *r.campaign_row != r.row) {
+    const std::vector<std::string> columns = RunTableColumns(keys);
+    const std::vector<std::string> a = SplitCsvLine(r.row), b = SplitCsvLine(*r.campaign_row);
+    for (std::size_t c = 0; c < std::max(a.size(), b.size()); ++c) {
+      if (c >= a.size() || c >= b.size() || a[c] != b[c]) {
+        r.differing.push_back(c < columns.size() ? columns[c] : fmt::format("cell {}", c + 1));
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace rocket6::mc

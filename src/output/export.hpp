@@ -1,0 +1,34 @@
+// A run's trajectory for visualisation tools: Google Earth's KML and Cesium's CZML, written
+// into the run's own directory beside trajectory.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rocket6::output {
+
+struct ExportOptions {
+  std::string run_dir;     ///< a run directory of 'rocket6 run' (its trajectory.csv)
+  bool kml = false;        ///< RUN_DIR/trajectory.kml
+  bool czml = false;       ///< RUN_DIR/trajectory.czml
+  bool overwrite = false;  ///< write into a run directory that also holds the user's files
+};
+
+/// The CZML clock's epoch: a run has no calendar date, so its time 0 is put at J2000
+/// (2000-01-01T12:00:00Z); the Earth is drawn fixed (positions and attitudes are Earth-fixed).
+inline constexpr const char* kCzmlEpoch = "2000-01-01T12:00:00Z";
+
+/// Writes the files asked for from RUN_DIR/trajectory.csv (time_s, lat_deg, lon_deg, alt_m;
+/// for the CZML's orientation psi_deg, theta_deg, phi_deg) and the events of
+/// RUN_DIR/summary.json, each atomically. KML: the path as a LineString extruded to the ground
+/// (WGS84 longitude, latitude, altitude above the ellipsoid: altitudeMode absolute) and one
+/// placemark per event at its interpolated position. CZML: position (cartographicDegrees) and
+/// orientation (unitQuaternion x, y, z, w rotating body axes, x forward and z down, into the
+/// Earth-fixed frame) over time, and the events as labelled points. The directory must be a
+/// run's (output_place.hpp: its marker, or its summary.json and trajectory.csv); one with the
+/// user's files needs `overwrite`, and a file of an export's name that rocket6 did not write
+/// is refused. Throws core::InputError for all of these and for missing columns. Returns the
+/// files written.
+std::vector<std::string> ExportRun(const ExportOptions& options);
+
+}  // namespace rocket6::output
