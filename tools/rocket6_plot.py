@@ -1,16 +1,29 @@
 #!/usr/bin/python3
-"""Trajectory traces of one rocket6 run: rocket6 plot RUN_DIR writes RUN_DIR/trajectory.png.
+"""Figures of rocket6 results (docs/visualisation.md). Called by 'rocket6 plot'.
 
-Run with Debian's /usr/bin/python3 (it sees python3-matplotlib). Reads RUN_DIR/trajectory.csv
-and, when present, the event times of RUN_DIR/summary.json (drawn as dotted lines).
+    rocket6_plot.py RUN_DIR                        RUN_DIR/trajectory.png
+    rocket6_plot.py RUN_DIR... --columns a,b,c [--out FILE.png]
+                                                   those columns of every run, overlaid
+                                                   (default FIRST_RUN_DIR/columns.png)
+
+Run with Debian's /usr/bin/python3 (it sees python3-matplotlib). A run's figure reads
+RUN_DIR/trajectory.csv and, when present, the events of RUN_DIR/summary.json (labelled
+vertical lines). A panel whose columns are absent (a run recording fewer columns) is left out,
+and said so. With navigation on (INS errors recorded and not all zero), panels of the INS
+position, velocity and tilt errors, with the GPS filter's one-sigma after its updates. Yaw and
+roll are not drawn while the pitch is within 10 deg of the vertical, where 3-2-1 Euler angles
+are singular (the vehicle stands on the pad at 90 deg): flight path angle and heading are drawn
+beside them.
 
 A campaign directory of 'rocket6 mc' (it holds runs.csv) gets instead, as the paper's Fig. 10,
 DIR/insertion_errors.png: speed error against radius ("range") error of the runs that reached an
-insertion (completed or envelope_exceeded, the runs statistics.json summarizes) with
-the 50 % error ellipse of statistics.json, and the histogram of flight path angle error; and
-DIR/traces.png: altitude and inertial speed against time of the runs kept in DIR/traces/.
-A sweep directory of 'rocket6 sweep' (it holds sweep.csv) gets its figures of
-rocket6_sweep_plot.py.
+insertion (completed or envelope_exceeded) with the 50 % error ellipse, and the histogram of
+flight path angle error; the title says how many of the campaign's runs are on disk ("6 of 40
+runs") while it is incomplete. The statistics are statistics.json's when it describes the rows
+on disk, else computed here from them (an interrupted campaign's). DIR/traces.png: altitude and
+inertial speed against time of the runs kept in DIR/traces/. 'rocket6 mc' redraws both after a
+--resume when they exist. A sweep directory of 'rocket6 sweep' (it holds sweep.csv) gets its
+figures of rocket6_sweep_plot.py.
 """
 import csv
 import glob
@@ -25,11 +38,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# (title, [(column, label)], y unit)
+# (title, [(column, label)], y unit, scale)
 PANELS = [
     ("Altitude", [("alt_m", "altitude")], "km", 1e-3),
     ("Speed", [("dvbi_mps", "inertial"), ("dvbe_mps", "wrt Earth")], "m/s", 1.0),
-    ("Flight path angle", [("fpa_deg", "wrt Earth"), ("fpa_inertial_deg", "inertial")], "deg", 1.0),
+    ("Flight path angle and heading", [("fpa_deg", "flight path angle"),
+                                       ("heading_deg", "heading")], "deg", 1.0),
     ("Mach", [("mach", "Mach")], "-", 1.0),
     ("Dynamic pressure", [("qbar_pa", "q")], "kPa", 1e-3),
     ("Incidence", [("alpha_deg", "alpha"), ("beta_deg", "beta"), ("alpha_total_deg", "total")],
@@ -39,29 +53,214 @@ PANELS = [
     ("Mass", [("mass_kg", "mass")], "t", 1e-3),
     ("Thrust", [("thrust_n", "thrust")], "kN", 1e-3),
     ("Load factor", [("load_factor_g", "normal"), ("lateral_g", "lateral")], "g", 1.0),
-    ("Attitude", [("theta_deg", "pitch"), ("psi_deg", "yaw"), ("phi_deg", "roll")], "deg", 1.0),
+    ("Attitude (yaw, roll where |pitch| < 80 deg)",
+     [("theta_deg", "pitch"), ("psi_deg", "yaw"), ("phi_deg", "roll")], "deg", 1.0),
 ]
+# Navigation panels: (title, [(error column, one-sigma column, axis label)], unit)
+NAV_PANELS = [
+    ("INS position error, GPS filter 1-sigma (inertial axes)",
+     [("nav_dx_m", "gps_sig_x_m", "x"), ("nav_dy_m", "gps_sig_y_m", "y"),
+      ("nav_dz_m", "gps_sig_z_m", "z")], "m"),
+    ("INS velocity error, GPS filter 1-sigma (inertial axes)",
+     [("nav_dvx_mps", "gps_sig_vx_mps", "x"), ("nav_dvy_mps", "gps_sig_vy_mps", "y"),
+      ("nav_dvz_mps", "gps_sig_vz_mps", "z")], "m/s"),
+    ("INS tilt error (inertial axes)",
+     [("nav_tilt_x_mrad", None, "x"), ("nav_tilt_y_mrad", None, "y"),
+      ("nav_tilt_z_mrad", None, "z")], "mrad"),
+]
+NEAR_VERTICAL_DEG = 80.0  # yaw and roll are not drawn above this pitch
+NAN = float("nan")
+
+
+class PlotError(Exception):
+    """A problem with the input: one line, exit status 2."""
+
+
+def fail(message):
+    print(f"rocket6: error: {message}", file=sys.stderr)
+    return 2
+
+
+def save(fig, out, title, panels):
+    """The figure as PNG, its title and panel titles also as the PNG's text (for tests and
+    indexing tools: PIL's Image.open(out).text)."""
+    fig.savefig(out, dpi=110, metadata={"Title": title, "Description": " | ".join(panels)})
+    plt.close(fig)
 
 
 def read_csv(path):
+    if not os.path.isfile(path):
+        raise PlotError(f"{path}: not found (expected a run directory of 'rocket6 run')")
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     if len(rows) < 2:
-        raise ValueError(f"{path}: no data rows")
+        raise PlotError(f"{path}: no data rows")
     header = rows[0]
     cols = {name: [] for name in header}
     for line_no, row in enumerate(rows[1:], start=2):
         if len(row) != len(header):
-            raise ValueError(f"{path}:{line_no}: expected {len(header)} fields, got {len(row)}")
+            raise PlotError(f"{path}:{line_no}: expected {len(header)} fields, got {len(row)}")
         for name, value in zip(header, row):
-            cols[name].append(float(value))
+            try:
+                cols[name].append(float(value))
+            except ValueError:
+                raise PlotError(f"{path}:{line_no}: {name} '{value}' is not a number") from None
+    if "time_s" not in cols:
+        raise PlotError(f"{path}: no column time_s, which every figure is drawn against")
     return cols
 
 
 def read_runs(path):
     with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return rows
+        return list(csv.DictReader(f))
+
+
+def read_json(path):
+    if not os.path.isfile(path):
+        return {}
+    with open(path) as f:
+        return json.load(f)
+
+
+def read_events(run_dir):
+    """summary.json's events but start and end_time; those closer than 2 % of the run's
+    duration share a line (a burn-out and its staging, the cut-off and the insertion)."""
+    s = read_json(os.path.join(run_dir, "summary.json"))
+    events = [(e["name"], e["time_s"]) for e in s.get("events", [])
+              if e["name"] not in ("start", "end_time")]
+    groups = []
+    span = max([t for _, t in events] + [1.0])
+    for name, t in sorted(events, key=lambda e: e[1]):
+        if groups and t - groups[-1][1] < 0.02 * span:
+            groups[-1][0].append(name)
+        else:
+            groups.append(([name], t))
+    return s.get("scenario"), [(" / ".join(names), t) for names, t in groups]
+
+
+def draw_events(ax, events, labelled):
+    """The events as vertical lines, one colour each; `labelled`: named in the panel's legend
+    (time and name), which stays clear of the curves where the lines' texts would not."""
+    lines = []
+    for i, (name, t) in enumerate(events):
+        lines.append(ax.axvline(t, color=f"C{i % 10}", linestyle=":", linewidth=0.9,
+                                label=f"{t:.1f} s {name}"))
+    if labelled and lines:
+        legend = ax.legend(handles=lines, fontsize=6, loc="lower right", title="events",
+                           title_fontsize=6)
+        ax.add_artist(legend)
+
+
+def navigation_on(cols):
+    for c in ("nav_pos_err_m", "nav_vel_err_mps", "nav_tilt_err_mrad"):
+        if any(v != 0.0 for v in cols.get(c, [])):
+            return True
+    return False
+
+
+def plot_run(run_dir):
+    cols = read_csv(os.path.join(run_dir, "trajectory.csv"))
+    scenario, events = read_events(run_dir)
+    title = scenario or os.path.basename(os.path.normpath(run_dir))
+    t = cols["time_s"]
+    panels, missing = [], []
+    for p in PANELS:
+        present = [c for c, _ in p[1] if c in cols]
+        missing += [c for c, _ in p[1] if c not in cols]
+        if present:
+            panels.append(("plain", p))
+    if navigation_on(cols):
+        for p in NAV_PANELS:
+            present = [e for e, _, _ in p[1] if e in cols]
+            if present:
+                panels.append(("nav", p))
+    if missing:
+        print(f"rocket6 plot: note: {run_dir}/trajectory.csv has no {', '.join(missing)}: "
+              "left out of the figure", file=sys.stderr)
+    if not panels:
+        raise PlotError(f"{run_dir}/trajectory.csv: none of the columns of the figure is recorded "
+                        "(rocket6 plot RUN_DIR --columns a,b,c draws any others)")
+    ncol = 3
+    nrow = (len(panels) + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(5 * ncol, 2.9 * nrow), sharex=True,
+                             squeeze=False)
+    theta = cols.get("theta_deg")
+    for i, (ax, (kind, panel)) in enumerate(zip(axes.flat, panels)):
+        if kind == "plain":
+            name, series, unit, scale = panel
+            for col, label in series:
+                if col not in cols:
+                    continue
+                ys = [v * scale for v in cols[col]]
+                if col in ("psi_deg", "phi_deg") and theta is not None:
+                    ys = [NAN if abs(th) > NEAR_VERTICAL_DEG else y for y, th in zip(ys, theta)]
+                if col == "heading_deg" and "fpa_deg" in cols:
+                    # The heading of a vertical (or standing) velocity is no direction.
+                    ys = [NAN if abs(g) > NEAR_VERTICAL_DEG else y
+                          for y, g in zip(ys, cols["fpa_deg"])]
+                ax.plot(t, ys, label=label, linewidth=1.0)
+            if len(series) > 1:
+                ax.legend(fontsize=7, loc="best")
+        else:
+            name, series, unit = panel
+            updated = cols.get("gps_updates", [0.0] * len(t))
+            for k, (err, sig, label) in enumerate(series):
+                if err not in cols:
+                    continue
+                ax.plot(t, cols[err], color=f"C{k}", linewidth=1.0, label=f"error {label}")
+                if sig is not None and sig in cols:
+                    s = [v if u > 0 else NAN for v, u in zip(cols[sig], updated)]
+                    ax.plot(t, s, color=f"C{k}", linewidth=0.7, linestyle="--",
+                            label=f"±1σ {label}")
+                    ax.plot(t, [-v for v in s], color=f"C{k}", linewidth=0.7, linestyle="--")
+            ax.legend(fontsize=6, loc="best", ncol=2)
+        draw_events(ax, events, labelled=i == 0)
+        ax.set_title(name, fontsize=10)
+        ax.set_ylabel(unit)
+        ax.grid(True, linewidth=0.3)
+    for ax in axes.flat[len(panels):]:
+        ax.axis("off")
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    suptitle = f"{title}: trajectory traces"
+    fig.suptitle(suptitle, fontsize=12)
+    fig.tight_layout()
+    out = os.path.join(run_dir, "trajectory.png")
+    save(fig, out, suptitle, [p[1][0] for p in panels])
+    print(out)
+    return 0
+
+
+def plot_columns(dirs, columns, out):
+    runs = []
+    for d in dirs:
+        cols = read_csv(os.path.join(d, "trajectory.csv"))
+        absent = [c for c in columns if c not in cols]
+        if absent:
+            raise PlotError(f"{d}/trajectory.csv: no column {', '.join(absent)} (it has: "
+                            f"{', '.join(cols)})")
+        scenario, events = read_events(d)
+        runs.append((d, cols, events))
+    fig, axes = plt.subplots(len(columns), 1, figsize=(10, 2.6 * len(columns) + 0.6),
+                             sharex=True, squeeze=False)
+    for ax, col in zip(axes[:, 0], columns):
+        for d, cols, _ in runs:
+            ax.plot(cols["time_s"], cols[col], linewidth=1.0,
+                    label=os.path.basename(os.path.normpath(d)))
+        if len(runs) == 1:
+            draw_events(ax, runs[0][2], labelled=ax is axes[0, 0])
+        ax.set_ylabel(col)
+        ax.grid(True, linewidth=0.3)
+        if len(runs) > 1:
+            ax.legend(fontsize=7, loc="best")
+    axes[-1, 0].set_xlabel("time_s")
+    names = ", ".join(os.path.basename(os.path.normpath(d)) for d in dirs)
+    suptitle = f"{names}: {', '.join(columns)}"
+    fig.suptitle(suptitle, fontsize=11)
+    fig.tight_layout()
+    save(fig, out, suptitle, columns)
+    print(out)
+    return 0
 
 
 def ellipse_outline(e, n=200):
@@ -83,19 +282,42 @@ def ellipse_outline(e, n=200):
     return xs, ys
 
 
+def rows_statistics(dr, dv):
+    """The mean and sigma (n - 1) of the rows, and their 50 % ellipse, as statistics.json's."""
+    n = len(dr)
+    mx, my = sum(dr) / n, sum(dv) / n
+    if n < 3:
+        return None
+    sxx = sum((x - mx) ** 2 for x in dr) / (n - 1)
+    syy = sum((y - my) ** 2 for y in dv) / (n - 1)
+    sxy = sum((x - mx) * (y - my) for x, y in zip(dr, dv)) / (n - 1)
+    det = sxx * syy - sxy * sxy
+    k = math.sqrt(2.0 * math.log(2.0))
+    inside = 0
+    if det > 0:
+        for x, y in zip(dr, dv):
+            u, v = x - mx, y - my
+            inside += (syy * u * u - 2 * sxy * u * v + sxx * v * v) / det <= k * k
+    return {"centre": [mx, my], "covariance": [[sxx, sxy], [sxy, syy]], "scale_sqrt_chi2_2": k,
+            "points": n, "points_inside": inside}
+
+
+def mean_sigma(values):
+    n = len(values)
+    if n < 2:
+        return None
+    m = sum(values) / n
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
+
+
 def plot_campaign(run_dir):
     rows = read_runs(os.path.join(run_dir, "runs.csv"))
-    stats_path = os.path.join(run_dir, "statistics.json")
-    stats = {}
-    if os.path.isfile(stats_path):
-        with open(stats_path) as f:
-            stats = json.load(f)
-    name = os.path.basename(os.path.normpath(run_dir))
-    campaign_path = os.path.join(run_dir, "campaign.json")
-    if os.path.isfile(campaign_path):
-        with open(campaign_path) as f:
-            name = json.load(f).get("scenario_name", name)
-    # The runs statistics.json's insertion statistics are over (insertion_statistics_over).
+    stats = read_json(os.path.join(run_dir, "statistics.json"))
+    campaign = read_json(os.path.join(run_dir, "campaign.json"))
+    name = campaign.get("scenario_name", os.path.basename(os.path.normpath(run_dir)))
+    total = campaign.get("runs", len(rows))
+    if isinstance(campaign.get("shard"), dict):
+        total = campaign["shard"]["end_run"] - campaign["shard"]["first_run"]
     inserted = stats.get("insertion_statistics_over", ["completed", "envelope_exceeded"])
     done = [r for r in rows if r["status"] in inserted]
     failed = len(rows) - len(done)
@@ -105,38 +327,48 @@ def plot_campaign(run_dir):
     dr = [float(r["radius_error_m"]) for r in done]
     dv = [float(r["speed_error_mps"]) for r in done]
     dg = [float(r["flight_path_angle_error_deg"]) for r in done]
-    metrics = stats.get("metrics", {})
+    # statistics.json is written when a campaign ends: an interrupted one's describes fewer
+    # rows (or is absent), and its figures are then computed from the rows on disk.
+    current = stats.get("runs") == len(rows)
+    metrics = stats.get("metrics", {}) if current else {}
+    values = {"radius_error_m": dr, "speed_error_mps": dv, "flight_path_angle_error_deg": dg}
 
     def label(key, unit):
         m = metrics.get(key, {})
-        if m.get("mean") is None or m.get("sigma") is None:
-            return ""
-        return f"{m['mean']:.4g} ± {m['sigma']:.4g} {unit}"
+        if m.get("mean") is not None and m.get("sigma") is not None:
+            return f"{m['mean']:.4g} ± {m['sigma']:.4g} {unit}"
+        ms = mean_sigma(values[key])
+        return f"{ms[0]:.4g} ± {ms[1]:.4g} {unit}" if ms else f"({len(values[key])} run)"
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5))
     ax1.scatter(dr, dv, s=12, color="C0", label=f"{len(done)} runs")
-    e = stats.get("error_ellipse_50")
+    e = stats.get("error_ellipse_50") if current else rows_statistics(dr, dv)
     if e:
         xs, ys = ellipse_outline(e)
         ax1.plot(xs, ys, color="C3", linewidth=1.5,
                  label=f"50 % ellipse ({e['points_inside']} of {e['points']} inside)")
         ax1.plot([e["centre"][0]], [e["centre"][1]], "+", color="C3", markersize=10)
-    ax1.set_xlabel("range (radius) error (m)")
-    ax1.set_ylabel("speed error (m/s)")
+    ax1.set_xlabel("range (radius) error, desired - achieved (m)")
+    ax1.set_ylabel("speed error, desired - achieved (m/s)")
     ax1.set_title(f"range {label('radius_error_m', 'm')}\nspeed {label('speed_error_mps', 'm/s')}",
                   fontsize=10)
     ax1.grid(True, linewidth=0.3)
     ax1.legend(fontsize=8, loc="best")
     ax2.hist(dg, bins=max(5, min(30, len(dg) // 4)), color="C0", edgecolor="white")
-    ax2.set_xlabel("flight path angle error (deg)")
+    ax2.set_xlabel("flight path angle error, desired - achieved (deg)")
     ax2.set_ylabel("runs")
     ax2.set_title(f"flight path angle {label('flight_path_angle_error_deg', 'deg')}", fontsize=10)
     ax2.grid(True, linewidth=0.3)
     failed_text = f", {failed} without an insertion" if failed else ""
-    fig.suptitle(f"{name}: insertion errors at BECO, {len(rows)} runs{failed_text}", fontsize=12)
+    if len(rows) < total:
+        count = f"{len(rows)} of {total} runs (incomplete: rocket6 mc ... --resume)"
+    else:
+        count = f"{len(rows)} of {total} runs"
+    suptitle = f"{name}: insertion errors at BECO, {count}{failed_text}"
+    fig.suptitle(suptitle, fontsize=12)
     fig.tight_layout()
     out = os.path.join(run_dir, "insertion_errors.png")
-    fig.savefig(out, dpi=110)
+    save(fig, out, suptitle, [ax1.get_title(), ax2.get_title()])
     print(out)
 
     traces = glob.glob(os.path.join(run_dir, "traces", "run_*.csv"))
@@ -146,13 +378,15 @@ def plot_campaign(run_dir):
         for path in traces:
             try:
                 cols = read_csv(path)
-            except ValueError as err:
+            except PlotError as err:
                 print(f"rocket6 plot: {err}", file=sys.stderr)
                 continue
             run = re.search(r"run_(\d+)\.csv$", path).group(1)
-            ax1.plot(cols["time_s"], [v * 1e-3 for v in cols["alt_m"]], linewidth=1.0,
-                     label=f"run {run}")
-            ax2.plot(cols["time_s"], cols["dvbi_mps"], linewidth=1.0, label=f"run {run}")
+            if "alt_m" in cols:
+                ax1.plot(cols["time_s"], [v * 1e-3 for v in cols["alt_m"]], linewidth=1.0,
+                         label=f"run {run}")
+            if "dvbi_mps" in cols:
+                ax2.plot(cols["time_s"], cols["dvbi_mps"], linewidth=1.0, label=f"run {run}")
         ax1.set_title("Altitude", fontsize=10)
         ax1.set_ylabel("km")
         ax2.set_title("Inertial speed", fontsize=10)
@@ -161,71 +395,48 @@ def plot_campaign(run_dir):
             ax.set_xlabel("time (s)")
             ax.grid(True, linewidth=0.3)
             ax.legend(fontsize=8, loc="best")
-        fig.suptitle(f"{name}: the first {len(traces)} runs", fontsize=12)
+        suptitle = f"{name}: the first {len(traces)} runs ({len(rows)} of {total} on disk)"
+        fig.suptitle(suptitle, fontsize=12)
         fig.tight_layout()
         out = os.path.join(run_dir, "traces.png")
-        fig.savefig(out, dpi=110)
+        save(fig, out, suptitle, ["Altitude", "Inertial speed"])
         print(out)
     return 0
 
 
 def main(argv):
-    if len(argv) != 2:
-        print("usage: rocket6_plot.py RUN_DIR", file=sys.stderr)
-        return 2
-    run_dir = argv[1]
-    if os.path.isfile(os.path.join(run_dir, "sweep.csv")):  # rocket6 sweep's directory
-        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-        import rocket6_sweep_plot
-        return rocket6_sweep_plot.main(argv)
-    if os.path.isfile(os.path.join(run_dir, "runs.csv")):
-        return plot_campaign(run_dir)
-    traj = os.path.join(run_dir, "trajectory.csv")
-    if not os.path.isfile(traj):
-        print(f"rocket6 plot: {traj}: not found (expected a run directory of 'rocket6 run')",
-              file=sys.stderr)
+    args = argv[1:]
+    columns, out = None, None
+    dirs = []
+    i = 0
+    while i < len(args):
+        if args[i] in ("--columns", "--out") and i + 1 < len(args):
+            if args[i] == "--columns":
+                columns = [c.strip() for c in args[i + 1].split(",") if c.strip()]
+            else:
+                out = args[i + 1]
+            i += 2
+            continue
+        dirs.append(args[i])
+        i += 1
+    if not dirs or (columns is None and (len(dirs) != 1 or out is not None)):
+        print(__doc__.split("\n\n")[1], file=sys.stderr)
         return 2
     try:
-        cols = read_csv(traj)
-    except ValueError as e:
-        print(f"rocket6 plot: {e}", file=sys.stderr)
-        return 2
-    events = []
-    summary = os.path.join(run_dir, "summary.json")
-    title = os.path.basename(os.path.normpath(run_dir))
-    if os.path.isfile(summary):
-        with open(summary) as f:
-            s = json.load(f)
-        title = s.get("scenario", title)
-        events = [(e["name"], e["time_s"]) for e in s.get("events", [])
-                  if e["name"] not in ("start", "end_time")]
-    panels = [p for p in PANELS if any(c in cols for c, _ in p[1])]
-    ncol = 3
-    nrow = (len(panels) + ncol - 1) // ncol
-    fig, axes = plt.subplots(nrow, ncol, figsize=(5 * ncol, 2.8 * nrow), sharex=True,
-                             squeeze=False)
-    t = cols["time_s"]
-    for ax, (name, series, unit, scale) in zip(axes.flat, panels):
-        for col, label in series:
-            if col in cols:
-                ax.plot(t, [v * scale for v in cols[col]], label=label, linewidth=1.0)
-        for _, te in events:
-            ax.axvline(te, color="0.6", linestyle=":", linewidth=0.8)
-        ax.set_title(name, fontsize=10)
-        ax.set_ylabel(unit)
-        ax.grid(True, linewidth=0.3)
-        if len(series) > 1:
-            ax.legend(fontsize=7, loc="best")
-    for ax in axes.flat[len(panels):]:
-        ax.axis("off")
-    for ax in axes[-1]:
-        ax.set_xlabel("time (s)")
-    fig.suptitle(f"{title}: trajectory traces", fontsize=12)
-    fig.tight_layout()
-    out = os.path.join(run_dir, "trajectory.png")
-    fig.savefig(out, dpi=110)
-    print(out)
-    return 0
+        if columns is not None:
+            if not columns:
+                raise PlotError("--columns: no column named")
+            return plot_columns(dirs, columns, out or os.path.join(dirs[0], "columns.png"))
+        run_dir = dirs[0]
+        if os.path.isfile(os.path.join(run_dir, "sweep.csv")):  # rocket6 sweep's directory
+            sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+            import rocket6_sweep_plot
+            return rocket6_sweep_plot.main([argv[0], run_dir])
+        if os.path.isfile(os.path.join(run_dir, "runs.csv")):
+            return plot_campaign(run_dir)
+        return plot_run(run_dir)
+    except PlotError as e:
+        return fail(e)
 
 
 if __name__ == "__main__":
