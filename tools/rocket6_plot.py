@@ -33,10 +33,16 @@ import os
 import re
 import sys
 
-import matplotlib
+plt = None  # matplotlib.pyplot, imported once the inputs are read (it takes a second)
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+
+def load_pyplot():
+    global plt
+    if plt is None:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot
+        plt = matplotlib.pyplot
 
 # (title, [(column, label)], y unit, scale)
 PANELS = [
@@ -182,6 +188,7 @@ def plot_run(run_dir):
                         "(rocket6 plot RUN_DIR --columns a,b,c draws any others)")
     ncol = 3
     nrow = (len(panels) + ncol - 1) // ncol
+    load_pyplot()
     fig, axes = plt.subplots(nrow, ncol, figsize=(5 * ncol, 2.9 * nrow), sharex=True,
                              squeeze=False)
     theta = cols.get("theta_deg")
@@ -241,6 +248,7 @@ def plot_columns(dirs, columns, out):
                             f"{', '.join(cols)})")
         scenario, events = read_events(d)
         runs.append((d, cols, events))
+    load_pyplot()
     fig, axes = plt.subplots(len(columns), 1, figsize=(10, 2.6 * len(columns) + 0.6),
                              sharex=True, squeeze=False)
     for ax, col in zip(axes[:, 0], columns):
@@ -340,6 +348,7 @@ def plot_campaign(run_dir):
         ms = mean_sigma(values[key])
         return f"{ms[0]:.4g} ± {ms[1]:.4g} {unit}" if ms else f"({len(values[key])} run)"
 
+    load_pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5))
     ax1.scatter(dr, dv, s=12, color="C0", label=f"{len(done)} runs")
     e = stats.get("error_ellipse_50") if current else rows_statistics(dr, dv)
