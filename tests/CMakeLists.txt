@@ -164,3 +164,13 @@ endif()
 
 # src/ keeps no mutable static state and no folder holds more than a third of it.
 add_test(NAME lint_src COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/run_lint.sh ${CMAKE_SOURCE_DIR})
+
+# What users see (issue 21): figures, plot --columns, KML and CZML exports, run progress; and
+# replay of a campaign's run, the resume command of an interrupted campaign, redrawn plots.
+add_test(NAME visualise
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/visualise/visualise_test.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+add_test(NAME mc_replay_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mc/replay_resume_test.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 300)

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# What users see (issue 21): the run figure (labelled events, the navigation panel with
+# navigation on, yaw and roll left out near the vertical, absent columns said), plot --columns
+# for any columns of several runs, KML and CZML exports checked against trajectory.csv by the
+# standard parsers, the exports' refusals, and a run's progress on a terminal only.
+# Usage: visualise_test.sh ROCKET6_BINARY SOURCE_DIR
+source "$(dirname "$0")/../cli/check_lib.sh"
+py=/usr/bin/python3
+fast=(--step 0.005 --integrator heun --quiet)
+png_text() {  # png key: the PNG's text entry (rocket6_plot.py writes title and panels)
+  "$py" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).text.get(sys.argv[2], ""))' "$1" "$2"
+}
+
+"$bin" run "$src/scenarios/slv_insertion_ideal.yaml" --out "$work/ideal" "${fast[@]}"
+check "ideal run exits 0" test $? -eq 0
+"$bin" run "$src/scenarios/slv_insertion.yaml" --out "$work/full" "${fast[@]}" 2>/dev/null
+"$bin" plot "$work/ideal" >/dev/null && "$bin" plot "$work/full" >/dev/null
+check "plots exit 0" test $? -eq 0
+check "ideal run: no navigation panel" \
+  bash -c "! grep -q 'INS position' <<<'$(png_text "$work/ideal/trajectory.png" Description)'"
+check "full-error run: navigation panels" \
+  grep -q "INS position error, GPS filter 1-sigma" <<<"$(png_text "$work/full/trajectory.png" Description)"
+
+# A run recording fewer columns: the figure without them, and a note naming them.
+mkdir "$work/few"
+cut -d, -f1,3-30 "$work/ideal/trajectory.csv" >"$work/few/trajectory.csv"
+"$bin" plot "$work/few" >/dev/null 2>"$work/err.txt"
+check "fewer columns: exit 0" test $? -eq 0
+check "fewer columns: says alt_m is left out" grep -q "has no alt_m.*left out" "$work/err.txt"
+check "fewer columns: no Altitude panel" \
+  bash -c "! grep -q 'Altitude' <<<'$(png_text "$work/few/trajectory.png" Description)'"
+
+# --columns: any columns, several runs overlaid; an unknown column is one line, exit 2.
+"$bin" plot "$work/ideal" "$work/full" --columns alt_m,qbar_pa,nav_pos_err_m >/dev/null
+check "--columns: exit 0" test $? -eq 0
+check "--columns: ideal/columns.png" test -s "$work/ideal/columns.png"
+check "--columns: both runs named" grep -q "ideal, full: alt_m, qbar_pa, nav_pos_err_m" \
+  <<<"$(png_text "$work/ideal/columns.png" Title)"
+"$bin" plot "$work/ideal" --columns alt_m,no_such --out "$work/c.png" 2>"$work/err.txt"
+check "--columns unknown: exit 2" test $? -eq 2
+check "--columns unknown: one line naming it" \
+  test "$(grep -c "^rocket6: error: $work/ideal/trajectory.csv: no column no_such (it has: time_s, " "$work/err.txt")" -eq 1 -a "$(wc -l <"$work/err.txt")" -eq 1
+check "--columns unknown: nothing drawn" test ! -e "$work/c.png"
+echo mine >"$work/mine.png"
+"$bin" plot "$work/ideal" --columns alt_m --out "$work/mine.png" 2>/dev/null
+check "--columns --out refuses a file there (exit 2)" test $? -eq 2 -a "$(cat "$work/mine.png")" = mine
+
+# Exports: parsed and checked against trajectory.csv.
+"$bin" export "$work/full" --kml --czml >"$work/out.txt"
+check "export: exit 0" test $? -eq 0
+check "export: names both files" test "$(grep -c "^rocket6: wrote $work/full/trajectory\.\(kml\|czml\)$" "$work/out.txt")" -eq 2
+"$py" "$src/tests/visualise/check_exports.py" "$work/full"
+check "exports match trajectory.csv" test $? -eq 0
+"$bin" run "$src/scenarios/slv_insertion.yaml" --out "$work/full" "${fast[@]}" 2>/dev/null
+check "a new run into the directory removes the old exports" test ! -e "$work/full/trajectory.kml"
+# Refusals: not a run's directory, the user's files beside, a KML rocket6 did not write.
+"$bin" export "$work/nothing" --kml 2>"$work/err.txt"
+check "export of a missing run: exit 2" test $? -eq 2
+echo "my notes" >"$work/ideal/notes.txt"
+"$bin" export "$work/ideal" --kml 2>"$work/err.txt"
+check "export beside the user's files: exit 2" test $? -eq 2
+check "export beside the user's files: says so" grep -q "holds files rocket6 did not write (notes.txt)" "$work/err.txt"
+"$bin" export "$work/ideal" --kml --overwrite >/dev/null
+check "export --overwrite beside them: exit 0" test $? -eq 0 -a -s "$work/ideal/trajectory.kml"
+mkdir "$work/theirs"
+cp "$work/full/trajectory.csv" "$work/full/summary.json" "$work/theirs/"
+echo "<kml/>" >"$work/theirs/trajectory.kml"
+"$bin" export "$work/theirs" --kml --overwrite 2>"$work/err.txt"
+check "export over a KML rocket6 did not write: exit 2" test $? -eq 2
+check "... and the file kept" test "$(cat "$work/theirs/trajectory.kml")" = "<kml/>"
+"$bin" mc "$src/scenarios/slv_insertion_mc.yaml" --runs 1 --traces 0 --out "$work/camp" \
+  "${fast[@]}" >/dev/null 2>&1
+"$bin" export "$work/camp" --czml 2>"$work/err.txt"
+check "export into a campaign: exit 2" test $? -eq 2
+
+# Progress: drawn on a terminal (a pseudo-terminal here) for a run long enough, silent in a pipe.
+"$py" - "$bin" "$src/scenarios/slv_insertion_ideal.yaml" "$work/pty" >"$work/pty.txt" <<'PY'
+import os, pty, sys
+pid, fd = pty.fork()
+if pid == 0:
+    os.execv(sys.argv[1], [sys.argv[1], "run", sys.argv[2], "--out", sys.argv[3], "--step",
+                           "0.0002"])
+out = b""
+while True:
+    try:
+        chunk = os.read(fd, 4096)
+    except OSError:
+        break
+    if not chunk:
+        break
+    out += chunk
+os.waitpid(pid, 0)
+sys.stdout.write(out.decode(errors="replace"))
+PY
+check "run progress on a terminal" grep -q "rocket6 run: t = .* s of at most .* stage" "$work/pty.txt"
+"$bin" run "$src/scenarios/slv_insertion_ideal.yaml" --out "$work/pipe" --step 0.0002 \
+  >/dev/null 2>"$work/pipe.txt"
+check "run progress: silent in a pipe" test ! -s "$work/pipe.txt"
+
+echo "visualise: $passes passed, $failures failed"
+test "$failures" -eq 0
