@@ -143,7 +143,9 @@ int Campaign(const McOptions& opt, const rocket6::runner::Loaded& loaded) {
   if (std::filesystem::exists(std::filesystem::path(c.out_dir) / "insertion_errors.png")) {
     std::fflush(stdout);
     const char* env = std::getenv("ROCKET6_PLOT_SCRIPT");
-    rocket6::output::Plot(c.out_dir, env != nullptr ? env : ROCKET6_PLOT_SCRIPT);
+    rocket6::output::PlotWith(opt.quiet ? std::vector<std::string>{c.out_dir, "--quiet"}
+                                        : std::vector<std::string>{c.out_dir},
+                              env != nullptr ? env : ROCKET6_PLOT_SCRIPT);
   }
   const auto not_completed = r.statistics["failed"].get<int64_t>();
   if (not_completed > 0) {

@@ -76,6 +76,7 @@ NAV_PANELS = [
 ]
 NEAR_VERTICAL_DEG = 80.0  # yaw and roll are not drawn above this pitch
 NAN = float("nan")
+QUIET = False  # --quiet: the files drawn are not listed on stdout (rocket6 mc --quiet's redraw)
 
 
 class PlotError(Exception):
@@ -92,6 +93,8 @@ def save(fig, out, title, panels):
     indexing tools: PIL's Image.open(out).text)."""
     fig.savefig(out, dpi=110, metadata={"Title": title, "Description": " | ".join(panels)})
     plt.close(fig)
+    if not QUIET:
+        print(out)
 
 
 def read_csv(path):
@@ -234,7 +237,6 @@ def plot_run(run_dir):
     fig.tight_layout()
     out = os.path.join(run_dir, "trajectory.png")
     save(fig, out, suptitle, [p[1][0] for p in panels])
-    print(out)
     return 0
 
 
@@ -267,7 +269,6 @@ def plot_columns(dirs, columns, out):
     fig.suptitle(suptitle, fontsize=11)
     fig.tight_layout()
     save(fig, out, suptitle, columns)
-    print(out)
     return 0
 
 
@@ -378,7 +379,6 @@ def plot_campaign(run_dir):
     fig.tight_layout()
     out = os.path.join(run_dir, "insertion_errors.png")
     save(fig, out, suptitle, [ax1.get_title(), ax2.get_title()])
-    print(out)
 
     traces = glob.glob(os.path.join(run_dir, "traces", "run_*.csv"))
     traces.sort(key=lambda p: int(re.search(r"run_(\d+)\.csv$", p).group(1)))
@@ -409,7 +409,6 @@ def plot_campaign(run_dir):
         fig.tight_layout()
         out = os.path.join(run_dir, "traces.png")
         save(fig, out, suptitle, ["Altitude", "Inertial speed"])
-        print(out)
     return 0
 
 
@@ -418,7 +417,12 @@ def main(argv):
     columns, out = None, None
     dirs = []
     i = 0
+    global QUIET
     while i < len(args):
+        if args[i] == "--quiet":
+            QUIET = True
+            i += 1
+            continue
         if args[i] in ("--columns", "--out") and i + 1 < len(args):
             if args[i] == "--columns":
                 columns = [c.strip() for c in args[i + 1].split(",") if c.strip()]

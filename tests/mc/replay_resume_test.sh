@@ -82,6 +82,7 @@ check "interrupted plot: '$on_disk of $runs runs'" grep -q "$on_disk of $runs ru
 cp "$work/int/insertion_errors.png" "$work/interrupted.png"
 eval "$command --quiet" >"$work/resume.txt"
 check "the printed command resumes: exit 0" test $? -eq 0
+check "--quiet resume (with its redraw) prints nothing" test ! -s "$work/resume.txt"
 check "resumed runs.csv is the straight campaign's" cmp -s "$work/int/runs.csv" "$work/straight/runs.csv"
 check "resumed statistics.json is the straight campaign's" cmp -s "$work/int/statistics.json" "$work/straight/statistics.json"
 check "resume redrew the plot: '$runs of $runs runs'" grep -q "$runs of $runs runs$" <<<"$(png_title "$work/int/insertion_errors.png")"
