@@ -10,7 +10,8 @@ namespace rocket6::dynamics {
 env::AirState Atmosphere(const PlantParams& p, double alt_m) {
   switch (p.atmosphere) {
     case AtmosphereModel::kUs76:
-      return p.us76_original_top ? env::Us76OriginalTop(alt_m) : env::Us76(alt_m);
+      if (p.us76_original_top) return env::Us76OriginalTop(alt_m);
+      return p.us76_isothermal_top ? env::Us76IsothermalTop(alt_m) : env::Us76(alt_m);
     case AtmosphereModel::kTable:
       return env::WeatherAtmosphere(p.table_atmosphere, alt_m);
     case AtmosphereModel::kNone:

@@ -24,6 +24,8 @@ struct PlantParams {
   AtmosphereModel atmosphere = AtmosphereModel::kUs76;
   /// US76 as the original's atmosphere76: no air from 84.852 km (docs/deviations.md 3).
   bool us76_original_top = false;
+  /// US76's seven layers continued isothermally above 86 km (atmosphere.above_86km).
+  bool us76_isothermal_top = false;
   env::WeatherAtmosphereParams table_atmosphere;
   env::WindParams wind;
   VehicleModel vehicle;  ///< the vehicle model flown, with its parameters

@@ -389,6 +389,16 @@ const Tables& GetTables() {
 
 }  // namespace
 
+AirState Us76IsothermalTop(double alt_m) {
+  const double h_m = GeopotentialM(alt_m);
+  if (!(h_m >= kLayerBaseGeopotM[kNumLayers])) return Us76(alt_m);  // and NaN
+  const Tables& tables = GetTables();
+  const double t_k = tables.base_t_k[kNumLayers];
+  const double p_pa =
+      LayerPressurePa(tables.base_p_pa[kNumLayers], t_k, 0.0, h_m - kLayerBaseGeopotM[kNumLayers]);
+  return AirState{p_pa * kM0KgpKmol / (kRStarJpkmolK * t_k), p_pa, t_k, SpeedOfSoundMps(t_k)};
+}
+
 AirState Us76(double alt_m) {
   if (std::isnan(alt_m)) {
     constexpr double kNan = std::numeric_limits<double>::quiet_NaN();

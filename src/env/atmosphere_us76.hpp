@@ -51,4 +51,9 @@ AirState Us76(double alt_m);
 /// speed of sound, sqrt(1.4 287.053 T), for Mach); below, Us76.
 AirState Us76OriginalTop(double alt_m);
 
+/// The seven-layer model alone, its top layer continued isothermally above 86 km (84.852 km
+/// geopotential) at 186.946 K, pressure hydrostatic in geopotential altitude: what many
+/// simulations without the upper standard do (NESC sim 06 in check case 17). Below 86 km, Us76.
+AirState Us76IsothermalTop(double alt_m);
+
 }  // namespace rocket6::env

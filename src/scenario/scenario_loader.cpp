@@ -157,6 +157,10 @@ void ReadAtmosphere(MapReader a, dynamics::PlantParams& p, DataFiles& files) {
   const std::string model = a.Choice("model", "us76", {"us76", "table", "none"});
   if (model == "us76") {
     p.atmosphere = dynamics::AtmosphereModel::kUs76;
+    // standard: the full 1976 standard to 1000 km; isothermal: its seven layers alone, the top
+    // one held at 186.946 K above 86 km (as NESC sim 06 flies case 17).
+    p.us76_isothermal_top =
+        a.Choice("above_86km", "standard", {"standard", "isothermal"}) == "isothermal";
   } else if (model == "table") {
     p.atmosphere = dynamics::AtmosphereModel::kTable;
     const TableSet& t = files.Tables(a.ExistingFile("file"));

@@ -337,3 +337,32 @@ TEST(Us76Test, NanPropagates) {
 
 }  // namespace
 }  // namespace rocket6::env
+
+namespace rocket6::env {
+namespace {
+
+// The seven layers continued isothermally above 86 km (NESC sim 06's atmosphere in case 17):
+// by hand from [US76]'s top of the layer model, T_M = 186.946 K and P = 0.3733836 Pa at
+// H = 84852 m', and its eqs. 33b (isothermal layer) and 42 (density).
+TEST(Us76Test, IsothermalTopByHand) {
+  const double k = 9.80665 * 28.9644 / 8314.32;  // g0 M0 / R*, K/m'
+  for (const double z_m : {100000.0, 200000.0}) {
+    const double h_m = kR0M * z_m / (kR0M + z_m);
+    const double p_pa = 0.3733836 * std::exp(-k * (h_m - 84852.0) / 186.946);
+    const AirState air = Us76IsothermalTop(z_m);
+    EXPECT_NEAR(Rel(air.pressure_pa, p_pa), 0.0, 1e-5) << z_m;
+    EXPECT_NEAR(Rel(air.density_kgpm3, p_pa * 28.9644 / (8314.32 * 186.946)), 0.0, 1e-5) << z_m;
+    EXPECT_NEAR(air.temperature_k, 186.946, 1e-3);
+    EXPECT_NEAR(air.speed_of_sound_mps, 274.096, 1e-3);
+  }
+  // 100 km: 0.031107 Pa, where the full standard has 0.032011 Pa (Table I).
+  EXPECT_NEAR(Us76IsothermalTop(100000.0).pressure_pa, 0.031107, 1e-6);
+  // Below 86 km it is the standard.
+  for (const double z_m : {0.0, 11000.0, 50000.0, 85999.0}) {
+    EXPECT_EQ(Us76IsothermalTop(z_m).density_kgpm3, Us76(z_m).density_kgpm3) << z_m;
+  }
+  EXPECT_TRUE(std::isnan(Us76IsothermalTop(std::numeric_limits<double>::quiet_NaN()).pressure_pa));
+}
+
+}  // namespace
+}  // namespace rocket6::env
