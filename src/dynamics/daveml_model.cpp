@@ -61,6 +61,37 @@ void DaveMlRocketModel::SetInertiaInputs(int stage, double fuel_used_kg,
   }
 }
 
+Eigen::Matrix3d DaveMlRocketModel::InertiaTensor(std::span<const double> v) const {
+  const DaveMlRocketParams& p = params;
+  const double ixy = Get(v, p.product_of_inertia[0]);
+  const double iyz = Get(v, p.product_of_inertia[1]);
+  const double izx = Get(v, p.product_of_inertia[2]);
+  // Products of inertia are the positive integrals (Ixy = int x y dm); the tensor carries them
+  // with a minus sign.
+  Eigen::Matrix3d j;
+  j << Get(v, p.moment_of_inertia[0]), -ixy, -izx,  //
+      -ixy, Get(v, p.moment_of_inertia[1]), -iyz,   //
+      -izx, -iyz, Get(v, p.moment_of_inertia[2]);
+  return j;
+}
+
+Eigen::Matrix3d DaveMlRocketModel::InertiaRate(int stage, double fuel_used_kg) const {
+  const DaveMlRocketParams::Stage& st = params.stages[stage];
+  // A thousandth of the load either side: exact for the linear interpolation of NASA's file,
+  // and far above rounding for any smooth one.
+  const double h = 1e-3 * st.fuel_capacity_kg;
+  const double lo = std::max(0.0, fuel_used_kg - h);
+  const double hi = std::min(st.fuel_capacity_kg, fuel_used_kg + h);
+  Values buffer;
+  const auto tensor_at = [&](double fuel_kg) {
+    const std::span<double> v = buffer.Of(params.inertia);
+    SetInertiaInputs(stage, fuel_kg, v);
+    params.inertia.model->Evaluate(v);
+    return InertiaTensor(v);
+  };
+  return (tensor_at(hi) - tensor_at(lo)) * (st.fuel_flow_kgps / (hi - lo));
+}
+
 void DaveMlRocketModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& e) const {
   const DaveMlRocketParams& p = params;
   Eval& me = e.model.emplace<Eval>();
@@ -73,14 +104,7 @@ void DaveMlRocketModel::Loads(const ContinuousState& s, const PlantInputs& u, Pl
     SetFlight(p.inertia, e, s, v);
     p.inertia.model->Evaluate(v);
     e.mass.mass_kg = Get(v, p.mass);
-    const double ixy = Get(v, p.product_of_inertia[0]);
-    const double iyz = Get(v, p.product_of_inertia[1]);
-    const double izx = Get(v, p.product_of_inertia[2]);
-    // Products of inertia are the positive integrals (Ixy = int x y dm); the tensor carries
-    // them with a minus sign.
-    me.J_B_kgm2 << Get(v, p.moment_of_inertia[0]), -ixy, -izx,  //
-        -ixy, Get(v, p.moment_of_inertia[1]), -iyz,             //
-        -izx, -iyz, Get(v, p.moment_of_inertia[2]);
+    me.J_B_kgm2 = InertiaTensor(v);
     for (int i = 0; i < 3; ++i) me.r_cm_mrc_B_m[i] = Get(v, p.cm_wrt_mrc[i]);
     e.mass.roll_moi_kgm2 = me.J_B_kgm2(0, 0);
     e.mass.trans_moi_kgm2 = me.J_B_kgm2(1, 1);
@@ -111,7 +135,9 @@ void DaveMlRocketModel::Loads(const ContinuousState& s, const PlantInputs& u, Pl
     const std::span<double> v = buffer.Of(p.aero);
     SetFlight(p.aero, e, s, v);
     p.aero.model->Evaluate(v);
-    const double qs = air.qbar_pa * Get(v, p.ref_area);
+    const double area_m2 =
+        p.ref_area_override_m2 > 0.0 ? p.ref_area_override_m2 : Get(v, p.ref_area);
+    const double qs = air.qbar_pa * area_m2;
     Eigen::Vector3d c(Get(v, p.force_coef[0]), Get(v, p.force_coef[1]), Get(v, p.force_coef[2]));
     Eigen::Vector3d f_B;
     if (p.body_force_coefficients) {
@@ -133,6 +159,10 @@ void DaveMlRocketModel::Loads(const ContinuousState& s, const PlantInputs& u, Pl
   }
   e.loads.f_B_N = e.aero_loads.f_B_N + f_thrust_B;
   e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + m_thrust_B;
+  if (p.inertia_rate_moment_factor != 0.0 && u.vehicle.burning) {
+    e.m_without_rcs_B_Nm -= p.inertia_rate_moment_factor *
+                            (InertiaRate(u.vehicle.stage, s.x[kFuel]) * e.w_BE_B);
+  }
 }
 
 void DaveMlRocketModel::Derivatives(const PlantEval& e, const ContinuousState& s,

@@ -80,6 +80,14 @@ struct DaveMlRocketParams {
   std::array<DaveMlSignal, 3> moment_of_inertia;   ///< roll, pitch, yaw
   std::array<DaveMlSignal, 3> product_of_inertia;  ///< XY, YZ, ZX (positive integrals)
   std::array<DaveMlSignal, 3> cm_wrt_mrc;          ///< centre of mass wrt the MRC, body axes
+
+  /// Departures a reference simulation made from the files, to fly it for comparison
+  /// (docs/scenarios.md, scenarios/nesc/atmos_17_as_sim06.yaml); the defaults follow the files.
+  /// Reference area in place of the aero file's referenceArea, m^2 (0: the file's).
+  double ref_area_override_m2 = 0.0;
+  /// k of an added moment -k (dJ/dt) w_BE_B while a stage burns (0: none, as the case
+  /// defines it). NESC sim 06's moments carry it with k = 1/2, rates wrt the Earth.
+  double inertia_rate_moment_factor = 0.0;
 };
 
 /// The DAVE-ML rocket as a vehicle model (the interface is described in
@@ -141,6 +149,12 @@ struct DaveMlRocketModel {
   /// the stages below it dropped with all their fuel burned, the ones above it full. Writes
   /// into values (the inertia file's variables, from its initial values).
   void SetInertiaInputs(int stage, double fuel_used_kg, std::span<double> values) const;
+
+  /// The inertia tensor about the centre of mass from the inertia file's outputs.
+  Eigen::Matrix3d InertiaTensor(std::span<const double> values) const;
+  /// dJ/dt while stage `stage` burns with fuel_used_kg burned: the inertia file's tensor
+  /// differenced over fuel (central; one-sided at the ends of the load) times the fuel flow.
+  Eigen::Matrix3d InertiaRate(int stage, double fuel_used_kg) const;
 };
 
 }  // namespace rocket6::dynamics

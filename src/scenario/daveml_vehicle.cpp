@@ -146,8 +146,16 @@ double InertiaValue(const dynamics::DaveMlRocketModel& m, int stage, double fuel
 }  // namespace
 
 void ReadDaveMlVehicle(MapReader& r, dynamics::DaveMlRocketModel& model, DataFiles& files) {
-  r.Known({"aero_file", "propulsion_file", "inertia_file", "stages_dropped_input", "stages"});
+  r.Known({"aero_file", "propulsion_file", "inertia_file", "stages_dropped_input", "stages",
+           "reference_area_m2", "inertia_rate_moment_factor"});
   dynamics::DaveMlRocketParams& p = model.params;
+  // A reference simulation's departures from the files, to fly it for comparison (absent: the
+  // files as they are).
+  if (r.Has("reference_area_m2")) {
+    p.ref_area_override_m2 = r.Number("reference_area_m2", 0.0, config::Positive("m^2"));
+  }
+  p.inertia_rate_moment_factor =
+      r.Number("inertia_rate_moment_factor", 0.0, config::Between(-1.0, 1.0, "-"));
   Part aero = Open(r, "aero_file", p.aero, files);
   Part prop = Open(r, "propulsion_file", p.propulsion, files);
   Part inertia = Open(r, "inertia_file", p.inertia, files);

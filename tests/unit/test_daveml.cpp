@@ -12,6 +12,10 @@
 #include "core/error.hpp"
 #include "daveml/reader.hpp"
 #include "daveml/units.hpp"
+#include "dynamics/daveml_model.hpp"
+#include "dynamics/plant.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "sim/scenario.hpp"
 
 namespace rocket6 {
 namespace {
@@ -309,6 +313,52 @@ TEST(DaveMl, UnitsToSi) {
   EXPECT_DOUBLE_EQ(*daveml::SiFactor("lbf"), 4.4482216152605);
   EXPECT_DOUBLE_EQ(*daveml::SiFactor("_deg"), 180.0 / M_PI);  // per degree, in per radian
   EXPECT_FALSE(daveml::SiFactor("furlong").has_value());
+}
+
+// Sim 06's departures as the as_sim06 scenario flies them, against hand values from NASA's
+// files: dJ/dt in stage 1 is (33501637.473461 - 10886636.572139) kg m^2 over 180000 kg of fuel
+// times 17e6 / (360 9.8066) kg/s; the added moment is -1/2 dJ/dt w_BE; the forces scale by the
+// area, pi 1.5^2 / 7.
+TEST(DaveMl, TwoStageAsSim06DeparturesByHand) {
+  const scenario::LoadedScenario l = scenario::LoadScenario(
+      std::string(ROCKET6_SOURCE_DIR) + "/scenarios/nesc/atmos_17_as_sim06.yaml", {});
+  const dynamics::PlantParams& plant = l.scenario.plant;
+  const auto& model = std::get<dynamics::DaveMlRocketModel>(plant.vehicle);
+  const double jdot = (33501637.473461 - 10886636.572139) / 180000.0 * 17e6 / (360 * 9.8066);
+  for (const double fuel_kg : {0.0, 50000.0, 180000.0}) {
+    const Eigen::Matrix3d r = model.InertiaRate(0, fuel_kg);
+    EXPECT_NEAR(r(1, 1) / -jdot - 1.0, 0.0, 1e-9) << fuel_kg;
+    EXPECT_NEAR(r(2, 2) / -jdot - 1.0, 0.0, 1e-9) << fuel_kg;
+    EXPECT_NEAR(r(0, 0) / (-(353250.0 - 150750.0) / 180000.0 * 17e6 / (360 * 9.8066)) - 1.0, 0.0,
+                1e-9);
+  }
+  // Pitching down at 0.01 rad/s wrt the Earth at lift-off, stage 1 burning.
+  dynamics::ContinuousState s = sim::InitialState(l.scenario);
+  s.x[dynamics::ContinuousState::kW + 1] -= 0.01;
+  dynamics::PlantInputs u;
+  u.vehicle.stage = 0;
+  u.vehicle.burning = true;
+  dynamics::PlantParams as_files = plant;
+  auto& files_model = std::get<dynamics::DaveMlRocketModel>(as_files.vehicle);
+  files_model.params.inertia_rate_moment_factor = 0.0;
+  files_model.params.ref_area_override_m2 = 0.0;
+  const dynamics::PlantEval e = dynamics::Evaluate(0.0, s, plant, u);
+  const dynamics::PlantEval f = dynamics::Evaluate(0.0, s, as_files, u);
+  EXPECT_NEAR((e.w_BE_B - Eigen::Vector3d(0.0, -0.01, 0.0)).norm(), 0.0, 1e-12);
+  const Eigen::Vector3d dm = e.m_without_rcs_B_Nm - f.m_without_rcs_B_Nm;
+  const Eigen::Vector3d dm_aero = e.aero_loads.m_B_Nm - f.aero_loads.m_B_Nm;
+  // -1/2 (-jdot) (-0.01): a moment pitching down, the way it turns (anti-damping).
+  EXPECT_NEAR((dm - dm_aero).y(), -0.5 * jdot * 0.01, 1e-6 * jdot * 0.01);
+  EXPECT_NEAR((dm - dm_aero).x(), 0.0, 1e-9);
+  EXPECT_NEAR((dm - dm_aero).z(), 0.0, 1e-9);
+  const double area_ratio = M_PI * 1.5 * 1.5 / 7.0;
+  ASSERT_GT(f.aero_loads.f_B_N.norm(), 0.0);
+  EXPECT_NEAR((e.aero_loads.f_B_N - area_ratio * f.aero_loads.f_B_N).norm(),
+              0.0, 1e-12 * f.aero_loads.f_B_N.norm());
+  // No added moment once the stage is out.
+  u.vehicle.burning = false;
+  EXPECT_EQ(dynamics::Evaluate(0.0, s, plant, u).m_without_rcs_B_Nm,
+            dynamics::Evaluate(0.0, s, plant, u).aero_loads.m_B_Nm);
 }
 
 }  // namespace
