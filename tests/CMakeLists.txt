@@ -59,25 +59,38 @@ rocket6_add_nesc_test(nesc_09_eastward_cannonball Atmos_09_EastwardCannonball
   ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_09_eastward_cannonball.yaml
   "alt_m,lat_deg,lon_deg,vn_mps,ve_mps,vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps,rho_kgpm3,mach,qbar_pa")
 # Case 17, the two-stage rocket from NASA's DAVE-ML files, against its one published reference
-# (sim 06; issue 19). Sim 06 departs from the case's definition where rocket6 follows it: its
-# aerodynamic forces are those of pi 1.5^2 = 7.0686 m^2 (the file says 7 m^2: its forces are
-# 1.0098 times the file's, every sample), its atmosphere is held at 186.94 K above 86 km (the
-# full US76 of the case heats to 940 K: at 200 km its density is 1e-6 of US76's) and it starts
-# at 0.1 m/s straight up (the case: 0.1 ft/s along body x). The pitch oscillation, undamped in
-# the model, carries such differences into the coast's pitch rate (-0.112 deg/s against -0.163).
-# Through the first 45 s (stage 1 and the air) it meets the issue's tolerances except pitch
-# (0.30 deg at 42.2 s): altitude 67 m, speed 0.28 m/s, Mach 0.26 %, dynamic pressure 0.76 %.
+# (sim 06; issue 19). Sim 06 departs from the case's definition where rocket6 follows it (its
+# CSV shows it; docs/scenarios.md): aerodynamic forces and moments of pi 1.5^2 = 7.0686 m^2
+# (the file says 7 m^2), air held at 186.94 K above 86 km (the case: the full US76, which heats
+# to 940 K; at 200 s, 234 km, sim 06's density is 1e-6 of it), 0.1 m/s straight up at lift-off
+# (the case: 0.1 ft/s along body x), and while a stage burns a moment -1/2 (dJ/dt) w_BE that
+# no file or equation of motion has (in stage 2's vacuum burn its moment is exactly that, to 5
+# digits): anti-damping, it takes the coast pitch rate to -0.163 deg/s where the case as
+# defined gives -0.112. The case as defined: through the first 45 s (stage 1 and the air) the
+# issue's tolerances except pitch (0.30 deg at 42.2 s): altitude 67 m, speed 0.28 m/s, Mach
+# 0.19 %, q-bar 0.92 % (from 0.35 s; before, the floors 0.0003 and 0.5 Pa).
 rocket6_add_nesc_test(nesc_17_two_stage_rocket_ascent Atmos_17_TwoStageRocketToOrbit
   ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_two_stage_rocket.yaml
   "alt_m,dvbi_mps,theta_deg,mach,qbar_pa"
   TOLERANCES "alt_m=100:0,dvbi_mps=1:0,theta_deg=0.35:0,mach=0.0003:0.01,qbar_pa=0.5:0.01"
   UNTIL 45)
-# The whole flight, 0-200 s: largest differences 14.0 km, 45.9 m/s, 10.4 deg at 200 s (the
+# The case as defined, 0-200 s: largest differences 14.0 km, 45.9 m/s, 10.4 deg at 200 s (the
 # tolerances 25 % above them); burn-out, staging and depletion within 0.1 s of the reference's.
 rocket6_add_nesc_test(nesc_17_two_stage_rocket Atmos_17_TwoStageRocketToOrbit
   ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_two_stage_rocket.yaml
   "alt_m,dvbi_mps,theta_deg"
   TOLERANCES "alt_m=17500:0,dvbi_mps=57:0,theta_deg=13:0"
+  THRUST_EVENTS "burnout_stage1,staging,burnout_stage2")
+# The case with sim 06's four departures (atmos_17_as_sim06.yaml), 0-200 s at the issue's
+# tolerances: altitude 89.5 m at 200 s, speed 0.62 m/s at 195.3 s, pitch 0.057 deg at 200 s;
+# Mach and q-bar within 1 % but for floors of 0.0003 and 0.5 Pa: in the first 0.3 s sim 06
+# trails by 0.081 m/s (as if its thrust began 1.5 ms late: 1.7 % of Mach at 0.1 s), from 71 km
+# its air thins more slowly than the standard's (q-bar 2.5 % at 79.6 s, 0.82 Pa at most; 25 %
+# at 200 s, of 2e-9 Pa); else Mach 0.43 %, q-bar 0.87 %. Events -2.7, -3.5, -5.9 ms.
+rocket6_add_nesc_test(nesc_17_as_sim06 Atmos_17_TwoStageRocketToOrbit
+  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_as_sim06.yaml
+  "alt_m,dvbi_mps,theta_deg,mach,qbar_pa"
+  TOLERANCES "alt_m=100:0,dvbi_mps=1:0,theta_deg=0.1:0,mach=0.0003:0.01,qbar_pa=0.5:0.01"
   THRUST_EVENTS "burnout_stage1,staging,burnout_stage2")
 
 # The bad-input catalogue (tests/bad_inputs/README.md). Sanitizer builds reserve terabytes of
