@@ -103,7 +103,8 @@ struct DaveMlRocketParams {
 /// while a stage burns, so the instant is exact); ignition of the next stage between steps,
 /// which drops the spent one (its fuel goes with it: the inertia file is told the stages
 /// dropped). Euler's equations with the full inertia tensor of the inertia file, without a
-/// dI/dt or jet-damping term (as the SLV). No controls and no RCS.
+/// dI/dt or jet-damping term (as the SLV; params.inertia_rate_moment_factor adds a reference
+/// simulation's). No controls and no RCS.
 struct DaveMlRocketModel {
   DaveMlRocketParams params;
 
