@@ -26,6 +26,8 @@ struct PlantParams {
   bool us76_original_top = false;
   /// Gravity's J2 north component with the original's sign (docs/deviations.md 37).
   bool gravity_original_north_sign = false;
+  /// US76's seven layers continued isothermally above 86 km (atmosphere.above_86km).
+  bool us76_isothermal_top = false;
   env::WeatherAtmosphereParams table_atmosphere;
   env::WindParams wind;
   VehicleModel vehicle;  ///< the vehicle model flown, with its parameters
