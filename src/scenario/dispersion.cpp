@@ -18,7 +18,8 @@ using config::Range;
 using config::ReaderContext;
 namespace {
 
-constexpr const char* kKinds[] = {"gauss", "uniform", "rayleigh", "exponential"};
+constexpr const char* kKinds[] = {"gauss",       "uniform",   "rayleigh",
+                                   "exponential", "gauss_pct", "uniform_pct"};
 
 // sqrt(pi/2): the Rayleigh mean per unit mode.
 double RayleighMeanPerMode() { return std::sqrt(core::kPi / 2.0); }
@@ -48,6 +49,21 @@ Distribution ReadParameters(const std::string& kind, MapReader& r) {
     r.Finish();
     if (min > max) r.Fail("max", fmt::format("max {} is less than min {}", max, min));
     return Distribution::Uniform(min, max);
+  }
+  // The percent forms: a spread given as a fraction of the mean (a thrust known to 2 %), read
+  // into the absolute distribution they stand for.
+  if (kind == "gauss_pct") {
+    const double mean = r.RequiredNumber("mean", any);
+    const double pct = r.RequiredNumber("sigma_pct", NonNegative("%"));
+    r.Finish();
+    return Distribution::Gauss(mean, std::abs(mean) * pct / 100.0);
+  }
+  if (kind == "uniform_pct") {
+    const double mean = r.RequiredNumber("mean", any);
+    const double pct = r.RequiredNumber("half_width_pct", NonNegative("%"));
+    r.Finish();
+    const double half = std::abs(mean) * pct / 100.0;
+    return Distribution::Uniform(mean - half, mean + half);
   }
   if (kind == "rayleigh") {
     r.Known({"mode", "mean"});
@@ -159,7 +175,8 @@ Distribution ParseDistribution(const ReaderContext& ctx, const YAML::Node& node,
                                const std::string& key_path) {
   const std::string expected =
       "a number, or a distribution {gauss: {mean, sigma}}, {uniform: {min, max}}, "
-      "{rayleigh: {mode}} or {rayleigh: {mean}}, {exponential: {mean}}";
+      "{rayleigh: {mode}} or {rayleigh: {mean}}, {exponential: {mean}}, "
+      "{gauss_pct: {mean, sigma_pct}}, {uniform_pct: {mean, half_width_pct}}";
   if (!node.IsMap() || node.size() != 1 || !node.begin()->first.IsScalar()) {
     throw core::InputError(ctx.Locate(node, key_path), "expected " + expected);
   }
@@ -183,7 +200,8 @@ Distribution ParseDistribution(const ReaderContext& ctx, const YAML::Node& node,
     }
     throw core::InputError(ctx.Locate(kind_node, kind_path),
                            fmt::format("unknown distribution '{}'{}; expected {}", kind, hint,
-                                       "gauss, uniform, rayleigh or exponential"));
+                                       "gauss, uniform, rayleigh, exponential, gauss_pct or "
+                                       "uniform_pct"));
   }
   ReaderContext params_ctx = ParameterContext(ctx);
   MapReader params(params_ctx, node.begin()->second, kind_path, YAML::Node(YAML::NodeType::Map));

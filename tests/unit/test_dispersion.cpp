@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -170,6 +172,67 @@ TEST_F(DispersedScenario, DrawsAcrossRunSeedsHaveTheDistributionsMoments) {
     sum += MassOf(LoadScenario(f, {}, LoadOptions{core::MixSeed(7, k)}).scenario).mass_kg;
   }
   EXPECT_NEAR(sum / kRuns, 2.0, 4.0 * 2.0 / std::sqrt(kRuns));
+}
+
+// The percent forms (docs/scenarios.md, "Dispersions"): {gauss_pct: {mean 48984, sigma_pct 2}}
+// is gauss(48984, 979.68); {uniform_pct: {mean -200, half_width_pct 10}} is uniform(-220, -180)
+// (a negative mean spreads by its magnitude). The spread of 2000 campaign-like draws (one per
+// run seed) is what was asked: sample sigma within 4 standard errors, sigma sqrt((k - 1)/(4 n)).
+TEST_F(DispersedScenario, PercentDispersionsSpreadByTheFractionOfTheMeanAsked) {
+  constexpr int kRuns = 2000;
+  const auto spread = [&](const std::string& text) {
+    const std::string f = Write(text);
+    std::vector<double> v;
+    for (int k = 0; k < kRuns; ++k) {
+      v.push_back(MassOf(LoadScenario(f, {}, LoadOptions{core::MixSeed(11, k)}).scenario).mass_kg);
+    }
+    double mean = 0.0;
+    for (const double x : v) mean += x / kRuns;
+    double ss = 0.0, lo = v[0], hi = v[0];
+    for (const double x : v) {
+      ss += (x - mean) * (x - mean);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return std::array<double, 4>{mean, std::sqrt(ss / (kRuns - 1)), lo, hi};
+  };
+  const auto g = spread("{gauss_pct: {mean: 48984.0, sigma_pct: 2}}");
+  const double sg = 0.02 * 48984.0;
+  EXPECT_NEAR(g[0], 48984.0, 4.0 * sg / std::sqrt(kRuns));
+  EXPECT_NEAR(g[1], sg, 4.0 * sg * std::sqrt(2.0 / (4.0 * kRuns)));
+  // The loaded template says what it stands for, and its mean is the nominal value.
+  EXPECT_DOUBLE_EQ(MassOf(LoadScenario(Write("{gauss_pct: {mean: 48984.0, sigma_pct: 2}}"), {})
+                              .scenario)
+                       .mass_kg,
+                   48984.0);
+
+  // Mass must be positive, so the negative-mean case is read as a wind component.
+  const std::string wind_text = "wind:
+  model: constant
+  ned_mps: [0, {uniform_pct: {mean: "
+                                "-200.0, half_width_pct: 10}}, 0]
+";
+  const std::string f = Write("3.0", wind_text);
+  double lo = 0.0, hi = -1e9, ss = 0.0, sum = 0.0;
+  lo = 1e9;
+  std::vector<double> v;
+  for (int k = 0; k < kRuns; ++k) {
+    v.push_back(LoadScenario(f, {}, LoadOptions{core::MixSeed(12, k)})
+                    .scenario.plant.wind.v_WE_D_mps.y());
+    sum += v.back();
+    lo = std::min(lo, v.back());
+    hi = std::max(hi, v.back());
+  }
+  for (const double x : v) ss += (x - sum / kRuns) * (x - sum / kRuns);
+  const double su = 40.0 / std::sqrt(12.0);
+  EXPECT_GE(lo, -220.0);
+  EXPECT_LE(hi, -180.0);
+  EXPECT_NEAR(sum / kRuns, -200.0, 4.0 * su / std::sqrt(kRuns));
+  EXPECT_NEAR(std::sqrt(ss / (kRuns - 1)), su, 4.0 * su * std::sqrt(0.8 / (4.0 * kRuns)));
+  // A percent that is no number, or negative, is refused where it stands.
+  EXPECT_NE(ErrorOf(Write("{gauss_pct: {mean: 3.0, sigma_pct: -1}}")).find("sigma_pct"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Write("{gauss_pct: {mean: 3.0, sigma: 1}}")).find("sigma"), std::string::npos);
 }
 
 TEST_F(DispersedScenario, BadDistributionsAreLoadErrorsWithFileLineColumn) {
