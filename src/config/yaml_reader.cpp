@@ -302,6 +302,36 @@ std::string MapReader::String(const std::string& key, const std::string& default
   return v;
 }
 
+std::vector<std::pair<std::string, core::InputLocation>> MapReader::StringList(
+    const std::string& key, const std::vector<std::string>& default_value) {
+  Ask(key);
+  std::vector<std::pair<std::string, core::InputLocation>> out;
+  YAML::Node eff(YAML::NodeType::Sequence);
+  if (Entry* e = Find(key)) {
+    e->used = true;
+    if (!e->value.IsSequence()) {
+      Fail(key, fmt::format("expected a list of texts, got {}", KindName(e->value)));
+    }
+    for (std::size_t i = 0; i < e->value.size(); ++i) {
+      const YAML::Node item = e->value[i];
+      const std::string where = fmt::format("{}[{}]", Child(key), i);
+      if (!item.IsScalar()) {
+        throw core::InputError(ctx_.Locate(item, where),
+                               fmt::format("expected text, got {}", KindName(item)));
+      }
+      out.emplace_back(item.Scalar(), ctx_.Locate(item, where));
+      eff.push_back(item.Scalar());
+    }
+  } else {
+    for (const auto& v : default_value) {
+      out.emplace_back(v, ctx_.Locate(node_, Child(key)));
+      eff.push_back(v);
+    }
+  }
+  effective_[key] = eff;
+  return out;
+}
+
 std::string MapReader::RequiredString(const std::string& key) {
   if (Find(key) == nullptr) Missing(key, "expected text");
   return String(key, "");

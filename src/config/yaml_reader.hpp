@@ -8,6 +8,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -84,6 +85,9 @@ class MapReader {
   int64_t Integer(const std::string& key, int64_t default_value, int64_t lo, int64_t hi);
   /// A whole number in [0, 2^64 - 1] (seeds).
   uint64_t Unsigned64(const std::string& key, uint64_t default_value);
+  /// A list of texts (absent = default_value), each with where it stands (for messages).
+  std::vector<std::pair<std::string, core::InputLocation>> StringList(
+      const std::string& key, const std::vector<std::string>& default_value);
   /// A nested mapping (absent = empty mapping, all defaults).
   MapReader Map(const std::string& key);
   /// A nested mapping that must be present.

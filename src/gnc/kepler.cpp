@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
+#include "frames/geodetic.hpp"
+
 namespace rocket6::gnc {
 namespace {
 
@@ -81,6 +84,58 @@ OsculatingElements OsculatingOrbit(const Eigen::Vector3d& r_m, const Eigen::Vect
   o.apogee_radius_m = a * (1.0 + ecc);
   o.inclination_rad = std::acos(h.z() / h.norm());
   return o;
+}
+
+namespace {
+
+// The geodetic altitude of an inertial position: the ellipsoid is symmetric about the spin
+// axis, so the altitude does not depend on the Earth's rotation angle.
+double AltitudeOf(const Eigen::Vector3d& r_I, const frames::EarthParams& earth) {
+  return frames::EcefToGeodetic(r_I, earth).alt_m;
+}
+
+}  // namespace
+
+OrbitFigures OrbitFiguresOf(const Eigen::Vector3d& r_BI_I, const Eigen::Vector3d& v_BI_I,
+                            double t_s, const frames::EarthParams& earth) {
+  const double mu = earth.gm_m3ps2;
+  OrbitFigures f;
+  f.elements = OsculatingOrbit(r_BI_I, v_BI_I, mu);
+  // The eccentricity vector points at the perigee (Vallado, algorithm 9).
+  const Eigen::Vector3d e_vec =
+      ((v_BI_I.squaredNorm() - mu / r_BI_I.norm()) * r_BI_I - r_BI_I.dot(v_BI_I) * v_BI_I) / mu;
+  const Eigen::Vector3d u_p = e_vec.norm() > 1e-12 ? e_vec.normalized() : r_BI_I.normalized();
+  f.perigee_altitude_m = AltitudeOf(f.elements.perigee_radius_m * u_p, earth);
+  // A hyperbola has no apogee: a (1 + e) is negative there and says so.
+  f.apogee_altitude_m = f.elements.eccentricity < 1.0
+                            ? AltitudeOf(-f.elements.apogee_radius_m * u_p, earth)
+                            : f.elements.apogee_radius_m;
+  f.suborbital = f.perigee_altitude_m < 0.0 && f.elements.eccentricity < 1.0;
+  if (!f.suborbital) return f;
+  // March along the two-body trajectory in 10 s steps (at most one period) to the first point
+  // below the ellipsoid, then bisect the crossing.
+  const OrbitState s0{r_BI_I, v_BI_I};
+  const double a = f.elements.semi_major_axis_m;
+  const double period_s = 2.0 * core::kPi * std::sqrt(a * a * a / mu);
+  constexpr double kMarchS = 10.0;
+  double lo = 0.0, hi = -1.0;
+  for (double dt = kMarchS; dt <= period_s + kMarchS; dt += kMarchS) {
+    if (AltitudeOf(KeplerPropagate(s0, dt, mu).r_m, earth) < 0.0) {
+      hi = dt;
+      break;
+    }
+    lo = dt;
+  }
+  if (hi < 0.0) return f;  // never below it (a perigee that grazes): no impact point
+  while (hi - lo > 1e-6) {
+    const double mid = 0.5 * (lo + hi);
+    (AltitudeOf(KeplerPropagate(s0, mid, mu).r_m, earth) < 0.0 ? hi : lo) = mid;
+  }
+  const double t_impact = t_s + hi;
+  const Eigen::Vector3d r_E = frames::T_EI(t_impact, earth) * KeplerPropagate(s0, hi, mu).r_m;
+  const frames::Geodetic g = frames::EcefToGeodetic(r_E, earth);
+  f.impact = Impact{t_impact, g.lat_rad, g.lon_rad};
+  return f;
 }
 
 }  // namespace rocket6::gnc

@@ -1,5 +1,15 @@
 #include "output/fields.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/constants.hpp"
+#include "config/yaml_reader.hpp"
+#include "core/error.hpp"
+
 namespace rocket6::output {
 namespace {
 
@@ -26,6 +36,20 @@ std::optional<double> Peak(const RunRecord& r) {
   return ((*r.envelope).*kPeak).value;
 }
 
+// Of a suborbital insertion: where its two-body trajectory meets the ellipsoid.
+std::optional<double> ImpactTime(const RunRecord& r) {
+  if (!r.insertion || !r.insertion->impact) return std::nullopt;
+  return r.insertion->impact->time_s;
+}
+std::optional<double> ImpactLat(const RunRecord& r) {
+  if (!r.insertion || !r.insertion->impact) return std::nullopt;
+  return r.insertion->impact->lat_rad * core::kRadToDeg;
+}
+std::optional<double> ImpactLon(const RunRecord& r) {
+  if (!r.insertion || !r.insertion->impact) return std::nullopt;
+  return r.insertion->impact->lon_rad * core::kRadToDeg;
+}
+
 std::optional<double> AlphaOutsideTables(const RunRecord& r) {
   if (!r.envelope) return std::nullopt;
   return r.envelope->alpha_outside_tables_s;
@@ -38,92 +62,133 @@ using sim::Observation;
 }  // namespace
 
 const std::array<Column, 83> kTrajectoryColumns = {{
-    {"time_s", &Observation::time_s},
-    {"alt_m", &Observation::alt_m},
-    {"lat_deg", &Observation::lat_deg},
-    {"lon_deg", &Observation::lon_deg},
-    {"vn_mps", &Observation::vn_mps},
-    {"ve_mps", &Observation::ve_mps},
-    {"vd_mps", &Observation::vd_mps},
-    {"psi_deg", &Observation::psi_deg},
-    {"theta_deg", &Observation::theta_deg},
-    {"phi_deg", &Observation::phi_deg},
-    {"p_degps", &Observation::p_degps},
-    {"q_degps", &Observation::q_degps},
-    {"r_degps", &Observation::r_degps},
-    {"rho_kgpm3", &Observation::rho_kgpm3},
-    {"mach", &Observation::mach},
-    {"qbar_pa", &Observation::qbar_pa},
-    {"pressure_pa", &Observation::pressure_pa},
-    {"temperature_k", &Observation::temperature_k},
-    {"sound_speed_mps", &Observation::sound_speed_mps},
-    {"alpha_deg", &Observation::alpha_deg},
-    {"beta_deg", &Observation::beta_deg},
-    {"airspeed_mps", &Observation::airspeed_mps},
-    {"dvbe_mps", &Observation::dvbe_mps},
-    {"dvbi_mps", &Observation::dvbi_mps},
-    {"dbi_m", &Observation::dbi_m},
-    {"gravity_mps2", &Observation::gravity_mps2},
-    {"x_I_m", &Observation::x_I_m},
-    {"y_I_m", &Observation::y_I_m},
-    {"z_I_m", &Observation::z_I_m},
-    {"fpa_deg", &Observation::fpa_deg},
-    {"fpa_inertial_deg", &Observation::fpa_inertial_deg},
-    {"heading_deg", &Observation::heading_deg},
-    {"mass_kg", &Observation::mass_kg},
-    {"thrust_n", &Observation::thrust_n},
-    {"stage", &Observation::stage},
-    {"fuel_expended_kg", &Observation::fuel_expended_kg},
-    {"eta_deg", &Observation::eta_deg},
-    {"zeta_deg", &Observation::zeta_deg},
-    {"eta_cmd_deg", &Observation::eta_cmd_deg},
-    {"zeta_cmd_deg", &Observation::zeta_cmd_deg},
-    {"rcs_roll", &Observation::rcs_roll},
-    {"rcs_pitch", &Observation::rcs_pitch},
-    {"rcs_yaw", &Observation::rcs_yaw},
-    {"load_factor_g", &Observation::load_factor_g},
-    {"lateral_g", &Observation::lateral_g},
-    {"axial_g", &Observation::axial_g},
-    {"alpha_total_deg", &Observation::alpha_total_deg},
-    {"phi_aero_deg", &Observation::phi_aero_deg},
-    {"wind_n_mps", &Observation::wind_n_mps},
-    {"wind_e_mps", &Observation::wind_e_mps},
-    {"wind_d_mps", &Observation::wind_d_mps},
-    {"gust_mps", &Observation::gust_mps},
-    {"nav_pos_err_m", &Observation::nav_pos_err_m},
-    {"nav_vel_err_mps", &Observation::nav_vel_err_mps},
-    {"nav_tilt_err_mrad", &Observation::nav_tilt_err_mrad},
-    {"nav_dx_m", &Observation::nav_dx_m},
-    {"nav_dy_m", &Observation::nav_dy_m},
-    {"nav_dz_m", &Observation::nav_dz_m},
-    {"nav_dvx_mps", &Observation::nav_dvx_mps},
-    {"nav_dvy_mps", &Observation::nav_dvy_mps},
-    {"nav_dvz_mps", &Observation::nav_dvz_mps},
-    {"nav_tilt_x_mrad", &Observation::nav_tilt_x_mrad},
-    {"nav_tilt_y_mrad", &Observation::nav_tilt_y_mrad},
-    {"nav_tilt_z_mrad", &Observation::nav_tilt_z_mrad},
-    {"gps_updates", &Observation::gps_updates},
-    {"gps_gdop", &Observation::gps_gdop},
-    {"gps_sig_x_m", &Observation::gps_sig_x_m},
-    {"gps_sig_y_m", &Observation::gps_sig_y_m},
-    {"gps_sig_z_m", &Observation::gps_sig_z_m},
-    {"gps_sig_vx_mps", &Observation::gps_sig_vx_mps},
-    {"gps_sig_vy_mps", &Observation::gps_sig_vy_mps},
-    {"gps_sig_vz_mps", &Observation::gps_sig_vz_mps},
-    {"gps_sig_clock_m", &Observation::gps_sig_clock_m},
-    {"gps_sig_drift_mps", &Observation::gps_sig_drift_mps},
-    {"gps_res_pr1_m", &Observation::gps_res_pr1_m},
-    {"gps_res_pr2_m", &Observation::gps_res_pr2_m},
-    {"gps_res_pr3_m", &Observation::gps_res_pr3_m},
-    {"gps_res_pr4_m", &Observation::gps_res_pr4_m},
-    {"gps_res_rr1_mps", &Observation::gps_res_rr1_mps},
-    {"gps_res_rr2_mps", &Observation::gps_res_rr2_mps},
-    {"gps_res_rr3_mps", &Observation::gps_res_rr3_mps},
-    {"gps_res_rr4_mps", &Observation::gps_res_rr4_mps},
-    {"star_fixes", &Observation::star_fixes},
+    {"time_s", &Observation::time_s, "time"},
+    {"alt_m", &Observation::alt_m, "position"},
+    {"lat_deg", &Observation::lat_deg, "position"},
+    {"lon_deg", &Observation::lon_deg, "position"},
+    {"vn_mps", &Observation::vn_mps, "velocity"},
+    {"ve_mps", &Observation::ve_mps, "velocity"},
+    {"vd_mps", &Observation::vd_mps, "velocity"},
+    {"psi_deg", &Observation::psi_deg, "attitude"},
+    {"theta_deg", &Observation::theta_deg, "attitude"},
+    {"phi_deg", &Observation::phi_deg, "attitude"},
+    {"p_degps", &Observation::p_degps, "attitude"},
+    {"q_degps", &Observation::q_degps, "attitude"},
+    {"r_degps", &Observation::r_degps, "attitude"},
+    {"rho_kgpm3", &Observation::rho_kgpm3, "atmosphere"},
+    {"mach", &Observation::mach, "aero"},
+    {"qbar_pa", &Observation::qbar_pa, "aero"},
+    {"pressure_pa", &Observation::pressure_pa, "atmosphere"},
+    {"temperature_k", &Observation::temperature_k, "atmosphere"},
+    {"sound_speed_mps", &Observation::sound_speed_mps, "atmosphere"},
+    {"alpha_deg", &Observation::alpha_deg, "aero"},
+    {"beta_deg", &Observation::beta_deg, "aero"},
+    {"airspeed_mps", &Observation::airspeed_mps, "aero"},
+    {"dvbe_mps", &Observation::dvbe_mps, "velocity"},
+    {"dvbi_mps", &Observation::dvbi_mps, "velocity"},
+    {"dbi_m", &Observation::dbi_m, "position"},
+    {"gravity_mps2", &Observation::gravity_mps2, "loads"},
+    {"x_I_m", &Observation::x_I_m, "position"},
+    {"y_I_m", &Observation::y_I_m, "position"},
+    {"z_I_m", &Observation::z_I_m, "position"},
+    {"fpa_deg", &Observation::fpa_deg, "velocity"},
+    {"fpa_inertial_deg", &Observation::fpa_inertial_deg, "velocity"},
+    {"heading_deg", &Observation::heading_deg, "velocity"},
+    {"mass_kg", &Observation::mass_kg, "propulsion"},
+    {"thrust_n", &Observation::thrust_n, "propulsion"},
+    {"stage", &Observation::stage, "propulsion"},
+    {"fuel_expended_kg", &Observation::fuel_expended_kg, "propulsion"},
+    {"eta_deg", &Observation::eta_deg, "control"},
+    {"zeta_deg", &Observation::zeta_deg, "control"},
+    {"eta_cmd_deg", &Observation::eta_cmd_deg, "control"},
+    {"zeta_cmd_deg", &Observation::zeta_cmd_deg, "control"},
+    {"rcs_roll", &Observation::rcs_roll, "control"},
+    {"rcs_pitch", &Observation::rcs_pitch, "control"},
+    {"rcs_yaw", &Observation::rcs_yaw, "control"},
+    {"load_factor_g", &Observation::load_factor_g, "loads"},
+    {"lateral_g", &Observation::lateral_g, "loads"},
+    {"axial_g", &Observation::axial_g, "loads"},
+    {"alpha_total_deg", &Observation::alpha_total_deg, "aero"},
+    {"phi_aero_deg", &Observation::phi_aero_deg, "aero"},
+    {"wind_n_mps", &Observation::wind_n_mps, "wind"},
+    {"wind_e_mps", &Observation::wind_e_mps, "wind"},
+    {"wind_d_mps", &Observation::wind_d_mps, "wind"},
+    {"gust_mps", &Observation::gust_mps, "wind"},
+    {"nav_pos_err_m", &Observation::nav_pos_err_m, "ins"},
+    {"nav_vel_err_mps", &Observation::nav_vel_err_mps, "ins"},
+    {"nav_tilt_err_mrad", &Observation::nav_tilt_err_mrad, "ins"},
+    {"nav_dx_m", &Observation::nav_dx_m, "ins"},
+    {"nav_dy_m", &Observation::nav_dy_m, "ins"},
+    {"nav_dz_m", &Observation::nav_dz_m, "ins"},
+    {"nav_dvx_mps", &Observation::nav_dvx_mps, "ins"},
+    {"nav_dvy_mps", &Observation::nav_dvy_mps, "ins"},
+    {"nav_dvz_mps", &Observation::nav_dvz_mps, "ins"},
+    {"nav_tilt_x_mrad", &Observation::nav_tilt_x_mrad, "ins"},
+    {"nav_tilt_y_mrad", &Observation::nav_tilt_y_mrad, "ins"},
+    {"nav_tilt_z_mrad", &Observation::nav_tilt_z_mrad, "ins"},
+    {"gps_updates", &Observation::gps_updates, "gps"},
+    {"gps_gdop", &Observation::gps_gdop, "gps"},
+    {"gps_sig_x_m", &Observation::gps_sig_x_m, "gps"},
+    {"gps_sig_y_m", &Observation::gps_sig_y_m, "gps"},
+    {"gps_sig_z_m", &Observation::gps_sig_z_m, "gps"},
+    {"gps_sig_vx_mps", &Observation::gps_sig_vx_mps, "gps"},
+    {"gps_sig_vy_mps", &Observation::gps_sig_vy_mps, "gps"},
+    {"gps_sig_vz_mps", &Observation::gps_sig_vz_mps, "gps"},
+    {"gps_sig_clock_m", &Observation::gps_sig_clock_m, "gps"},
+    {"gps_sig_drift_mps", &Observation::gps_sig_drift_mps, "gps"},
+    {"gps_res_pr1_m", &Observation::gps_res_pr1_m, "gps"},
+    {"gps_res_pr2_m", &Observation::gps_res_pr2_m, "gps"},
+    {"gps_res_pr3_m", &Observation::gps_res_pr3_m, "gps"},
+    {"gps_res_pr4_m", &Observation::gps_res_pr4_m, "gps"},
+    {"gps_res_rr1_mps", &Observation::gps_res_rr1_mps, "gps"},
+    {"gps_res_rr2_mps", &Observation::gps_res_rr2_mps, "gps"},
+    {"gps_res_rr3_mps", &Observation::gps_res_rr3_mps, "gps"},
+    {"gps_res_rr4_mps", &Observation::gps_res_rr4_mps, "gps"},
+    {"star_fixes", &Observation::star_fixes, "star"},
 }};
 
-const std::array<ResultField, 32> kResultFields = {{
+const std::array<const char*, 14> kColumnGroups = {
+    "all",  "time", "position", "velocity", "attitude", "atmosphere", "aero",
+    "propulsion", "control", "loads", "wind", "ins", "gps", "star"};
+
+std::vector<std::size_t> SelectColumns(const sim::RecordParams& record) {
+  std::vector<bool> keep(kTrajectoryColumns.size(), record.columns.empty());
+  keep[0] = true;  // time_s
+  for (const auto& [name, where] : record.columns) {
+    bool known = false;
+    for (std::size_t k = 0; k < kTrajectoryColumns.size(); ++k) {
+      const Column& c = kTrajectoryColumns[k];
+      if (name == "all" || name == c.name || name == c.group) {
+        keep[k] = true;
+        known = true;
+      }
+    }
+    if (!known) {
+      std::string hint;
+      int best = std::max<int>(2, static_cast<int>(name.size()) / 3) + 1;
+      const auto consider = [&](const char* candidate) {
+        const int d = config::EditDistance(name, candidate);
+        if (d < best) {
+          best = d;
+          hint = fmt::format(" (did you mean '{}'?)", candidate);
+        }
+      };
+      for (const Column& c : kTrajectoryColumns) consider(c.name);
+      for (const char* g : kColumnGroups) consider(g);
+      throw core::InputError(
+          where, fmt::format("'{}' is neither a trajectory column nor a group{}; the groups are {} "
+                             "(docs/outputs.md lists every column)",
+                             name, hint, fmt::join(kColumnGroups, ", ")));
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    if (keep[k]) out.push_back(k);
+  }
+  return out;
+}
+
+const std::array<ResultField, 38> kResultFields = {{
     {"beco_time_s", "beco_time_s", Insertion<&In::time_s>},
     {nullptr, "radius_m", Insertion<&In::radius_m>},
     {nullptr, "inertial_speed_mps", Insertion<&In::inertial_speed_mps>},
@@ -138,8 +203,15 @@ const std::array<ResultField, 32> kResultFields = {{
     {"final_radius_m", nullptr, Final<&RunRecord::final_radius_m>},
     {"final_inertial_speed_mps", nullptr, Final<&RunRecord::final_speed_mps>},
     {"final_flight_path_angle_deg", nullptr, Final<&RunRecord::final_fpa_deg>},
+    {nullptr, "altitude_m", Insertion<&In::altitude_m>},
+    // The osculating orbit; altitudes are those of the apsis points above the ellipsoid.
+    {nullptr, "perigee_radius_m", Insertion<&In::perigee_radius_m>},
+    {nullptr, "apogee_radius_m", Insertion<&In::apogee_radius_m>},
     {nullptr, "perigee_altitude_m", Insertion<&In::perigee_altitude_m>},
     {nullptr, "apogee_altitude_m", Insertion<&In::apogee_altitude_m>},
+    {nullptr, "impact.time_s", ImpactTime},
+    {nullptr, "impact.lat_deg", ImpactLat},
+    {nullptr, "impact.lon_deg", ImpactLon},
     {nullptr, "inclination_deg", Insertion<&In::inclination_deg>},
     {"fuel_left_kg", "fuel_remaining_kg", Insertion<&In::fuel_remaining_kg>},
     // Navigation at cut-off: INS errors (computed minus true), magnitudes; the GPS filter's

@@ -103,14 +103,17 @@ void OutputDirectory::Commit() {
   }
 }
 
-CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& file)
-    : file_(file), queue_(kQueueSize) {
+CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& file, std::vector<std::size_t> columns)
+    : file_(file), columns_(std::move(columns)), queue_(kQueueSize) {
+  if (columns_.empty()) {
+    for (std::size_t k = 0; k < kTrajectoryColumns.size(); ++k) columns_.push_back(k);
+  }
   f_ = std::fopen(file.c_str(), "w");
   if (f_ == nullptr) {
     throw core::OutputError(fmt::format("cannot write {}: {}", file, std::strerror(errno)));
   }
   std::vector<const char*> names;
-  for (const auto& c : kTrajectoryColumns) names.push_back(c.name);
+  for (const std::size_t k : columns_) names.push_back(kTrajectoryColumns[k].name);
   fmt::print(f_, "{}\n", fmt::join(names, ","));
   writer_ = std::thread([this] { WriteRows(); });
 }
@@ -152,8 +155,10 @@ void CsvTrajectoryWriter::WriteRows() {
     for (std::size_t k = 0; k < n; ++k) {
       const sim::Observation& o = queue_[(first + k) % kQueueSize];
       char* out = row.data();
-      for (const auto& c : kTrajectoryColumns) {
-        out = std::to_chars(out, out + kMaxField, o.*(c.value), std::chars_format::general, 12).ptr;
+      for (const std::size_t c : columns_) {
+        out = std::to_chars(out, out + kMaxField, o.*(kTrajectoryColumns[c].value),
+                            std::chars_format::general, 12)
+                  .ptr;
         *out++ = ',';
       }
       out[-1] = '\n';
@@ -264,27 +269,50 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   j["peak_rss_kib"] = PeakResidentKib();
   j["steps"] = sim.steps();
   j["step_s"] = scenario.run.step.Seconds();
+  // Which navigation models the run has: the outputs of an absent one are left out.
+  const bool has_ins = !scenario.navigation.ins.ideal;
+  const bool has_gps = sim.gps().has_value();
+  const bool has_star = sim.star_tracker().has_value();
+  const auto shown = [&](const Column& c) {
+    const std::string_view g = c.group;
+    return !((g == "ins" && !has_ins) || (g == "gps" && !has_gps) || (g == "star" && !has_star));
+  };
   j["events"] = nlohmann::json::array();
   for (const auto& e : sim.events()) {
     nlohmann::json ev = {{"name", e.name}, {"time_s", e.time_s}};
     if (e.fuel_left_kg) ev["fuel_left_kg"] = *e.fuel_left_kg;
+    // A snapshot of the state at the event: where, how fast, which way, in what air, how heavy.
+    nlohmann::json state = nlohmann::json::object();
+    for (const auto& c : kTrajectoryColumns) {
+      const std::string_view g = c.group;
+      if (g == "position" || g == "velocity" || g == "attitude" || g == "aero" ||
+          g == "propulsion") {
+        state[c.name] = e.state.*(c.value);
+      }
+    }
+    ev["state"] = state;
     j["events"].push_back(ev);
   }
   j["warnings"] = sim.warnings();
   if (record.insertion) {
     nlohmann::json in = nlohmann::json::object();
-    nlohmann::json nav = nlohmann::json::object();
-    constexpr std::string_view kNav = "navigation.";
     for (const ResultField& f : kResultFields) {
       if (f.summary_key == nullptr) continue;
       const std::string_view key = f.summary_key;
-      if (key.starts_with(kNav)) {
-        nav[std::string(key.substr(kNav.size()))] = *f.value(record);
+      const std::size_t dot = key.find('.');
+      if (key.starts_with("navigation.") && !(key.find("gps_") != key.npos ? has_gps : has_ins)) {
+        continue;
+      }
+      const std::optional<double> v = f.value(record);
+      if (!v) continue;
+      if (dot == key.npos) {
+        in[std::string(key)] = *v;
       } else {
-        in[std::string(key)] = *f.value(record);
+        in[std::string(key.substr(0, dot))][std::string(key.substr(dot + 1))] = *v;
       }
     }
-    in["navigation"] = nav;
+    if (!in.contains("navigation")) in["navigation"] = nlohmann::json::object();
+    in["suborbital"] = record.insertion->suborbital;
     j["insertion"] = in;
   } else if (scenario.guidance.configured) {
     j["insertion"] = nullptr;  // guidance never cut the engine off
@@ -303,17 +331,37 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   }
   if (record.envelope) j["envelope"] = EnvelopeJson(scenario.envelope, *record.envelope);
   // Navigation over the run: the sensors' work and the INS error at the end.
-  j["navigation"] = {{"ins", scenario.navigation.ins.ideal ? "ideal" : "errors"},
-                     {"gps_updates", sim.gps() ? sim.gps()->updates() : 0},
-                     {"star_fixes", sim.star_tracker() ? sim.star_tracker()->fixes() : 0},
-                     {"final_position_error_m", sim.ins().position_error_I().norm()},
-                     {"final_velocity_error_mps", sim.ins().velocity_error_I().norm()},
-                     {"final_tilt_error_mrad", sim.ins().tilt_I().norm() * 1e3}};
+  nlohmann::json nav = {{"ins", has_ins ? "errors" : "ideal"}};
+  if (has_gps) nav["gps_updates"] = sim.gps()->updates();
+  if (has_star) nav["star_fixes"] = sim.star_tracker()->fixes();
+  if (has_ins) {
+    nav["final_position_error_m"] = sim.ins().position_error_I().norm();
+    nav["final_velocity_error_mps"] = sim.ins().velocity_error_I().norm();
+    nav["final_tilt_error_mrad"] = sim.ins().tilt_I().norm() * 1e3;
+  }
+  j["navigation"] = nav;
+  // The RCS: output changes per axis, and per stage the firings, the time on and the angular
+  // impulse of each axis, tallied inside the flight.
   const auto& sw = sim.rcs_switch_count();
-  j["rcs_switch_count"] = {{"roll", sw[0]}, {"pitch", sw[1]}, {"yaw", sw[2]}};
+  nlohmann::json rcs = {{"switch_count", {{"roll", sw[0]}, {"pitch", sw[1]}, {"yaw", sw[2]}}}};
+  rcs["stages"] = nlohmann::json::array();
+  constexpr const char* kAxes[] = {"roll", "pitch", "yaw"};
+  const auto& tally = sim.rcs_tally();
+  for (std::size_t k = 0; k < tally.size(); ++k) {
+    nlohmann::json st = {{"stage", k + 1}};
+    for (int a = 0; a < 3; ++a) {
+      st[kAxes[a]] = {{"pulses", tally[k].pulses[a]},
+                      {"on_time_s", tally[k].on_time_s[a]},
+                      {"impulse_Nms", tally[k].impulse_Nms[a]}};
+    }
+    rcs["stages"].push_back(st);
+  }
+  j["rcs"] = rcs;
   const sim::Observation o = sim.Observe();
   nlohmann::json fin;
-  for (const auto& c : kTrajectoryColumns) fin[c.name] = o.*(c.value);
+  for (const auto& c : kTrajectoryColumns) {
+    if (shown(c)) fin[c.name] = o.*(c.value);
+  }
   const auto& s = sim.state();
   fin["r_BI_I_m"] = {s.r_BI_I().x(), s.r_BI_I().y(), s.r_BI_I().z()};
   fin["v_BI_I_mps"] = {s.v_BI_I().x(), s.v_BI_I().y(), s.v_BI_I().z()};

@@ -42,13 +42,14 @@ class OutputDirectory {
   bool committed_ = false;
 };
 
-/// Writes trajectory.csv: the header of kTrajectoryColumns, then one row per sample.
+/// Writes trajectory.csv: the header of the selected kTrajectoryColumns (all by default, else
+/// SelectColumns' indices), then one row per sample.
 /// The rows are formatted and written by a thread of the writer's own, so that a run's
 /// simulation does not wait for its text output: Record copies the sample into a bounded
 /// queue (allocated once; it waits only when the queue is full) and returns.
 class CsvTrajectoryWriter : public sim::Recorder {
  public:
-  explicit CsvTrajectoryWriter(const std::string& file);
+  explicit CsvTrajectoryWriter(const std::string& file, std::vector<std::size_t> columns = {});
   ~CsvTrajectoryWriter() override;
   CsvTrajectoryWriter(const CsvTrajectoryWriter&) = delete;
   CsvTrajectoryWriter& operator=(const CsvTrajectoryWriter&) = delete;
@@ -64,6 +65,7 @@ class CsvTrajectoryWriter : public sim::Recorder {
   static constexpr std::size_t kBatch = 64;  ///< rows the writer thread waits for
   std::FILE* f_ = nullptr;
   std::string file_;
+  std::vector<std::size_t> columns_;     ///< indices into kTrajectoryColumns
   std::vector<sim::Observation> queue_;  ///< a ring of kQueueSize samples
   std::size_t head_ = 0, count_ = 0;     ///< guarded by mutex_
   bool closing_ = false;                 ///< guarded by mutex_

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "core/constants.hpp"
+
 namespace rocket6::runner {
 
 void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& dir) {
@@ -43,11 +45,22 @@ void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& di
     fmt::print(out,
                "  Position error = {:.4f} m  Speed error = {:.5f} m/s  Angle error = {:.6f} deg\n",
                in->radius_error_m, in->speed_error_mps, in->flight_path_angle_error_deg);
+    fmt::print(out, "  Cut-off altitude = {:.3f} km (geodetic); fuel left {:.1f} kg\n",
+               in->altitude_m / 1e3, in->fuel_remaining_kg);
+    // Radii from the Earth's centre; altitudes of the apsis points above the ellipsoid.
     fmt::print(out,
-               "  Orbit: perigee {:.3f} km, apogee {:.3f} km, inclination {:.4f} deg; "
-               "fuel left {:.1f} kg\n",
-               in->perigee_altitude_m / 1e3, in->apogee_altitude_m / 1e3, in->inclination_deg,
-               in->fuel_remaining_kg);
+               "  Orbit{}: perigee radius {:.3f} km (altitude {:.3f} km), apogee radius {:.3f} km "
+               "(altitude {:.3f} km), inclination {:.4f} deg\n",
+               in->suborbital ? " (suborbital: the perigee lies below the surface)" : "",
+               in->perigee_radius_m / 1e3, in->perigee_altitude_m / 1e3,
+               in->apogee_radius_m / 1e3, in->apogee_altitude_m / 1e3, in->inclination_deg);
+    if (in->impact) {
+      fmt::print(out,
+                 "  Impact on the two-body trajectory (no drag): t = {:.1f} s at lat {:.4f} deg, "
+                 "lon {:.4f} deg\n",
+                 in->impact->time_s, in->impact->lat_rad * core::kRadToDeg,
+                 in->impact->lon_rad * core::kRadToDeg);
+    }
   } else if (s.guidance.configured) {
     fmt::print(out, "  no boost engine cut-off: guidance did not reach its target\n");
   }

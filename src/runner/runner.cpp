@@ -13,12 +13,29 @@
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "output/fields.hpp"
 #include "output/run_output.hpp"
 
 namespace rocket6::runner {
 namespace fs = std::filesystem;
 
+namespace {
+
+// Loads, then checks what the outputs take from the scenario (record.columns), so that a bad
+// name is refused before anything flies or is written.
+Loaded LoadUnchecked(const Source& source);
+
+}  // namespace
+
 Loaded Load(const Source& source) {
+  Loaded l = LoadUnchecked(source);
+  for (const auto& v : l.vehicles) output::SelectColumns(v.scenario.nominal().scenario.record);
+  return l;
+}
+
+namespace {
+
+Loaded LoadUnchecked(const Source& source) {
   Loaded l;
   l.file = source.file;
   if (!source.text.empty()) {
@@ -62,6 +79,8 @@ Loaded Load(const Source& source) {
   }
   return l;
 }
+
+}  // namespace
 
 std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optional<double> step_s,
                                   const std::optional<std::string>& integrator) {
@@ -171,7 +190,7 @@ output::RunRecord FlyCampaignRun(const scenario::ScenarioTemplate& scenario, uin
     scenario::LoadedScenario run = scenario.Sample(r.seed);
     r.dispersed = run.dispersed;
     std::optional<output::CsvTrajectoryWriter> trace;
-    if (!trace_file.empty()) trace.emplace(partial);
+    if (!trace_file.empty()) trace.emplace(partial, output::SelectColumns(run.scenario.record));
     Flight f = Fly(std::move(run), trace ? &*trace : nullptr);
     if (trace) {
       trace->Close();
@@ -250,7 +269,8 @@ Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
   if (!out.translation.empty()) {
     config::WriteTextFile(dir.File("imported_scenario.yaml"), out.translation);
   }
-  output::CsvTrajectoryWriter writer(dir.File("trajectory.csv"));
+  output::CsvTrajectoryWriter writer(dir.File("trajectory.csv"),
+                                     output::SelectColumns(run.scenario.record));
   // The effective scenario's text is made while the vehicle flies, on the other core (the
   // flight does not touch the effective configuration).
   const YAML::Node effective_tree = run.effective;

@@ -917,6 +917,14 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadAtmosphere(top.Map("atmosphere"), s.plant, files);
   ReadWind(top.Map("wind"), s.plant.wind, files);
   ReadRun(top.Map("simulation"), s.run);
+  {
+    MapReader record = top.Map("record");
+    s.record.columns = record.StringList("columns", {"all"});
+    if (s.record.columns.empty()) {
+      record.Fail("columns", "expected at least one column or group ('all': every column)");
+    }
+    record.Finish();
+  }
   // The smoothed wind is a first-order lag integrated with the step: a time constant below the
   // step makes the explicit integration diverge (1e14 m/s within a tenth of a second).
   if (s.plant.wind.smoothing_time_s > 0.0 && s.plant.wind.smoothing_time_s < s.run.step.Seconds()) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/constants.hpp"
+#include "core/error.hpp"
 #include "core/sim_time.hpp"
 #include "dynamics/plant.hpp"
 #include "env/turbulence.hpp"
@@ -109,10 +110,18 @@ struct TurbulenceParams {
 };
 
 /// A validated scenario: everything one run needs, immutable during the run.
+/// What the trajectory records (record.columns): names of columns and of column groups
+/// (output::kColumnGroups), each with where the scenario wrote it; "all" records every column.
+/// Resolved and checked by output::SelectColumns.
+struct RecordParams {
+  std::vector<std::pair<std::string, core::InputLocation>> columns;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   RunParams run;
+  RecordParams record;
   InitialParams initial;
   dynamics::PlantParams plant;
   ControlParams control;

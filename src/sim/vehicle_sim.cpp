@@ -73,7 +73,8 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
   // Every sequence event, the burn-outs, cut-off and the end: reserved so that the step never
   // allocates.
   events_.reserve(scenario.sequence.size() + dynamics::StageCount(scenario.plant.vehicle) + 8);
-  events_.push_back({"start", 0.0});
+  rcs_tally_.resize(std::max(1, dynamics::StageCount(scenario.plant.vehicle)));
+  AddEvent("start", 0.0);
   RecordIfDue();
 }
 
@@ -99,9 +100,24 @@ dynamics::PlantEval VehicleSim::EvaluatePlant() const {
   return dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, Inputs());
 }
 
-Observation VehicleSim::Observe() const {
-  Observation o =
-      sim::Observe(time_.Seconds(), state_, scenario_.plant, Inputs(), control_.rcs.output);
+Observation VehicleSim::Observe() const { return ObserveAt(time_.Seconds()); }
+
+void VehicleSim::AddEvent(std::string name, double t_s, std::optional<double> fuel_left_kg) {
+  events_.emplace_back(std::move(name), t_s, fuel_left_kg);
+  events_.back().state = ObserveAt(t_s);
+}
+
+void VehicleSim::TallyRcs(double dt_s) {
+  RcsStageTally& t = rcs_tally_[std::min<std::size_t>(mode_.stage, rcs_tally_.size() - 1)];
+  for (int k = 0; k < 3; ++k) {
+    if (control_.rcs.output[k] == 0) continue;
+    t.on_time_s[k] += dt_s;
+    t.impulse_Nms[k] += std::abs(control_.rcs.m_B_Nm[k]) * dt_s;
+  }
+}
+
+Observation VehicleSim::ObserveAt(double t_s) const {
+  Observation o = sim::Observe(t_s, state_, scenario_.plant, Inputs(), control_.rcs.output);
   const Eigen::Vector3d& dr = ins_.position_error_I();
   const Eigen::Vector3d& dv = ins_.velocity_error_I();
   const Eigen::Vector3d psi = ins_.tilt_I() * 1e3;
@@ -174,7 +190,7 @@ void VehicleSim::ApplyAction(const EventAction& a) {
     // burn): the fuel left goes with it. An anomaly, so the strings it allocates do not matter.
     const double fuel_kg = dynamics::FuelRemainingKg(scenario_.plant.vehicle, state_, Commands());
     const std::string name = fmt::format("stage{}_dropped_burning", mode_.stage + 1);
-    events_.push_back({name, time_.Seconds(), fuel_kg});
+    AddEvent(name, time_.Seconds(), fuel_kg);
     warnings_.push_back(fmt::format(
         "stage {} dropped at t = {:.4f} s while its motor still burned, {:.1f} kg of fuel left "
         "(stage {} lit)",
@@ -208,7 +224,7 @@ void VehicleSim::ApplyAction(const EventAction& a) {
 
 void VehicleSim::CheckEvents() {
   if (time_ >= scenario_.run.end_time) {
-    events_.push_back({"end_time", time_.Seconds()});
+    AddEvent("end_time", time_.Seconds());
     status_ = RunStatus::kCompleted;
     return;
   }
@@ -220,7 +236,7 @@ void VehicleSim::CheckEvents() {
         frames::T_EI(time_.Seconds(), scenario_.plant.earth) * state_.r_BI_I(),
         scenario_.plant.earth);
     if (g.alt_m < 0.0) {
-      events_.push_back({"ground_impact", time_.Seconds()});
+      AddEvent("ground_impact", time_.Seconds());
       status_ = RunStatus::kCompleted;
       // Below the ground faster than a circular orbit there: no flight gets here, a diverged
       // integration does.
@@ -260,7 +276,7 @@ void VehicleSim::CheckEvents() {
     }
     if (!fire) break;
     ApplyAction(ev.action);
-    events_.push_back({ev.name, time_.Seconds()});
+    AddEvent(ev.name, time_.Seconds());
     last_event_time_s_ = time_.Seconds();
     ++next_event_;
     if (Done()) return;
@@ -297,8 +313,8 @@ void VehicleSim::Cutoff(double t_s) {
   mode_.engine_on = false;
   mode_.beco = true;
   cutoff_time_s_.reset();
-  events_.push_back({"beco", t_s});
   insertion_ = StateAgainstTarget(t_s);
+  AddEvent("beco", t_s);
 }
 
 Insertion VehicleSim::StateAgainstTarget(double t_s) const {
@@ -318,11 +334,16 @@ Insertion VehicleSim::StateAgainstTarget(double t_s) const {
   in.speed_error_mps = target.speed_mps - in.inertial_speed_mps;
   in.flight_path_angle_error_deg =
       target.flight_path_angle_rad * core::kRadToDeg - in.flight_path_angle_deg;
-  // The osculating two-body orbit (point-mass GM).
-  const gnc::OsculatingElements orbit = gnc::OsculatingOrbit(r, v, plant.earth.gm_m3ps2);
-  in.perigee_altitude_m = orbit.perigee_radius_m - plant.earth.semi_major_axis_m;
-  in.apogee_altitude_m = orbit.apogee_radius_m - plant.earth.semi_major_axis_m;
-  in.inclination_deg = orbit.inclination_rad * core::kRadToDeg;
+  in.altitude_m = e.geodetic.alt_m;
+  // The osculating two-body orbit (point-mass GM), its apsides over the ellipsoid.
+  const gnc::OrbitFigures orbit = gnc::OrbitFiguresOf(r, v, t_s, plant.earth);
+  in.perigee_radius_m = orbit.elements.perigee_radius_m;
+  in.apogee_radius_m = orbit.elements.apogee_radius_m;
+  in.perigee_altitude_m = orbit.perigee_altitude_m;
+  in.apogee_altitude_m = orbit.apogee_altitude_m;
+  in.suborbital = orbit.suborbital;
+  in.impact = orbit.impact;
+  in.inclination_deg = orbit.elements.inclination_rad * core::kRadToDeg;
   in.fuel_remaining_kg = dynamics::FuelRemainingKg(plant.vehicle, state_, Commands());
   in.nav_position_error_m = ins_.position_error_I().norm();
   in.nav_velocity_error_mps = ins_.velocity_error_I().norm();
@@ -441,7 +462,12 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
   rcs.max_moment_Nm =
       Eigen::Vector3d(mode_.rcs_roll_moment_max_nm, mode_.rcs_pitch_yaw_moment_max_nm,
                       mode_.rcs_pitch_yaw_moment_max_nm);
+  const std::array<int, 3> before = control_.rcs.output;
   control_.rcs = gnc::RcsUpdate(rcs, gnc::RcsSwitchingErrors(law, in), rcs_state_);
+  RcsStageTally& tally = rcs_tally_[std::min<std::size_t>(mode_.stage, rcs_tally_.size() - 1)];
+  for (int k = 0; k < 3; ++k) {
+    if (control_.rcs.output[k] != 0 && control_.rcs.output[k] != before[k]) ++tally.pulses[k];
+  }
 }
 
 const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage() {
@@ -493,7 +519,7 @@ void VehicleSim::Integrate() {
 void VehicleSim::Burnout(double t_s) {
   dynamics::Burnout(scenario_.plant.vehicle, state_, Commands());
   mode_.burned_out = true;
-  events_.push_back({fmt::format("burnout_stage{}", mode_.stage + 1), t_s});
+  AddEvent(fmt::format("burnout_stage{}", mode_.stage + 1), t_s);
   // The last stage burned out without a cut-off: what guidance still missed, for the outputs.
   if (scenario_.guidance.configured && !mode_.beco &&
       mode_.stage + 1 == dynamics::StageCount(scenario_.plant.vehicle)) {
@@ -507,6 +533,7 @@ void VehicleSim::Step() {
   if (Done()) return;
   RunTasks();  // 2.-5. navigation, guidance, turbulence, flight control
   const dynamics::ContinuousState last_good = state_;
+  TallyRcs(scenario_.run.step.Seconds());  // the moments the step is flown with
   Integrate();  // 6. one step, split at burn-out and cut-off
   time_ += scenario_.run.step;
   ++steps_;
@@ -566,7 +593,7 @@ void VehicleSim::Fail(const dynamics::ContinuousState& last_good, const std::str
       w.y(), w.z(), dynamics::FuelExpendedKg(scenario_.plant.vehicle, last_good));
   state_ = last_good;  // the outputs show the last finite state
   time_ = time_ - scenario_.run.step;
-  events_.push_back({"failed", time_.Seconds()});
+  AddEvent("failed", time_.Seconds());
 }
 
 void VehicleSim::RunToEnd() {

@@ -14,6 +14,7 @@
 #include "gnc/autopilot.hpp"
 #include "gnc/gps.hpp"
 #include "gnc/ins.hpp"
+#include "gnc/kepler.hpp"
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "gnc/star_tracker.hpp"
@@ -33,6 +34,8 @@ struct Event {
   double time_s = 0.0;
   /// The fuel the active stage still had (kg), for a stage dropped while its motor burned.
   std::optional<double> fuel_left_kg;
+  /// The state at the event (after its effect), as the trajectory shows it.
+  Observation state;
 };
 
 enum class RunStatus { kRunning, kCompleted, kFailed };
@@ -48,8 +51,15 @@ struct Insertion {
   double radius_error_m = 0.0;
   double speed_error_mps = 0.0;
   double flight_path_angle_error_deg = 0.0;
-  double perigee_altitude_m = 0.0;  ///< perigee radius minus the equatorial radius
-  double apogee_altitude_m = 0.0;
+  double altitude_m = 0.0;          ///< geodetic, of the cut-off point
+  double perigee_radius_m = 0.0;    ///< of the osculating two-body orbit
+  double apogee_radius_m = 0.0;
+  double perigee_altitude_m = 0.0;  ///< geodetic altitude of the perigee point itself
+  double apogee_altitude_m = 0.0;   ///< geodetic altitude of the apogee point itself
+  /// The perigee lies below the ellipsoid; then impact is where and when the two-body
+  /// trajectory (vacuum, point mass) meets it.
+  bool suborbital = false;
+  std::optional<gnc::Impact> impact;
   double inclination_deg = 0.0;
   double fuel_remaining_kg = 0.0;
   // Navigation at cut-off: INS errors (computed minus true) and the GPS filter's one-sigma
@@ -59,6 +69,15 @@ struct Insertion {
   double nav_tilt_error_mrad = 0.0;
   double gps_position_sigma_m = 0.0;
   double gps_velocity_sigma_mps = 0.0;
+};
+
+/// What the RCS thrusters did in one stage, per axis (roll, pitch, yaw): counted inside the
+/// flight from the moments applied, step by step.
+struct RcsStageTally {
+  std::array<int64_t, 3> pulses{0, 0, 0};        ///< firings: 0 -> +-1 or +-1 -> -+1
+  std::array<double, 3> on_time_s{0.0, 0.0, 0.0};  ///< time with the axis' thrusters on
+  /// Angular impulse |M| dt of the axis' moment (N m s): the model gives moments, not forces.
+  std::array<double, 3> impulse_Nms{0.0, 0.0, 0.0};
 };
 
 /// Receives every recorded sample (trajectory file, in-memory buffer, ...).
@@ -117,6 +136,8 @@ class VehicleSim {
   const std::optional<Insertion>& insertion() const { return insertion_; }
   /// RCS thruster switchings per axis (roll, pitch, yaw) since the start.
   const std::array<int64_t, 3>& rcs_switch_count() const { return rcs_state_.switch_count; }
+  /// The RCS work per stage (index = stage, 0 first), for the stages flown so far.
+  const std::vector<RcsStageTally>& rcs_tally() const { return rcs_tally_; }
   Observation Observe() const;
   /// The plant evaluated at the current time and state under the inputs held now (commands,
   /// RCS moment, gust): what Observe shows, whole. For front ends that look inside a run; the
@@ -153,6 +174,12 @@ class VehicleSim {
   /// finite but absurd, as absurd says.
   void Fail(const dynamics::ContinuousState& last_good, const std::string& absurd = "");
   void RecordIfDue();
+  /// Notes an event at t_s with the state at that instant (state_ must be the state at t_s).
+  void AddEvent(std::string name, double t_s, std::optional<double> fuel_left_kg = {});
+  /// The observation at time t_s of the current state.
+  Observation ObserveAt(double t_s) const;
+  /// Adds one step of the RCS moment held (dt_s) to the current stage's tally.
+  void TallyRcs(double dt_s);
   void WatchEnvelope();
   /// The state against the guidance target at t_s (an insertion when at cut-off).
   Insertion StateAgainstTarget(double t_s) const;
@@ -171,6 +198,7 @@ class VehicleSim {
   double last_event_time_s_ = 0.0;
   gnc::AccelAutopilotState autopilot_state_;
   gnc::RcsState rcs_state_;
+  std::vector<RcsStageTally> rcs_tally_;
   ControlOutputs control_;
   bool have_derivatives_ = false;
   /// The original's lagging air data (Compatibility::air_data_lag_one_step).

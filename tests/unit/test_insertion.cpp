@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
@@ -80,6 +81,62 @@ TEST(Insertion, CapeCanaveralEastward) {
   ExpectGoal(in);
   // Launched due east from 28.5 deg N, the orbit's inclination is the launch latitude.
   EXPECT_NEAR(in.inclination_deg, 28.5, 0.2);
+}
+
+// Counts, at every step's sample, the axes whose thrusters were on during the step before it.
+class RcsOnSteps : public sim::Recorder {
+ public:
+  void Record(const sim::Observation& o) override {
+    if (o.time_s == 0.0) return;
+    const double out[3] = {o.rcs_roll, o.rcs_pitch, o.rcs_yaw};
+    for (int k = 0; k < 3; ++k) steps[k] += out[k] != 0.0 ? 1 : 0;
+  }
+  int64_t steps[3] = {0, 0, 0};
+};
+
+// The RCS figures of the paper's case at a 5 ms step, recorded at every step: per stage, each
+// axis' angular impulse is its moment (the scenario's per-stage roll 100 N m, pitch and yaw
+// 200 000, 200 000, 2 000 N m) times its on-time, to rounding; the on-time over the stages is
+// the steps the trajectory shows the axis on, times the step (to the last step, recorded off
+// the clock); the pulses are at most the output changes.
+TEST(Insertion, RcsImpulseIsTheMomentTimesTheOnTimeOfEachStage) {
+  const scenario::LoadedScenario l = scenario::LoadScenario(
+      kIdeal, {"simulation.step_s=0.005", "control.period_s=0.005", "simulation.integrator=heun",
+               "simulation.record_period_s=0.005"});
+  RcsOnSteps rec;
+  sim::VehicleSim sim(l.scenario, &rec);
+  sim.RunToEnd();
+  const auto& tally = sim.rcs_tally();
+  ASSERT_EQ(tally.size(), 3u);
+  const double moment[3][3] = {{100, 2e5, 2e5}, {100, 2e5, 2e5}, {100, 2e3, 2e3}};
+  for (int a = 0; a < 3; ++a) {
+    double on = 0.0;
+    int64_t pulses = 0;
+    for (int s = 0; s < 3; ++s) {
+      EXPECT_NEAR(tally[s].impulse_Nms[a], moment[s][a] * tally[s].on_time_s[a],
+                  1e-9 * moment[s][a] * tally[s].on_time_s[a])
+          << "stage " << s + 1 << " axis " << a;
+      on += tally[s].on_time_s[a];
+      pulses += tally[s].pulses[a];
+    }
+    EXPECT_GT(on, 0.0) << "axis " << a;
+    EXPECT_NEAR(on, 0.005 * rec.steps[a], 0.0051) << "axis " << a;
+    EXPECT_LE(pulses, sim.rcs_switch_count()[a]);
+    EXPECT_GT(pulses, 0);
+  }
+}
+
+// The paper's insertion is suborbital (the target is 6 470 km at 1 deg): the apogee lies above
+// the cut-off point (it still climbs), the perigee below the surface, and the two-body
+// trajectory comes down after the cut-off.
+TEST(Insertion, ThePapersInsertionIsSuborbitalWithItsApogeeAboveTheCutOff) {
+  const sim::Insertion in = Fly({});
+  EXPECT_TRUE(in.suborbital);
+  EXPECT_GT(in.apogee_altitude_m, in.altitude_m);
+  EXPECT_LT(in.perigee_altitude_m, 0.0);
+  EXPECT_NEAR(in.apogee_radius_m, in.radius_m, 10e3);
+  ASSERT_TRUE(in.impact.has_value());
+  EXPECT_GT(in.impact->time_s, in.time_s + 60.0);
 }
 
 }  // namespace

@@ -363,3 +363,57 @@ TEST(Kepler, MatchesNumericalTwoBody) {
 
 }  // namespace
 }  // namespace rocket6::gnc
+
+namespace rocket6::gnc {
+namespace {
+
+// Orbit figures over the WGS84 ellipsoid against closed forms. A polar orbit with its perigee
+// over the north pole (perigee radius b + 300 km, e = 0.1): the apsides lie over the poles, so
+// their geodetic altitudes are the radii minus the polar radius b exactly (not the equatorial
+// radius a, 21.4 km more).
+TEST(OrbitFigures, ApsisAltitudesAreAboveTheEllipsoidUnderEachApsis) {
+  frames::EarthParams earth;
+  const double b = earth.semi_major_axis_m * (1.0 - earth.flattening);
+  const double mu = earth.gm_m3ps2;
+  const double rp = b + 300e3, e = 0.1;
+  const double vp = std::sqrt(mu * (1 + e) / rp);
+  const OrbitFigures f = OrbitFiguresOf({0, 0, rp}, {vp, 0, 0}, 0.0, earth);
+  EXPECT_NEAR(f.elements.perigee_radius_m, rp, 1e-6);
+  EXPECT_NEAR(f.perigee_altitude_m, 300e3, 1e-3);
+  const double ra = rp * (1 + e) / (1 - e);
+  EXPECT_NEAR(f.elements.apogee_radius_m, ra, 1e-5);
+  EXPECT_NEAR(f.apogee_altitude_m, ra - b, 1e-3);
+  EXPECT_FALSE(f.suborbital);
+  EXPECT_FALSE(f.impact.has_value());
+}
+
+// A suborbital state at the apogee of an equatorial ellipse, 100 km above the equator at 90 %
+// of the circular speed: e = 1 - v^2 r / mu, a = r / (1 + e); the ellipse meets the equatorial
+// radius R at true anomaly nu with cos nu = (a (1 - e^2) / R - 1) / e on the way down
+// (pi < nu < 2 pi), eccentric anomaly cos E = (1 - R / a) / e, and Kepler's equation gives the
+// time from the apogee (M = pi): dt = (E - e sin E - pi) sqrt(a^3 / mu). The impact longitude
+// is the angle flown, nu - pi, less the Earth's turn omega (t0 + dt). Tolerances: 10 us of the
+// bisection and the propagation, 1e-8 rad (6 cm).
+TEST(OrbitFigures, SuborbitalImpactMatchesKeplersEquation) {
+  frames::EarthParams earth;
+  const double mu = earth.gm_m3ps2, R = earth.semi_major_axis_m;
+  const double r0 = R + 100e3, v0 = 0.9 * std::sqrt(mu / r0), t0 = 100.0;
+  const OrbitFigures f = OrbitFiguresOf({r0, 0, 0}, {0, v0, 0}, t0, earth);
+  const double e = 1 - v0 * v0 * r0 / mu, a = r0 / (1 + e);
+  EXPECT_NEAR(f.elements.eccentricity, e, 1e-12);
+  EXPECT_NEAR(f.apogee_altitude_m, 100e3, 1e-3);
+  EXPECT_NEAR(f.perigee_altitude_m, a * (1 - e) - R, 1e-3);
+  EXPECT_TRUE(f.suborbital);
+  ASSERT_TRUE(f.impact.has_value());
+  const double pi = std::numbers::pi;
+  const double nu = 2 * pi - std::acos((a * (1 - e * e) / R - 1) / e);
+  const double E = 2 * pi - std::acos((1 - R / a) / e);
+  const double dt = (E - e * std::sin(E) - pi) * std::sqrt(a * a * a / mu);
+  EXPECT_NEAR(f.impact->time_s, t0 + dt, 1e-5);
+  EXPECT_NEAR(f.impact->lat_rad, 0.0, 1e-9);
+  const double lon = std::remainder(nu - pi - earth.omega_radps * (t0 + dt), 2 * pi);
+  EXPECT_NEAR(std::remainder(f.impact->lon_rad - lon, 2 * pi), 0.0, 1e-8);
+}
+
+}  // namespace
+}  // namespace rocket6::gnc
