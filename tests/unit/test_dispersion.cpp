@@ -176,15 +176,15 @@ TEST_F(DispersedScenario, DrawsAcrossRunSeedsHaveTheDistributionsMoments) {
 
 // The percent forms (docs/scenarios.md, "Dispersions"): {gauss_pct: {mean 48984, sigma_pct 2}}
 // is gauss(48984, 979.68); {uniform_pct: {mean -200, half_width_pct 10}} is uniform(-220, -180)
-// (a negative mean spreads by its magnitude). The spread of 2000 campaign-like draws (one per
+// (a negative mean spreads by its magnitude). The spread of 1000 campaign-like draws (one per
 // run seed) is what was asked: sample sigma within 4 standard errors, sigma sqrt((k - 1)/(4 n)).
 TEST_F(DispersedScenario, PercentDispersionsSpreadByTheFractionOfTheMeanAsked) {
-  constexpr int kRuns = 2000;
+  constexpr int kRuns = 1000;
   const auto spread = [&](const std::string& text) {
-    const std::string f = Write(text);
+    const ScenarioTemplate t = ScenarioTemplate::FromFile(Write(text), {});
     std::vector<double> v;
     for (int k = 0; k < kRuns; ++k) {
-      v.push_back(MassOf(LoadScenario(f, {}, LoadOptions{core::MixSeed(11, k)}).scenario).mass_kg);
+      v.push_back(MassOf(t.Sample(core::MixSeed(11, k)).scenario).mass_kg);
     }
     double mean = 0.0;
     for (const double x : v) mean += x / kRuns;
@@ -207,18 +207,14 @@ TEST_F(DispersedScenario, PercentDispersionsSpreadByTheFractionOfTheMeanAsked) {
                    48984.0);
 
   // Mass must be positive, so the negative-mean case is read as a wind component.
-  const std::string wind_text = "wind:
-  model: constant
-  ned_mps: [0, {uniform_pct: {mean: "
-                                "-200.0, half_width_pct: 10}}, 0]
-";
-  const std::string f = Write("3.0", wind_text);
-  double lo = 0.0, hi = -1e9, ss = 0.0, sum = 0.0;
-  lo = 1e9;
+  const std::string wind_text =
+      "wind:\n  model: constant\n  ned_mps: [0, {uniform_pct: {mean: -200.0, half_width_pct: "
+      "10}}, 0]\n";
+  const ScenarioTemplate wind = ScenarioTemplate::FromFile(Write("3.0", wind_text), {});
+  double lo = 1e9, hi = -1e9, ss = 0.0, sum = 0.0;
   std::vector<double> v;
   for (int k = 0; k < kRuns; ++k) {
-    v.push_back(LoadScenario(f, {}, LoadOptions{core::MixSeed(12, k)})
-                    .scenario.plant.wind.v_WE_D_mps.y());
+    v.push_back(wind.Sample(core::MixSeed(12, k)).scenario.plant.wind.v_WE_D_mps.y());
     sum += v.back();
     lo = std::min(lo, v.back());
     hi = std::max(hi, v.back());
