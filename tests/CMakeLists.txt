@@ -141,6 +141,12 @@ add_test(NAME cli_safety
 set_tests_properties(cli_safety PROPERTIES TIMEOUT 300
                      ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
 
+# Every output column and field documented in docs/outputs.md, and nothing documented that is
+# not written (issue 21).
+add_test(NAME outputs_documented
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs/outputs_doc.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})

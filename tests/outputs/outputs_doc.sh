@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Every output documented (issue 21): flies small runs that between them write every field
+# (the ideal insertion without navigation models; the full-error one with INS, GPS and star
+# tracker; a target not reached; one outside the envelope; a replayed dispersed campaign run;
+# a run that fails) and a 3-run dispersed campaign (three, so that the error ellipse is
+# written), all at the fast setting, then checks the names against docs/outputs.md.
+set -uo pipefail
+bin="$1"
+src="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fast=(--step 0.005 --integrator heun --quiet)
+s="$src/scenarios"
+"$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/ideal" || exit 1
+"$bin" run "$s/slv_insertion.yaml" "${fast[@]}" --out "$work/full" || exit 1
+"$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/short" \
+  --set guidance.target.inertial_speed_mps=8000 2> /dev/null
+"$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/outside" \
+  --set envelope.alpha_limit_deg=15 2> /dev/null
+"$bin" run "$s/slv_insertion_mc.yaml" "${fast[@]}" --mc-run 1 --out "$work/replay" || exit 1
+"$bin" run "$s/nesc/atmos_03_tumbling_brick_damping.yaml" --out "$work/failed" --quiet \
+  --set vehicle.aero.cmq=-1000 --set vehicle.aero.clp=-1000 --set vehicle.aero.cnr=-1000 \
+  --set simulation.step_s=1 --set simulation.record_period_s=1 --set simulation.end_time_s=30 \
+  --set control.period_s=1 2> /dev/null
+"$bin" mc "$s/slv_insertion_mc.yaml" "${fast[@]}" --runs 3 --threads 2 --traces 0 \
+  --out "$work/mc" || exit 1
+for d in short outside failed; do
+  [ -f "$work/$d/summary.json" ] || { echo "outputs_doc: $d wrote no summary.json"; exit 1; }
+done
+exec /usr/bin/python3 "$src/tests/outputs/check_outputs_doc.py" "$src/docs/outputs.md" "$src" \
+  "$work"/{ideal,full,short,outside,replay,failed} --campaign "$work/mc"
