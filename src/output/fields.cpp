@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <string>
 
-#include "core/constants.hpp"
 #include "config/yaml_reader.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace rocket6::output {
@@ -148,8 +148,8 @@ const std::array<Column, 83> kTrajectoryColumns = {{
 }};
 
 const std::array<const char*, 14> kColumnGroups = {
-    "all",  "time", "position", "velocity", "attitude", "atmosphere", "aero",
-    "propulsion", "control", "loads", "wind", "ins", "gps", "star"};
+    "all",        "time",    "position", "velocity", "attitude", "atmosphere", "aero",
+    "propulsion", "control", "loads",    "wind",     "ins",      "gps",        "star"};
 
 std::vector<std::size_t> SelectColumns(const sim::RecordParams& record) {
   std::vector<bool> keep(kTrajectoryColumns.size(), record.columns.empty());

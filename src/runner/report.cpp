@@ -52,8 +52,8 @@ void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& di
                "  Orbit{}: perigee radius {:.3f} km (altitude {:.3f} km), apogee radius {:.3f} km "
                "(altitude {:.3f} km), inclination {:.4f} deg\n",
                in->suborbital ? " (suborbital: the perigee lies below the surface)" : "",
-               in->perigee_radius_m / 1e3, in->perigee_altitude_m / 1e3,
-               in->apogee_radius_m / 1e3, in->apogee_altitude_m / 1e3, in->inclination_deg);
+               in->perigee_radius_m / 1e3, in->perigee_altitude_m / 1e3, in->apogee_radius_m / 1e3,
+               in->apogee_altitude_m / 1e3, in->inclination_deg);
     if (in->impact) {
       fmt::print(out,
                  "  Impact on the two-body trajectory (no drag): t = {:.1f} s at lat {:.4f} deg, "

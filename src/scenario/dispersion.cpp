@@ -19,7 +19,7 @@ using config::ReaderContext;
 namespace {
 
 constexpr const char* kKinds[] = {"gauss",       "uniform",   "rayleigh",
-                                   "exponential", "gauss_pct", "uniform_pct"};
+                                  "exponential", "gauss_pct", "uniform_pct"};
 
 // sqrt(pi/2): the Rayleigh mean per unit mode.
 double RayleighMeanPerMode() { return std::sqrt(core::kPi / 2.0); }

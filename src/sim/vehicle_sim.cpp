@@ -534,7 +534,7 @@ void VehicleSim::Step() {
   RunTasks();  // 2.-5. navigation, guidance, turbulence, flight control
   const dynamics::ContinuousState last_good = state_;
   TallyRcs(scenario_.run.step.Seconds());  // the moments the step is flown with
-  Integrate();  // 6. one step, split at burn-out and cut-off
+  Integrate();                             // 6. one step, split at burn-out and cut-off
   time_ += scenario_.run.step;
   ++steps_;
   if (!state_.x.allFinite()) {

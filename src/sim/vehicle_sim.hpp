@@ -51,8 +51,8 @@ struct Insertion {
   double radius_error_m = 0.0;
   double speed_error_mps = 0.0;
   double flight_path_angle_error_deg = 0.0;
-  double altitude_m = 0.0;          ///< geodetic, of the cut-off point
-  double perigee_radius_m = 0.0;    ///< of the osculating two-body orbit
+  double altitude_m = 0.0;        ///< geodetic, of the cut-off point
+  double perigee_radius_m = 0.0;  ///< of the osculating two-body orbit
   double apogee_radius_m = 0.0;
   double perigee_altitude_m = 0.0;  ///< geodetic altitude of the perigee point itself
   double apogee_altitude_m = 0.0;   ///< geodetic altitude of the apogee point itself
@@ -74,7 +74,7 @@ struct Insertion {
 /// What the RCS thrusters did in one stage, per axis (roll, pitch, yaw): counted inside the
 /// flight from the moments applied, step by step.
 struct RcsStageTally {
-  std::array<int64_t, 3> pulses{0, 0, 0};        ///< firings: 0 -> +-1 or +-1 -> -+1
+  std::array<int64_t, 3> pulses{0, 0, 0};          ///< firings: 0 -> +-1 or +-1 -> -+1
   std::array<double, 3> on_time_s{0.0, 0.0, 0.0};  ///< time with the axis' thrusters on
   /// Angular impulse |M| dt of the axis' moment (N m s): the model gives moments, not forces.
   std::array<double, 3> impulse_Nms{0.0, 0.0, 0.0};

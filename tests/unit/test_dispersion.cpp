@@ -201,10 +201,10 @@ TEST_F(DispersedScenario, PercentDispersionsSpreadByTheFractionOfTheMeanAsked) {
   EXPECT_NEAR(g[0], 48984.0, 4.0 * sg / std::sqrt(kRuns));
   EXPECT_NEAR(g[1], sg, 4.0 * sg * std::sqrt(2.0 / (4.0 * kRuns)));
   // The loaded template says what it stands for, and its mean is the nominal value.
-  EXPECT_DOUBLE_EQ(MassOf(LoadScenario(Write("{gauss_pct: {mean: 48984.0, sigma_pct: 2}}"), {})
-                              .scenario)
-                       .mass_kg,
-                   48984.0);
+  EXPECT_DOUBLE_EQ(
+      MassOf(LoadScenario(Write("{gauss_pct: {mean: 48984.0, sigma_pct: 2}}"), {}).scenario)
+          .mass_kg,
+      48984.0);
 
   // Mass must be positive, so the negative-mean case is read as a wind component.
   const std::string wind_text =
