@@ -179,6 +179,16 @@ std::string MapReader::Child(const std::string& key) const {
 
 bool MapReader::Has(const std::string& key) const { return Find(key) != nullptr; }
 
+bool MapReader::FromOverride(const std::string& key) const {
+  for (std::string prefix = Child(key); !prefix.empty();) {
+    if (ctx_.overrides.count(prefix) != 0) return true;
+    const auto dot = prefix.rfind('.');
+    if (dot == std::string::npos) break;
+    prefix.resize(dot);
+  }
+  return false;
+}
+
 void MapReader::Ask(const std::string& key) {
   if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.push_back(key);
   ctx_.known_keys.insert(Child(key));

@@ -91,6 +91,8 @@ class MapReader {
   /// A list of mappings (absent = empty list), each read by its own MapReader ("key[i]").
   std::vector<MapReader> MapList(const std::string& key);
   bool Has(const std::string& key) const;
+  /// Whether key's value came from a --set option (it, or a mapping above it, was overridden).
+  bool FromOverride(const std::string& key) const;
   /// Declares keys of this mapping before they are read: optional keys read only when present
   /// (Has), and keys read after a required one, so that they are known for "did you mean"
   /// hints (a known key is never taken for a misspelling) and the documentation check.

@@ -162,11 +162,21 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
                   const Eigen::Vector3d& v_I, const Eigen::Vector3d& dv_sensed_I, double accel_mps2,
                   LtgState& st) {
   // The corrector: the velocity required at the predicted cut-off point r_p, in the
-  // flight-plane triad (ud radial, uy normal to the current trajectory plane, uz down range);
-  // the velocity to be gained absorbs the predicted miss v_p - v_d.
+  // flight-plane triad (ud radial, uy along -(r x v) of the plane to be met, uz down range);
+  // the velocity to be gained absorbs the predicted miss v_p - v_d. Without a target plane
+  // that plane is the current trajectory's. With one, the desired point r_d is r_p brought
+  // into it and v_d lies in it: the cross-range parts of the range and velocity to go.
   const auto correct = [&](const Eigen::Vector3d& r_p, const Eigen::Vector3d& v_p) {
-    const Eigen::Vector3d ud = r_p.normalized();
-    st.u_y = v_I.cross(r_I).normalized();
+    Eigen::Vector3d ud = r_p.normalized();
+    if (p.plane) {
+      const Eigen::Vector3d n =
+          p.plane->normal_I ? *p.plane->normal_I
+                            : PlaneNormalThrough(r_I, p.plane->inclination_rad, p.plane->direction);
+      ud = (r_p - r_p.dot(n) * n).normalized();
+      st.u_y = -n;
+    } else {
+      st.u_y = v_I.cross(r_I).normalized();
+    }
     st.u_z = ud.cross(st.u_y).normalized();
     st.r_d = ud * p.target.radius_m;
     const double gd = p.target.flight_path_angle_rad;

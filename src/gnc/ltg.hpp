@@ -1,7 +1,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
+
+#include "gnc/orbit_plane.hpp"
 
 namespace rocket6::gnc {
 
@@ -23,6 +26,11 @@ struct LtgTarget {
 
 struct LtgParams {
   LtgTarget target;
+  /// An orbit plane to be met at cut-off (guidance.target.inclination_deg): the corrector's
+  /// triad is then the target plane's instead of the current trajectory plane's, so the
+  /// cross-range range and velocity to go steer the vehicle out of its plane into the target's
+  /// (the 3-D form of Zipfel 2014 Eq. 2). Without it LTG flies the plane it rises in.
+  std::optional<OrbitPlaneTarget> plane;
   std::vector<LtgStageParams> stages;
   double gm_m3ps2 = 3.986004418e14;     ///< for the Keplerian predictor
   double ignition_delay_s = 0.1;        ///< before it, a new stage's tau is not measured
@@ -53,9 +61,9 @@ struct LtgState {
   Eigen::Vector3d lambda_dot = Eigen::Vector3d::Zero();  ///< its turning rate, 1/s
   double t_lambda = 0.0;                                 ///< guidance-clock time of lambda
   Eigen::Vector3d r_d = Eigen::Vector3d::Zero();         ///< desired cut-off position (corrector)
-  Eigen::Vector3d u_y = Eigen::Vector3d::Zero();         ///< normal of the flight plane (corrector)
-  Eigen::Vector3d u_z = Eigen::Vector3d::Zero();         ///< down-range direction (corrector)
-  double tgo = 0.0;                                      ///< time to go to cut-off, s
+  Eigen::Vector3d u_y = Eigen::Vector3d::Zero();  ///< -normal of the target plane (corrector)
+  Eigen::Vector3d u_z = Eigen::Vector3d::Zero();  ///< down-range direction (corrector)
+  double tgo = 0.0;                               ///< time to go to cut-off, s
   bool frozen = false;
 };
 

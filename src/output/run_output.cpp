@@ -7,6 +7,7 @@
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -285,6 +286,22 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
       }
     }
     in["navigation"] = nav;
+    if (const auto& plane = scenario.guidance.ltg.plane) {
+      // The plane reached against the target's (only with guidance.target.inclination_deg).
+      const sim::Insertion& ins = *record.insertion;
+      in["plane"] = {{"target_inclination_deg", plane->inclination_rad * core::kRadToDeg},
+                     {"inclination_error_deg", ins.inclination_error_deg},
+                     {"node_longitude_deg", ins.node_longitude_deg}};
+      if (plane->sidereal_angle_at_liftoff_rad) {
+        in["plane"]["node_right_ascension_deg"] = ins.node_right_ascension_deg;
+      }
+      if (plane->node_right_ascension_rad) {
+        const double target_deg = *plane->node_right_ascension_rad * core::kRadToDeg;
+        in["plane"]["target_node_right_ascension_deg"] = target_deg;
+        in["plane"]["node_error_deg"] =
+            std::remainder(target_deg - ins.node_right_ascension_deg, 360.0);
+      }
+    }
     j["insertion"] = in;
   } else if (scenario.guidance.configured) {
     j["insertion"] = nullptr;  // guidance never cut the engine off

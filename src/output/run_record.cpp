@@ -95,12 +95,17 @@ void RecordOutcome(const sim::Scenario& scenario, const sim::VehicleSim& sim, Ru
     const auto& tol = scenario.guidance.tolerance;
     if (std::abs(in->radius_error_m) > tol.radius_m ||
         std::abs(in->speed_error_mps) > tol.speed_mps ||
-        std::abs(in->flight_path_angle_error_deg) > tol.flight_path_angle_deg) {
+        std::abs(in->flight_path_angle_error_deg) > tol.flight_path_angle_deg ||
+        (scenario.guidance.ltg.plane &&
+         std::abs(in->inclination_error_deg) > tol.inclination_deg)) {
       r.outcome = RunOutcome::kTargetNotReached;
       r.reason = fmt::format(
           "cut-off at t = {:.3f} s outside the guidance tolerance: still missing radius {:.1f} m, "
-          "speed {:.2f} m/s, flight path angle {:.4f} deg",
-          in->time_s, in->radius_error_m, in->speed_error_mps, in->flight_path_angle_error_deg);
+          "speed {:.2f} m/s, flight path angle {:.4f} deg{}",
+          in->time_s, in->radius_error_m, in->speed_error_mps, in->flight_path_angle_error_deg,
+          scenario.guidance.ltg.plane
+              ? fmt::format(", inclination {:.4f} deg", in->inclination_error_deg)
+              : std::string());
       return;
     }
     CheckEnvelope(*r.envelope, r);

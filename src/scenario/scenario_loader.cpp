@@ -6,7 +6,9 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <tuple>
 
 #include "config/csv.hpp"
@@ -14,6 +16,8 @@
 #include "config/yaml_reader.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "frames/geodetic.hpp"
+#include "gnc/orbit_plane.hpp"
 #include "scenario/daveml_vehicle.hpp"
 #include "scenario/table_files.hpp"
 
@@ -231,10 +235,49 @@ void ReadRun(MapReader r, sim::RunParams& run) {
   r.Finish();
 }
 
-void ReadInitial(MapReader r, sim::InitialParams& ini) {
+// The launch heading: initial.psi_deg as written, initial.launch_azimuth_deg, or the azimuth
+// computed for guidance.target.inclination_deg. Where they disagree the one given by --set
+// supersedes the file's; two given in the same place (both in the file, or both by --set) that
+// disagree are refused. The attitude commands whose heading repeats the written psi_deg were
+// derived from the launch heading, and follow it (shift_rad).
+struct Heading {
+  bool psi_given = false;
+  bool psi_from_set = false;
+  double written_psi_rad = 0.0;
+  std::optional<double> azimuth_rad;  ///< initial.launch_azimuth_deg
+  bool azimuth_from_set = false;
+  std::optional<double> epoch_days_j2000;  ///< initial.epoch_utc
+  double shift_rad = 0.0;                  ///< flown heading minus the written psi_deg
+  // Agreement of two headings (a reloaded effective configuration repeats them in text).
+  static bool Same(double a_rad, double b_rad) { return std::abs(a_rad - b_rad) < 1e-9; }
+  // The heading psi_rad of an attitude command, moved with the launch heading when it repeats
+  // the written one.
+  double Follow(double psi_rad) const {
+    return psi_given && Same(psi_rad, written_psi_rad) ? psi_rad + shift_rad : psi_rad;
+  }
+};
+
+// initial.epoch_utc: "YYYY-MM-DDTHH:MM:SS[.s]Z", as days from J2000 (UTC taken for UT1).
+double ReadEpoch(MapReader& r) {
+  const std::string text = r.String("epoch_utc", "");
+  int y = 0, mo = 0, d = 0, h = 0, mi = 0, consumed = 0;
+  double sec = 0.0;
+  const bool parsed = std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%lfZ%n", &y, &mo, &d, &h, &mi,
+                                  &sec, &consumed) == 6 &&
+                      consumed == static_cast<int>(text.size());
+  if (!parsed || y < 1900 || y > 2100 || mo < 1 || mo > 12 || d < 1 || d > 31 || h > 23 ||
+      mi > 59 || sec < 0.0 || sec >= 61.0) {
+    r.Fail("epoch_utc", fmt::format("'{}' is no UTC time: expected YYYY-MM-DDTHH:MM:SSZ, years "
+                                    "1900-2100 (for example 2026-12-17T20:00:00Z)",
+                                    text));
+  }
+  return gnc::DaysFromJ2000(y, mo, d, h, mi, sec);
+}
+
+void ReadInitial(MapReader r, sim::InitialParams& ini, Heading& heading) {
   // Declared first: lon_deg is no misspelling of a missing lat_deg.
   r.Known({"lat_deg", "lon_deg", "alt_m", "velocity_ned_mps", "psi_deg", "theta_deg", "phi_deg",
-           "body_rates_degps", "body_rates_frame"});
+           "body_rates_degps", "body_rates_frame", "launch_azimuth_deg", "epoch_utc"});
   ini.lat_rad = r.RequiredNumber("lat_deg", Between(-90, 90, "deg")) * kDegToRad;
   ini.lon_rad = r.RequiredNumber("lon_deg", Between(-360, 360, "deg")) * kDegToRad;
   ini.alt_m = r.RequiredNumber("alt_m", Between(-1e4, 1e9, "m"));
@@ -242,6 +285,27 @@ void ReadInitial(MapReader r, sim::InitialParams& ini) {
   ini.euler_BD.psi_rad =
       r.Number("psi_deg", sim::InitialParams::kDefaultEulerDeg, Between(-360, 360, "deg")) *
       kDegToRad;
+  heading.psi_given = r.Has("psi_deg");
+  heading.psi_from_set = r.FromOverride("psi_deg");
+  heading.written_psi_rad = ini.euler_BD.psi_rad;
+  if (r.Has("launch_azimuth_deg")) {
+    const double az = r.Number("launch_azimuth_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
+    heading.azimuth_rad = az;
+    heading.azimuth_from_set = r.FromOverride("launch_azimuth_deg");
+    if (heading.psi_given && heading.psi_from_set == heading.azimuth_from_set &&
+        !Heading::Same(az, heading.written_psi_rad)) {
+      r.Fail("launch_azimuth_deg",
+             fmt::format("{:g} deg contradicts initial.psi_deg = {:g} deg given beside it (give "
+                         "one; --set initial.launch_azimuth_deg supersedes the file's psi_deg)",
+                         az / kDegToRad, heading.written_psi_rad / kDegToRad));
+    }
+    // A psi_deg given by --set supersedes an azimuth written in the file.
+    if (!(heading.psi_from_set && !heading.azimuth_from_set)) {
+      ini.euler_BD.psi_rad = az;
+      heading.shift_rad = az - heading.written_psi_rad;
+    }
+  }
+  if (r.Has("epoch_utc")) heading.epoch_days_j2000 = ReadEpoch(r);
   ini.euler_BD.theta_rad =
       r.Number("theta_deg", sim::InitialParams::kDefaultEulerDeg, Between(-90, 90, "deg")) *
       kDegToRad;
@@ -299,6 +363,13 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
     slv.tvc_gain = t.Number("gain", slv.tvc_gain, Between(0.0, 10.0, "-"));
     t.Finish();
   }
+  // A payload on top of the stack is carried by every stage: it adds to each gross mass (its
+  // place in the centre of mass and inertia is not modelled: docs/deviations.md, "Beyond the
+  // original").
+  r.Known({"payload_mass_kg"});
+  if (r.Has("payload_mass_kg")) {
+    slv.payload_mass_kg = r.Number("payload_mass_kg", 0.0, Between(0.0, 1e6, "kg"));
+  }
   std::vector<MapReader> stages = r.MapList("stages");
   if (stages.empty()) r.Fail("stages", "expected a list of at least one stage");
   for (MapReader& st : stages) {
@@ -309,7 +380,8 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
               "rcs_roll_moment_max_nm", "rcs_pitch_yaw_moment_max_nm"});
     const std::string config = st.RequiredString("aero_config");
     p.aero = ReadAeroConfig(aero, config);
-    p.gross_mass_kg = st.RequiredNumber("gross_mass_kg", Range{0.0, 1e7, true, false, "kg"});
+    p.gross_mass_kg = st.RequiredNumber("gross_mass_kg", Range{0.0, 1e7, true, false, "kg"}) +
+                      slv.payload_mass_kg;
     p.fuel_mass_kg = st.RequiredNumber("fuel_mass_kg", Range{0.0, 1e7, true, false, "kg"});
     if (p.fuel_mass_kg >= p.gross_mass_kg) {
       st.Fail("fuel_mass_kg", fmt::format("{} kg of fuel is not less than the gross mass {} kg",
@@ -317,6 +389,15 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
     }
     p.isp_s = st.RequiredNumber("isp_s", Range{0.0, 1e4, true, false, "s"});
     p.fuel_flow_kgps = st.RequiredNumber("fuel_flow_kgps", Range{0.0, 1e6, true, false, "kg/s"});
+    // A trade or a dispersion of the motor's thrust: the flow scaled, the fuel and Isp kept,
+    // so the burn shortens as the thrust grows and the impulse stays.
+    st.Known({"thrust_scale"});
+    if (st.Has("thrust_scale")) {
+      const double scale = st.Number("thrust_scale", 1.0, Range{0.1, 10.0, false, false, "-"});
+      p.fuel_flow_kgps *= scale;
+      slv.thrust_scales.resize(slv.stages.size() + 1, 1.0);
+      slv.thrust_scales.back() = scale;
+    }
     p.nozzle_exit_area_m2 =
         st.Number("nozzle_exit_area_m2", p.nozzle_exit_area_m2, Between(0.0, 100.0, "m^2"));
     const Range station = Between(0.0, 1000.0, "m");
@@ -519,7 +600,91 @@ void CheckTargetAboveSurface(const MapReader& t, const gnc::LtgTarget& target,
   }
 }
 
-void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
+// Perigee and apogee altitudes (above the equatorial radius, as summary.json reports them)
+// and the insertion altitude (default: the perigee), instead of radius, speed and angle.
+void ReadApsidesTarget(MapReader& t, gnc::LtgParams& l, const frames::EarthParams& earth) {
+  for (const char* key : {"radius_m", "inertial_speed_mps", "flight_path_angle_deg"}) {
+    if (t.Has(key)) {
+      t.Fail(key,
+             "give either radius_m, inertial_speed_mps and flight_path_angle_deg or "
+             "perigee_altitude_m and apogee_altitude_m, not both");
+    }
+  }
+  // A suborbital target (the paper's) has its perigee inside the Earth: down to its centre.
+  const double a = earth.semi_major_axis_m;
+  const Range alt{-a, 1e8, false, false, "m"};
+  const double hp = t.RequiredNumber("perigee_altitude_m", alt);
+  const double ha = t.RequiredNumber("apogee_altitude_m", alt);
+  if (ha < hp) {
+    t.Fail("apogee_altitude_m", fmt::format("{} m is below perigee_altitude_m = {} m", ha, hp));
+  }
+  const double hi = t.Number("insertion_altitude_m", hp, alt);
+  if (hi < hp || hi > ha) {
+    t.Fail("insertion_altitude_m",
+           fmt::format("{} m is not on the orbit: expected [{}, {}] m (perigee to apogee)", hi, hp,
+                       ha));
+  }
+  const gnc::ApsidesPoint pt = gnc::PointOnOrbit(a + hp, a + ha, a + hi, earth.gm_m3ps2);
+  l.target = {pt.radius_m, pt.speed_mps, pt.flight_path_angle_rad};
+}
+
+// guidance.target.inclination_deg, direction, ascending_node_deg: the plane to be met, and
+// the launch azimuth it asks for over the rotating Earth (initial.psi_deg follows it).
+void ReadPlaneTarget(MapReader& t, gnc::LtgParams& l, sim::Scenario& s, Heading& heading) {
+  gnc::OrbitPlaneTarget plane;
+  plane.inclination_rad = t.Number("inclination_deg", 0.0, Between(0, 180, "deg")) * kDegToRad;
+  plane.direction =
+      t.Choice("direction", "northbound", {"northbound", "southbound"}) == "southbound"
+          ? gnc::PlaneDirection::kSouthbound
+          : gnc::PlaneDirection::kNorthbound;
+  const auto& earth = s.plant.earth;
+  const Eigen::Vector3d r_site_E =
+      frames::GeodeticToEcef({s.initial.lat_rad, s.initial.lon_rad, s.initial.alt_m}, earth);
+  const double lat_gc = std::asin(r_site_E.z() / r_site_E.norm());
+  if (!gnc::PlaneReachable(lat_gc, plane.inclination_rad)) {
+    t.Fail("inclination_deg",
+           fmt::format("{:g} deg is not reachable from the launch site: no plane of it passes "
+                       "over geocentric latitude {:.3f} deg (inclinations from {:.3f} to {:.3f} "
+                       "deg do)",
+                       plane.inclination_rad / kDegToRad, lat_gc / kDegToRad,
+                       std::abs(lat_gc) / kDegToRad, 180.0 - std::abs(lat_gc) / kDegToRad));
+  }
+  if (heading.epoch_days_j2000) {
+    plane.sidereal_angle_at_liftoff_rad = gnc::GreenwichMeanSiderealTime(*heading.epoch_days_j2000);
+  }
+  if (t.Has("ascending_node_deg")) {
+    if (!heading.epoch_days_j2000) {
+      t.Fail("ascending_node_deg", "needs initial.epoch_utc (the launch epoch places the node)");
+    }
+    // Right ascension of the node, less Greenwich's at lift-off: I is Earth-fixed at t = 0.
+    const double raan = t.Number("ascending_node_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
+    plane.node_right_ascension_rad = raan;
+    plane.normal_I = gnc::PlaneNormalFromNode(plane.inclination_rad,
+                                              raan - *plane.sidereal_angle_at_liftoff_rad);
+  }
+  if (heading.azimuth_rad) {
+    t.Fail("inclination_deg",
+           "initial.launch_azimuth_deg is given too: the inclination sets the launch azimuth "
+           "(give one of them)");
+  }
+  const double az =
+      gnc::LaunchAzimuthOverRotatingEarth(lat_gc, r_site_E.norm(), plane.inclination_rad,
+                                          plane.direction, l.target.speed_mps, earth.omega_radps);
+  // A psi_deg by --set beside an inclination in the file, or beside it by --set, is a second
+  // heading: refused unless it agrees (as in a reloaded effective configuration).
+  if (heading.psi_given && (heading.psi_from_set || !t.FromOverride("inclination_deg")) &&
+      !Heading::Same(az, heading.written_psi_rad)) {
+    t.Fail("inclination_deg",
+           fmt::format("asks for the launch azimuth {:.6f} deg, but initial.psi_deg = {:g} deg is "
+                       "given beside it (leave psi_deg out, or --set the inclination)",
+                       az / kDegToRad, heading.written_psi_rad / kDegToRad));
+  }
+  s.initial.euler_BD.psi_rad = az;
+  heading.shift_rad = az - heading.written_psi_rad;
+  l.plane = plane;
+}
+
+void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading& heading) {
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
              "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit",
@@ -539,14 +704,26 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
   {
     if (!r.Has("target")) r.Fail("target", "missing required key 'target'");
     MapReader t = r.Map("target");
-    t.Known({"radius_m", "inertial_speed_mps", "flight_path_angle_deg"});
-    l.target.radius_m = t.RequiredNumber("radius_m", Range{1e6, 1e9, false, false, "m"});
-    l.target.speed_mps =
-        t.RequiredNumber("inertial_speed_mps", Range{0.0, 2e4, true, false, "m/s"});
-    l.target.flight_path_angle_rad =
-        t.RequiredNumber("flight_path_angle_deg", Range{-89.0, 89.0, false, false, "deg"}) *
-        kDegToRad;
+    t.Known({"radius_m", "inertial_speed_mps", "flight_path_angle_deg", "perigee_altitude_m",
+             "apogee_altitude_m", "insertion_altitude_m", "inclination_deg", "direction",
+             "ascending_node_deg"});
+    if (t.Has("perigee_altitude_m") || t.Has("apogee_altitude_m")) {
+      ReadApsidesTarget(t, l, s.plant.earth);
+    } else {
+      l.target.radius_m = t.RequiredNumber("radius_m", Range{1e6, 1e9, false, false, "m"});
+      l.target.speed_mps =
+          t.RequiredNumber("inertial_speed_mps", Range{0.0, 2e4, true, false, "m/s"});
+      l.target.flight_path_angle_rad =
+          t.RequiredNumber("flight_path_angle_deg", Range{-89.0, 89.0, false, false, "deg"}) *
+          kDegToRad;
+    }
     CheckTargetAboveSurface(t, l.target, s.plant.earth);
+    if (t.Has("inclination_deg")) {
+      ReadPlaneTarget(t, l, s, heading);
+    } else if (t.Has("direction") || t.Has("ascending_node_deg")) {
+      t.Fail(t.Has("direction") ? "direction" : "ascending_node_deg",
+             "needs guidance.target.inclination_deg (the plane it is of)");
+    }
     t.Finish();
   }
   double previous_epoch = 0.0;
@@ -567,6 +744,28 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
     l.stages.push_back(p);
   }
   if (l.stages.empty()) r.Fail("stages", "expected a list of the guided stages, at least one");
+  // The payload and the thrust scales, given for the stack, change what guidance expects of
+  // its stages (the stack's last ones): the characteristic time m0 / flow, and with the flow
+  // scaled by k the burn fuel / flow, so each burn-out epoch moves by the burns' changes so
+  // far (a sequence staging on burn-out, `after_burnout_s`, follows them).
+  if (const auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle);
+      slv != nullptr && (slv->params.payload_mass_kg > 0.0 || !slv->params.thrust_scales.empty())) {
+    const auto& vp = slv->params;
+    if (l.stages.size() > vp.stages.size()) {
+      r.Fail("stages", fmt::format("{} guided stages, but the vehicle has {}", l.stages.size(),
+                                   vp.stages.size()));
+    }
+    double epoch_shift_s = 0.0;
+    for (std::size_t j = 0; j < l.stages.size(); ++j) {
+      const std::size_t k = vp.stages.size() - l.stages.size() + j;
+      const auto& v = vp.stages[k];
+      const double scale = k < vp.thrust_scales.size() ? vp.thrust_scales[k] : 1.0;
+      l.stages[j].characteristic_time_s =
+          l.stages[j].characteristic_time_s / scale + vp.payload_mass_kg / v.fuel_flow_kgps;
+      epoch_shift_s += v.fuel_mass_kg / v.fuel_flow_kgps * (1.0 - scale);
+      l.stages[j].burnout_epoch_s += epoch_shift_s;
+    }
+  }
   l.ignition_delay_s = r.Number("ignition_delay_s", l.ignition_delay_s, Between(0, 100, "s"));
   l.min_accel_mps2 = r.Number("min_accel_mps2", l.min_accel_mps2, Between(0, 1000, "m/s^2"));
   l.turn_rate_limit_radps = r.Number("turn_rate_limit_radps", l.turn_rate_limit_radps,
@@ -580,6 +779,13 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s) {
     x.speed_mps = tol.Number("speed_mps", x.speed_mps, Range{0.0, 1e4, true, false, "m/s"});
     x.flight_path_angle_deg = tol.Number("flight_path_angle_deg", x.flight_path_angle_deg,
                                          Range{0.0, 90.0, true, false, "deg"});
+    tol.Known({"inclination_deg"});
+    if (l.plane) {
+      x.inclination_deg =
+          tol.Number("inclination_deg", x.inclination_deg, Range{0.0, 180.0, true, false, "deg"});
+    } else if (tol.Has("inclination_deg")) {
+      tol.Fail("inclination_deg", "needs guidance.target.inclination_deg");
+    }
     tol.Finish();
   }
   if (r.Has("aero_steering_limit")) {
@@ -730,6 +936,16 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
   r.Finish();
 }
 
+// An attitude command whose heading repeats the written launch heading follows the flown one;
+// returns that heading (deg), which the effective configuration is to show.
+std::optional<double> FollowHeading(const Heading& heading, sim::EventAction& a) {
+  if (!a.attitude_cmd) return std::nullopt;
+  const double psi = heading.Follow(a.attitude_cmd->psi_rad);
+  if (psi == a.attitude_cmd->psi_rad) return std::nullopt;
+  a.attitude_cmd->psi_rad = psi;
+  return psi / kDegToRad;
+}
+
 // What an event (or the initial flight mode) sets; `stages` for validating stage numbers.
 sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
   sim::EventAction a;
@@ -781,7 +997,10 @@ sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
   return a;
 }
 
-void ReadSequence(MapReader& top, sim::Scenario& s) {
+// Returns the events whose attitude command moved with the launch heading, with its heading.
+std::vector<std::pair<std::size_t, double>> ReadSequence(MapReader& top, sim::Scenario& s,
+                                                         const Heading& heading) {
+  std::vector<std::pair<std::size_t, double>> moved;
   const int stages = dynamics::StageCount(s.plant.vehicle);
   int last_stage = s.initial_mode.engine_on ? s.initial_mode.stage + 1 : 0;
   for (MapReader& ev : top.MapList("sequence")) {
@@ -813,16 +1032,25 @@ void ReadSequence(MapReader& top, sim::Scenario& s) {
         if (!w.Bool("beco", true)) w.Fail("beco", "only 'beco: true' is a condition");
         ++conditions;
       }
-      w.Known({"time_s", "after_previous_s", "burnout", "beco"});
+      if (w.Has("after_burnout_s")) {
+        spec.kind = sim::ConditionKind::kAfterBurnout;
+        spec.value_s = w.Number("after_burnout_s", 0.0, Between(0.0, 1e7, "s"));
+        ++conditions;
+      }
+      w.Known({"time_s", "after_previous_s", "burnout", "beco", "after_burnout_s"});
       w.Finish();
       if (conditions != 1) {
         ev.Fail("when",
-                "expected exactly one condition: time_s, after_previous_s, burnout or beco");
+                "expected exactly one condition: time_s, after_previous_s, burnout, "
+                "after_burnout_s or beco");
       }
     }
     MapReader set = ev.Map("set");
     spec.action = ReadAction(set, stages, true);
     set.Finish();
+    if (const auto psi_deg = FollowHeading(heading, spec.action)) {
+      moved.emplace_back(s.sequence.size(), *psi_deg);
+    }
     if ((spec.action.start_guidance ||
          spec.action.control == sim::FlightControl::kRcsThrustDirection) &&
         !s.guidance.configured) {
@@ -841,6 +1069,7 @@ void ReadSequence(MapReader& top, sim::Scenario& s) {
     ev.Finish();
     s.sequence.push_back(std::move(spec));
   }
+  return moved;
 }
 
 // The flight envelope the run is checked against (sim/envelope.hpp). The alpha and load
@@ -882,7 +1111,7 @@ void ReadEnvelope(MapReader r, sim::Scenario& s) {
   }
 }
 
-void ReadFlight(MapReader r, sim::Scenario& s) {
+std::optional<double> ReadFlight(MapReader r, sim::Scenario& s, const Heading& heading) {
   sim::FlightMode& m = s.initial_mode;
   m.rcs_trigger = s.control.rcs_trigger;
   m.rcs_lead_time_s = s.control.rcs_lead_time_s;
@@ -890,8 +1119,9 @@ void ReadFlight(MapReader r, sim::Scenario& s) {
   m.attitude_cmd = s.initial.euler_BD;
   // Only the SLV has stages, nozzle and RCS (vehicle.model: slv).
   const int stages = dynamics::StageCount(s.plant.vehicle);
-  const sim::EventAction a = ReadAction(r, stages, false);
+  sim::EventAction a = ReadAction(r, stages, false);
   r.Finish();
+  const std::optional<double> moved_psi_deg = FollowHeading(heading, a);
   if (a.ignite_stage && stages == 0) {
     r.Fail("ignite_stage", "needs a vehicle with stages (vehicle.model: slv or daveml)");
   }
@@ -900,6 +1130,7 @@ void ReadFlight(MapReader r, sim::Scenario& s) {
       !std::holds_alternative<dynamics::SlvModel>(s.plant.vehicle)) {
     r.Fail("control", "flight control needs vehicle.model: slv");
   }
+  return moved_psi_deg;
 }
 
 // Reads the whole scenario from its tree: the one schema, for a template's load and for each
@@ -931,16 +1162,25 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
     s.run.seed = *run_seed;
     out.effective["simulation"]["seed"] = *run_seed;
   }
-  ReadInitial(top.RequiredMap("initial"), s.initial);
+  Heading heading;
+  ReadInitial(top.RequiredMap("initial"), s.initial, heading);
   ReadVehicle(top.RequiredMap("vehicle"), s.plant, files);
   ReadTurbulence(top.Map("turbulence"), s.turbulence, s.run);
   ReadControl(top.Map("control"), s.control, s.run);
-  ReadGuidance(top.Map("guidance"), s.guidance, s);
+  ReadGuidance(top.Map("guidance"), s.guidance, s, heading);
+  if (s.initial.euler_BD.psi_rad != heading.written_psi_rad) {
+    out.effective["initial"]["psi_deg"] = s.initial.euler_BD.psi_rad / kDegToRad;
+  }
   ReadCompatibility(top.Map("compatibility"), s);
   ReadNavigation(top.Map("navigation"), s.navigation, s.run);
   ReadEnvelope(top.Map("envelope"), s);
-  ReadFlight(top.Map("flight"), s);
-  ReadSequence(top, s);
+  // Attitude commands moved with the launch heading are shown as flown.
+  if (const auto psi_deg = ReadFlight(top.Map("flight"), s, heading)) {
+    out.effective["flight"]["attitude_cmd_deg"][0] = *psi_deg;
+  }
+  for (const auto& [index, psi_deg] : ReadSequence(top, s, heading)) {
+    out.effective["sequence"][index]["set"]["attitude_cmd_deg"][0] = psi_deg;
+  }
   top.Finish();
   out.known_keys = std::move(ctx.known_keys);
   return out;

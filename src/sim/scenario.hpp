@@ -87,6 +87,7 @@ struct GuidanceParams {
     double radius_m = 1000.0;
     double speed_mps = 10.0;
     double flight_path_angle_deg = 0.1;
+    double inclination_deg = 0.1;  ///< with a target plane (guidance.target.inclination_deg)
   } tolerance;
 };
 

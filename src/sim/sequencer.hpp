@@ -27,6 +27,8 @@ enum class ConditionKind {
   kAfterPrevious,  ///< time since the previous event >= value_s
   kBurnout,        ///< the burning stage has used its fuel
   kBeco,           ///< guidance has cut the engine off (boost engine cut-off)
+  kAfterBurnout,   ///< the burning stage has used its fuel value_s ago (staging that follows
+                   ///< the burn, whatever its length)
 };
 
 /// What an event changes. Unset fields keep their values.

@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <span>
 
 #include "core/constants.hpp"
@@ -12,6 +14,7 @@
 #include "dynamics/plant.hpp"
 #include "gnc/attitude_control.hpp"
 #include "gnc/kepler.hpp"
+#include "sim/feasibility.hpp"
 
 namespace rocket6::sim {
 namespace {
@@ -45,6 +48,10 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
       guidance_rate_{scenario.guidance.period, core::SimTime{0}},
       envelope_(scenario.envelope),
       ins_(scenario.navigation.ins, scenario.plant.earth, scenario.run.seed) {
+  // A target the stack is not estimated to reach is said before the flight.
+  if (std::string w = FeasibilityWarning(EstimateFeasibility(scenario)); !w.empty()) {
+    warnings_.push_back(std::move(w));
+  }
   if (scenario.navigation.gps.enabled) {
     gnc::GpsParams gps = scenario.navigation.gps;
     gps.earth_radius_m = scenario.plant.earth.semi_major_axis_m;
@@ -257,6 +264,10 @@ void VehicleSim::CheckEvents() {
       case ConditionKind::kBeco:
         fire = mode_.beco;
         break;
+      case ConditionKind::kAfterBurnout:
+        fire = mode_.burned_out && time_ >= core::SimTime::FromSeconds(burnout_time_s_) +
+                                                core::SimTime::FromSeconds(ev.value_s);
+        break;
     }
     if (!fire) break;
     ApplyAction(ev.action);
@@ -323,6 +334,17 @@ Insertion VehicleSim::StateAgainstTarget(double t_s) const {
   in.perigee_altitude_m = orbit.perigee_radius_m - plant.earth.semi_major_axis_m;
   in.apogee_altitude_m = orbit.apogee_radius_m - plant.earth.semi_major_axis_m;
   in.inclination_deg = orbit.inclination_rad * core::kRadToDeg;
+  if (const auto& plane = scenario_.guidance.ltg.plane) {
+    in.inclination_error_deg = plane->inclination_rad * core::kRadToDeg - in.inclination_deg;
+    const double node_I = gnc::AscendingNodeAngle(r, v);
+    const auto wrap_deg = [](double a_rad) {
+      return std::remainder(a_rad, 2.0 * std::numbers::pi) * core::kRadToDeg;
+    };
+    in.node_longitude_deg = wrap_deg(node_I - plant.earth.omega_radps * t_s);
+    in.node_right_ascension_deg = plane->sidereal_angle_at_liftoff_rad
+                                      ? wrap_deg(node_I + *plane->sidereal_angle_at_liftoff_rad)
+                                      : std::numeric_limits<double>::quiet_NaN();
+  }
   in.fuel_remaining_kg = dynamics::FuelRemainingKg(plant.vehicle, state_, Commands());
   in.nav_position_error_m = ins_.position_error_I().norm();
   in.nav_velocity_error_mps = ins_.velocity_error_I().norm();
@@ -493,6 +515,7 @@ void VehicleSim::Integrate() {
 void VehicleSim::Burnout(double t_s) {
   dynamics::Burnout(scenario_.plant.vehicle, state_, Commands());
   mode_.burned_out = true;
+  burnout_time_s_ = t_s;
   events_.push_back({fmt::format("burnout_stage{}", mode_.stage + 1), t_s});
   // The last stage burned out without a cut-off: what guidance still missed, for the outputs.
   if (scenario_.guidance.configured && !mode_.beco &&

@@ -51,6 +51,12 @@ struct Insertion {
   double perigee_altitude_m = 0.0;  ///< perigee radius minus the equatorial radius
   double apogee_altitude_m = 0.0;
   double inclination_deg = 0.0;
+  // With a target plane (guidance.target.inclination_deg): its inclination minus the one
+  // reached, and the ascending node reached: its Earth-fixed longitude at cut-off, and its
+  // right ascension when the launch epoch is known (else NaN).
+  double inclination_error_deg = 0.0;
+  double node_longitude_deg = 0.0;
+  double node_right_ascension_deg = 0.0;
   double fuel_remaining_kg = 0.0;
   // Navigation at cut-off: INS errors (computed minus true) and the GPS filter's one-sigma
   // position uncertainty after its last update (root of the sum of the three variances).
@@ -191,6 +197,7 @@ class VehicleSim {
   std::optional<double> cutoff_time_s_;     ///< scheduled cut-off inside a coming step
   std::optional<Insertion> insertion_;
   std::optional<Insertion> last_burnout_;
+  double burnout_time_s_ = 0.0;  // of the stage that burned out last
   EnvelopeMonitor envelope_;
   gnc::Ins ins_;
   std::optional<gnc::GpsReceiver> gps_;

@@ -72,6 +72,11 @@ struct SlvOriginalWays {
 /// The Small Launch Vehicle: stages (index 0 = first stage) and shared geometry.
 struct SlvParams {
   std::vector<StageParams> stages;
+  /// Payload on top of the stack (vehicle.payload_mass_kg), already in every stage's gross mass.
+  double payload_mass_kg = 0.0;
+  /// Each stage's thrust (flow) scale (vehicle.stages[].thrust_scale), already in its flow; empty
+  /// when none is given, else one per stage up to the last scaled one.
+  std::vector<double> thrust_scales;
   double ref_area_m2 = 0.0;
   double ref_length_m = 0.0;      ///< reference diameter
   double nozzle_station_m = 0.0;  ///< first-stage nozzle gimbal from the nose (parm)
