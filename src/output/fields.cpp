@@ -140,7 +140,7 @@ const std::array<ResultField, 32> kResultFields = {{
     {"final_flight_path_angle_deg", nullptr, Final<&RunRecord::final_fpa_deg>},
     {nullptr, "perigee_altitude_m", Insertion<&In::perigee_altitude_m>},
     {nullptr, "apogee_altitude_m", Insertion<&In::apogee_altitude_m>},
-    {nullptr, "inclination_deg", Insertion<&In::inclination_deg>},
+    {"inclination_deg", "inclination_deg", Insertion<&In::inclination_deg>},
     {"fuel_left_kg", "fuel_remaining_kg", Insertion<&In::fuel_remaining_kg>},
     // Navigation at cut-off: INS errors (computed minus true), magnitudes; the GPS filter's
     // one-sigma uncertainty after its last update.
