@@ -111,6 +111,15 @@ if(ROCKET6_SANITIZE)
     "MC_TEST_RUNS=4;MC_TEST_EXTRA=--set simulation.step_s=0.005 --set control.period_s=0.005")
 endif()
 
+# Orbit-plane targeting in 100 full-error runs (issue 20); fewer under the sanitizers.
+add_test(NAME mc_plane_campaign
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mc/plane_campaign_test.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(mc_plane_campaign PROPERTIES TIMEOUT 300)
+if(ROCKET6_SANITIZE)
+  set_tests_properties(mc_plane_campaign PROPERTIES ENVIRONMENT "PLANE_TEST_RUNS=4")
+endif()
+
 # Campaigns on MPI ranks and in shards (issue 17), when rocket6-mpi is built.
 if(ROCKET6_MPI_BUILT)
   add_test(NAME mc_mpi_end_to_end
