@@ -212,7 +212,7 @@ const std::array<ResultField, 38> kResultFields = {{
     {nullptr, "impact.time_s", ImpactTime},
     {nullptr, "impact.lat_deg", ImpactLat},
     {nullptr, "impact.lon_deg", ImpactLon},
-    {nullptr, "inclination_deg", Insertion<&In::inclination_deg>},
+    {"inclination_deg", "inclination_deg", Insertion<&In::inclination_deg>},
     {"fuel_left_kg", "fuel_remaining_kg", Insertion<&In::fuel_remaining_kg>},
     // Navigation at cut-off: INS errors (computed minus true), magnitudes; the GPS filter's
     // one-sigma uncertainty after its last update.
