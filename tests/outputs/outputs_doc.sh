@@ -17,6 +17,8 @@ s="$src/scenarios"
   --set guidance.target.inertial_speed_mps=8000 2> /dev/null
 "$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/outside" \
   --set envelope.alpha_limit_deg=15 2> /dev/null
+"$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/plane" \
+  --set guidance.target.inclination_deg=97.5 --set guidance.target.direction=southbound || exit 1
 "$bin" run "$s/slv_insertion_mc.yaml" "${fast[@]}" --mc-run 1 --out "$work/replay" || exit 1
 "$bin" run "$s/nesc/atmos_03_tumbling_brick_damping.yaml" --out "$work/failed" --quiet \
   --set vehicle.aero.cmq=-1000 --set vehicle.aero.clp=-1000 --set vehicle.aero.cnr=-1000 \
@@ -28,4 +30,4 @@ for d in short outside failed; do
   [ -f "$work/$d/summary.json" ] || { echo "outputs_doc: $d wrote no summary.json"; exit 1; }
 done
 exec /usr/bin/python3 "$src/tests/outputs/check_outputs_doc.py" "$src/docs/outputs.md" "$src" \
-  "$work"/{ideal,full,short,outside,replay,failed} --campaign "$work/mc"
+  "$work"/{ideal,full,short,outside,plane,replay,failed} --campaign "$work/mc"
