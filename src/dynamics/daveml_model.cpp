@@ -160,8 +160,8 @@ void DaveMlRocketModel::Loads(const ContinuousState& s, const PlantInputs& u, Pl
   e.loads.f_B_N = e.aero_loads.f_B_N + f_thrust_B;
   e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + m_thrust_B;
   if (p.inertia_rate_moment_factor != 0.0 && u.vehicle.burning) {
-    e.m_without_rcs_B_Nm -= p.inertia_rate_moment_factor *
-                            (InertiaRate(u.vehicle.stage, s.x[kFuel]) * e.w_BE_B);
+    e.m_without_rcs_B_Nm -=
+        p.inertia_rate_moment_factor * (InertiaRate(u.vehicle.stage, s.x[kFuel]) * e.w_BE_B);
   }
 }
 

@@ -353,8 +353,8 @@ TEST(DaveMl, TwoStageAsSim06DeparturesByHand) {
   EXPECT_NEAR((dm - dm_aero).z(), 0.0, 1e-9);
   const double area_ratio = M_PI * 1.5 * 1.5 / 7.0;
   ASSERT_GT(f.aero_loads.f_B_N.norm(), 0.0);
-  EXPECT_NEAR((e.aero_loads.f_B_N - area_ratio * f.aero_loads.f_B_N).norm(),
-              0.0, 1e-12 * f.aero_loads.f_B_N.norm());
+  EXPECT_NEAR((e.aero_loads.f_B_N - area_ratio * f.aero_loads.f_B_N).norm(), 0.0,
+              1e-12 * f.aero_loads.f_B_N.norm());
   // No added moment once the stage is out.
   u.vehicle.burning = false;
   EXPECT_EQ(dynamics::Evaluate(0.0, s, plant, u).m_without_rcs_B_Nm,
