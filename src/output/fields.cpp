@@ -154,7 +154,10 @@ const std::array<const char*, 14> kColumnGroups = {
 std::vector<std::size_t> SelectColumns(const sim::RecordParams& record) {
   std::vector<bool> keep(kTrajectoryColumns.size(), record.columns.empty());
   keep[0] = true;  // time_s
-  for (const auto& [name, where] : record.columns) {
+  for (const auto& selected : record.columns) {
+    // Not a structured binding: clang (the sanitizer build) cannot capture one in a lambda.
+    const std::string& name = selected.first;
+    const auto& where = selected.second;
     bool known = false;
     for (std::size_t k = 0; k < kTrajectoryColumns.size(); ++k) {
       const Column& c = kTrajectoryColumns[k];
