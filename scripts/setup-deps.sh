@@ -15,6 +15,7 @@ packages=(
   libpugixml-dev            # DAVE-ML (AIAA S-119) model files: XML
   libopenmpi-dev openmpi-bin  # rocket6-mpi: campaigns on MPI ranks (docs/cluster.md)
   python3-matplotlib        # plots (run with /usr/bin/python3)
+  python3-pil               # the plot tests read the PNG files' text entries
   pybind11-dev python3-pybind11  # the Python module rocket6 (python/)
   python3-dev python3-numpy python3-pandas python3-pytest  # its arrays, tables and tests
   clang libclang-rt-14-dev  # fuzzing: libFuzzer with ASan and UBSan (scripts/fuzz.sh)

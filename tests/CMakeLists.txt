@@ -202,4 +202,7 @@ add_test(NAME visualise
 add_test(NAME mc_replay_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mc/replay_resume_test.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 300)
+set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 600)
+if(ROCKET6_SANITIZE)
+  set_tests_properties(visualise mc_replay_resume PROPERTIES ENVIRONMENT "ROCKET6_SANITIZED=1")
+endif()

@@ -54,6 +54,9 @@ check "replay into the campaign: exit 2" test $? -eq 2 -a ! -e "$work/c/r1"
 # SIGINT: the message names the runs on disk and the command; that command finishes it.
 scenario="$src/scenarios/slv_insertion_ideal.yaml"
 runs=60
+# The sanitizer build (ROCKET6_SANITIZED=1) flies each run about ten times slower: fewer runs
+# leave the interrupt as far from both ends.
+[ "${ROCKET6_SANITIZED:-0}" = 1 ] && runs=20
 "$bin" mc "$scenario" --runs $runs --traces 2 --threads 2 --quiet "${fast[@]}" \
   --out "$work/straight"
 set -m

@@ -7,6 +7,10 @@
 source "$(dirname "$0")/../cli/check_lib.sh"
 py=/usr/bin/python3
 fast=(--step 0.005 --integrator heun --quiet)
+# A run long enough for the progress line (over half a second): 0.2 ms steps in a Release
+# build; the sanitizer build (ROCKET6_SANITIZED=1) is slow enough at the scenario's 1 ms.
+long_step=0.0002
+[ "${ROCKET6_SANITIZED:-0}" = 1 ] && long_step=0.001
 png_text() {  # png key: the PNG's text entry (rocket6_plot.py writes title and panels)
   "$py" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).text.get(sys.argv[2], ""))' "$1" "$2"
 }
@@ -74,12 +78,12 @@ check "... and the file kept" test "$(cat "$work/theirs/trajectory.kml")" = "<km
 check "export into a campaign: exit 2" test $? -eq 2
 
 # Progress: drawn on a terminal (a pseudo-terminal here) for a run long enough, silent in a pipe.
-"$py" - "$bin" "$src/scenarios/slv_insertion_ideal.yaml" "$work/pty" >"$work/pty.txt" <<'PY'
+"$py" - "$bin" "$src/scenarios/slv_insertion_ideal.yaml" "$work/pty" "$long_step" >"$work/pty.txt" <<'PY'
 import os, pty, sys
 pid, fd = pty.fork()
 if pid == 0:
     os.execv(sys.argv[1], [sys.argv[1], "run", sys.argv[2], "--out", sys.argv[3], "--step",
-                           "0.0002"])
+                           sys.argv[4]])
 out = b""
 while True:
     try:
@@ -93,7 +97,7 @@ os.waitpid(pid, 0)
 sys.stdout.write(out.decode(errors="replace"))
 PY
 check "run progress on a terminal" grep -q "rocket6 run: t = .* s of at most .* stage" "$work/pty.txt"
-"$bin" run "$src/scenarios/slv_insertion_ideal.yaml" --out "$work/pipe" --step 0.0002 \
+"$bin" run "$src/scenarios/slv_insertion_ideal.yaml" --out "$work/pipe" --step "$long_step" \
   >/dev/null 2>"$work/pipe.txt"
 check "run progress: silent in a pipe" test ! -s "$work/pipe.txt"
 
