@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -102,6 +104,20 @@ Descriptor OpenUserFile(const std::string& file, std::string_view what, std::uin
 void CheckUserFile(const std::string& file, std::string_view what, std::uintmax_t max_bytes) {
   std::uintmax_t size = 0;
   OpenUserFile(file, what, max_bytes, size);
+}
+
+std::optional<std::string> ReadFileBytes(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string ReadWholeFile(const std::string& file) {
+  std::optional<std::string> text = ReadFileBytes(file);
+  if (!text) throw std::runtime_error(fmt::format("cannot read {}", file));
+  return *std::move(text);
 }
 
 std::string ReadUserFile(const std::string& file, std::string_view what, std::uintmax_t max_bytes) {

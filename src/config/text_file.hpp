@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,13 @@ namespace rocket6::config {
 /// (refused from its size, before anything is allocated). `what` names the kind of file in
 /// the messages, e.g. "scenario file", "table file".
 std::string ReadUserFile(const std::string& file, std::string_view what, std::uintmax_t max_bytes);
+
+/// The whole of a file rocket6 wrote itself (campaign.json, runs.csv, summary.json), or nothing
+/// when it cannot be opened: each caller says why in its own terms.
+std::optional<std::string> ReadFileBytes(const std::string& file);
+
+/// ReadFileBytes, refusing a file it cannot open with std::runtime_error "cannot read <file>".
+std::string ReadWholeFile(const std::string& file);
 
 /// The checks of ReadUserFile without reading: throws as it would.
 void CheckUserFile(const std::string& file, std::string_view what, std::uintmax_t max_bytes);

@@ -21,7 +21,6 @@
 #include <map>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -41,14 +40,6 @@
 namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
-
-std::string ReadWholeFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read {}", file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // runs.csv opened for appending; each row is on disk (fsync) before Append returns.
 class RowWriter {
@@ -232,7 +223,7 @@ void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
   if (!fs::exists(file)) unusable("missing");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ReadWholeFile(file));
+    j = nlohmann::json::parse(config::ReadWholeFile(file.string()));
   } catch (const nlohmann::json::exception& e) {
     unusable(fmt::format("not valid JSON ({})", e.what()));
   }

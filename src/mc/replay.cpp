@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <optional>
 
+#include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "mc/campaign.hpp"
 #include "mc/run_queue.hpp"
@@ -24,13 +24,11 @@ nlohmann::json ReadCampaignJson(const fs::path& file) {
     throw core::InputError({file.string(), 0, 0, ""},
                            why + ": cannot replay a run without the campaign's settings");
   };
-  std::ifstream in(file, std::ios::binary);
-  if (!in) bad("missing (expected a campaign directory of 'rocket6 mc')");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = config::ReadFileBytes(file.string());
+  if (!text) bad("missing (expected a campaign directory of 'rocket6 mc')");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     bad(fmt::format("not valid JSON ({})", e.what()));
   }

@@ -6,10 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "config/csv.hpp"
 #include "config/text_file.hpp"
@@ -55,13 +53,11 @@ Track ReadTrack(const std::string& file) {
 // The events of summary.json but the run's start and end time, which are no place.
 std::vector<Event> ReadEvents(const fs::path& summary) {
   std::vector<Event> events;
-  std::ifstream in(summary, std::ios::binary);
-  if (!in) return events;
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = config::ReadFileBytes(summary.string());
+  if (!text) return events;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError({summary.string(), 0, 0, ""},
                            fmt::format("not valid JSON ({})", e.what()));

@@ -11,12 +11,10 @@
 #include <condition_variable>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -59,14 +57,6 @@ std::vector<std::string> Split(const std::string& s, char sep) {
     if (at == std::string::npos) return out;
     start = at + 1;
   }
-}
-
-std::string ReadWholeFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read {}", file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // sweep.csv opened for appending; each row is on disk (fsync) before Append returns.
@@ -196,7 +186,7 @@ std::string Fingerprint(const runner::Loaded& base, const SweepSpec& spec, uint6
 // Returns how many points it holds.
 int64_t AdoptExistingRows(const fs::path& file, const std::string& header, const SweepSpec& spec,
                           const std::vector<std::vector<std::size_t>>& points) {
-  const std::string text = ReadWholeFile(file);
+  const std::string text = config::ReadWholeFile(file.string());
   const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (complete < text.size()) fs::resize_file(file, complete);
   if (complete == 0) return 0;
@@ -230,7 +220,7 @@ void CheckSweepJson(const fs::path& file, const std::string& fingerprint) {
   if (!fs::exists(file)) return;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ReadWholeFile(file));
+    j = nlohmann::json::parse(config::ReadWholeFile(file.string()));
   } catch (const nlohmann::json::exception&) {
     return;  // unreadable: the checks of sweep.csv itself still apply
   }
@@ -408,7 +398,8 @@ SweepResult RunSweep(const SweepOptions& opt) {
       c.cancel = opt.cancel;
       mc::RunCampaign(c);
       writer.Append(
-          CampaignRow(spec, written, p, mc::ParseRunTable(ReadWholeFile(point_dir / "runs.csv"))));
+          CampaignRow(spec, written, p,
+                      mc::ParseRunTable(config::ReadWholeFile((point_dir / "runs.csv").string()))));
       if (opt.show_progress) progress.Update(written + 1, 0);
     }
   } else {
