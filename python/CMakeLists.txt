@@ -40,11 +40,13 @@ install(DIRECTORY ${ROCKET6_PYTHON_DIR}/rocket6
 
 if(ROCKET6_BUILD_TESTS)
   # pytest (Debian's python3-pytest) on the built module; the CLI it compares with is the
-  # build's rocket6.
+  # build's rocket6. Its tmp_path directories go under the build tree (--basetemp, cleared at
+  # each start), not into $TMPDIR, where pytest would keep the last three runs' (issue 26).
   add_test(NAME python_api
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${ROCKET6_PYTHON_DIR}
             ROCKET6_EXE=$<TARGET_FILE:rocket6> ROCKET6_SOURCE_DIR=${CMAKE_SOURCE_DIR}
-            /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+            /usr/bin/python3 -m pytest -q -p no:cacheprovider
+            --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_tmp ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_api PROPERTIES LABELS python TIMEOUT 600)
 
   # The examples (examples/), as a user runs them, into <build>/examples: their figures are

@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
-# The architecture lint (check_src.py) on src/, after checking that it finds what it must in
-# bad_example/: three pieces of mutable state and a folder with more than a third of the lines.
+# The lints, each first shown to find what it must in its own examples:
+# - check_src.py (architecture of src/) on bad_example/: three pieces of mutable state and a
+#   folder with more than a third of the lines;
+# - check_tests.py (tests write only into directories of their own) on bad_tests/: five
+#   shared temporary paths, and nothing in bad_tests/fine.sh.
+# Usage: run_lint.sh SOURCE_DIR
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 src="$1"
-if found=$(/usr/bin/python3 "$here/check_src.py" "$here/bad_example"); then
-  echo "lint: check_src.py found nothing in bad_example/" >&2
-  exit 1
-fi
-n=$(printf '%s\n' "$found" | wc -l)
-if [ "$n" -ne 4 ]; then
-  echo "lint: check_src.py found $n problems in bad_example/, expected 4:" >&2
-  printf '%s\n' "$found" >&2
-  exit 1
-fi
+expect_findings() {  # expect_findings N LINT ARGS...: the lint must fail with N lines
+  local n="$1" lint="$2" found
+  shift 2
+  if found=$(/usr/bin/python3 "$here/$lint" "$@"); then
+    echo "lint: $lint found nothing in $*" >&2
+    exit 1
+  fi
+  if [ "$(printf '%s\n' "$found" | wc -l)" -ne "$n" ]; then
+    echo "lint: $lint found $(printf '%s\n' "$found" | wc -l) problems in $*, expected $n:" >&2
+    printf '%s\n' "$found" >&2
+    exit 1
+  fi
+}
+expect_findings 4 check_src.py "$here/bad_example"
+expect_findings 5 check_tests.py "$here/bad_tests"
+/usr/bin/python3 "$here/check_tests.py" "$here/bad_tests/fine.sh"
 /usr/bin/python3 "$here/check_src.py" "$src/src"
+/usr/bin/python3 "$here/check_tests.py" "$src/tests" "$src/python/tests" "$src/fuzz"

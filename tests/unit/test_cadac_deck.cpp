@@ -10,6 +10,7 @@
 #include "cadac/cadac_deck.hpp"
 #include "config/text_file.hpp"
 #include "core/error.hpp"
+#include "scratch_dir.hpp"
 #include "sim/vehicle_sim.hpp"
 
 namespace rocket6::cadac {
@@ -55,16 +56,18 @@ std::string ReadAll(const std::string& file) {
   return ss.str();
 }
 
-// A copy of a deck with one text replaced, in the test's temporary directory.
-std::string EditedDeck(const std::string& deck, const std::string& from, const std::string& to,
-                       const std::string& name) {
+// A copy of a deck with one text replaced, in the test's own directory `dir`, beside copies of
+// the weather and aero decks it names (a deck's data files are found beside it).
+std::string EditedDeck(const testing_support::ScratchDir& dir, const std::string& deck,
+                       const std::string& from, const std::string& to, const std::string& name) {
   std::string text = ReadAll(deck);
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const fs::path out = fs::path(testing::TempDir()) / name;
-  std::ofstream(out) << text;
-  return out.string();
+  for (const char* data : {"weather_deck_Wallops.asc", "aero_deck_SLV.asc"}) {
+    dir.Write(data, ReadAll((fs::path(deck).parent_path() / data).string()));
+  }
+  return dir.Write(name, text);
 }
 
 sim::Insertion Fly(const sim::Scenario& s) {
@@ -91,8 +94,9 @@ void ExpectSameInsertion(const sim::Insertion& a, const sim::Insertion& b) {
 // insertion agrees to the last bit (tolerance 1e-9 as asked; the same seed, 1234, from MONTE).
 TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesTheNativeScenario) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
+  const testing_support::ScratchDir dir;
   const std::string weather =
-      EditedDeck(deck, "mair  0 ", "mair  212 ", "input_insertion_mair212.asc");
+      EditedDeck(dir, deck, "mair  0 ", "mair  212 ", "input_insertion_mair212.asc");
   const CadacDeck imported = ImportCadacDeck(weather, Rocket6Physics());
   ASSERT_EQ(imported.vehicles.size(), 1u);
   EXPECT_EQ(imported.monte_runs, 1);
@@ -154,7 +158,8 @@ TEST(CadacInputDeck, SensitivityDeckFliesEachVehicle) {
 
 TEST(CadacInputDeck, MisspelledVariableNamesFileLineAndClosestName) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
-  const std::string bad = EditedDeck(deck, "refa  3.243", "refaa  3.243", "misspelled.asc");
+  const testing_support::ScratchDir dir;
+  const std::string bad = EditedDeck(dir, deck, "refa  3.243", "refaa  3.243", "misspelled.asc");
   try {
     ImportCadacDeck(bad, Options());
     FAIL() << "a misspelled variable was accepted";
@@ -180,7 +185,8 @@ TEST(CadacInputDeck, MisspelledVariableNamesFileLineAndClosestName) {
 // A value the loader refuses is reported at the deck's line, not the translation's.
 TEST(CadacInputDeck, LoaderErrorsPointAtTheDeckLine) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
-  const std::string bad = EditedDeck(deck, "refa  3.243", "refa  -3.243", "negative_area.asc");
+  const testing_support::ScratchDir dir;
+  const std::string bad = EditedDeck(dir, deck, "refa  3.243", "refa  -3.243", "negative_area.asc");
   const CadacDeck imported = ImportCadacDeck(bad, Options());
   try {
     LoadCadacScenario(imported, 0, {});
@@ -193,9 +199,9 @@ TEST(CadacInputDeck, LoaderErrorsPointAtTheDeckLine) {
 }
 
 TEST(CadacInputDeck, DetectsDecksByExtensionOrTitle) {
-  const fs::path dir = testing::TempDir();
-  std::ofstream(dir / "deck.txt") << "TITLE a deck\n";
-  std::ofstream(dir / "scenario.yaml") << "name: x\n";
+  const testing_support::ScratchDir dir;
+  dir.Write("deck.txt", "TITLE a deck\n");
+  dir.Write("scenario.yaml", "name: x\n");
   EXPECT_TRUE(IsCadacDeck((dir / "deck.txt").string()));
   EXPECT_TRUE(IsCadacDeck((dir / "whatever.asc").string()));
   EXPECT_FALSE(IsCadacDeck((dir / "scenario.yaml").string()));

@@ -15,6 +15,7 @@
 #include "core/random.hpp"
 #include "scenario/dispersion.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "scratch_dir.hpp"
 
 namespace rocket6::scenario {
 namespace {
@@ -90,12 +91,11 @@ TEST(Distribution, UniformDrawsStayInsideTheirBounds) {
 class DispersedScenario : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rocket6_dispersion_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<testing_support::ScratchDir>();
+    dir_ = scratch_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { scratch_.reset(); }
+  std::unique_ptr<testing_support::ScratchDir> scratch_;
 
   // A minimal rigid-body scenario; `mass` is the text of vehicle.mass_kg (line 9, column 12).
   std::string Write(const std::string& mass, const std::string& extra = "") {

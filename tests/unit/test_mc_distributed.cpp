@@ -18,6 +18,7 @@
 #include "mc/run_table.hpp"
 #include "mc/shard.hpp"
 #include "mc/statistics.hpp"
+#include "scratch_dir.hpp"
 
 namespace rocket6::mc {
 namespace {
@@ -109,7 +110,8 @@ std::string SyntheticRunsCsv(int n) {
 }
 
 TEST(CampaignStatisticsOfFile, SameJsonAsTheTableParsedWhole) {
-  const auto file = std::filesystem::temp_directory_path() / "rocket6_test_streamed_runs.csv";
+  const testing_support::ScratchDir dir;
+  const auto file = dir / "runs.csv";
   for (const int n : {0, 1, 2, 3, 50, 997}) {
     const std::string text = SyntheticRunsCsv(n);
     // A last line cut short (a killed campaign) is left out by both.
@@ -117,11 +119,11 @@ TEST(CampaignStatisticsOfFile, SameJsonAsTheTableParsedWhole) {
     const std::string streamed = CampaignStatisticsOfFile(file.string()).dump(2);
     EXPECT_EQ(streamed, CampaignStatistics(ParseRunTable(text)).dump(2)) << n << " runs";
   }
-  std::filesystem::remove(file);
 }
 
 TEST(RunTableReader, ReadsCompleteLinesAndCountsTheirBytes) {
-  const auto file = std::filesystem::temp_directory_path() / "rocket6_test_reader.csv";
+  const testing_support::ScratchDir dir;
+  const auto file = dir / "runs.csv";
   std::ofstream(file, std::ios::binary) << "a,b\n1,2\n3,4\n5,";
   RunTableReader r(file.string());
   EXPECT_EQ(r.columns(), (std::vector<std::string>{"a", "b"}));
@@ -132,7 +134,6 @@ TEST(RunTableReader, ReadsCompleteLinesAndCountsTheirBytes) {
   EXPECT_FALSE(r.Next(cells));
   EXPECT_EQ(r.rows(), 2);
   EXPECT_EQ(r.complete_bytes(), 12);
-  std::filesystem::remove(file);
 }
 
 TEST(RunQueue, HandsOutInOrderWithinTheWindowAndWritesInOrder) {

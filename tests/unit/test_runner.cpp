@@ -13,6 +13,7 @@
 
 #include "runner/runner.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "scratch_dir.hpp"
 
 namespace rocket6::runner {
 namespace {
@@ -35,10 +36,9 @@ std::string Describe(const scenario::LoadedScenario& run) {
   return s;
 }
 
-// The Monte Carlo scenario in a directory of its own, with copies of its data files.
-fs::path CopyMcScenario() {
-  const fs::path dir =
-      fs::temp_directory_path() / ("rocket6_runner_test_" + std::to_string(::getpid()));
+// The Monte Carlo scenario in the test's own directory `scratch`, with copies of its data files.
+fs::path CopyMcScenario(const testing_support::ScratchDir& scratch) {
+  const fs::path dir = scratch / "campaign";
   fs::create_directories(dir / "data");
   for (const char* f : {"aero_deck.yaml", "weather_wallops.yaml"}) {
     fs::copy_file(fs::path(kSource) / "data/slv" / f, dir / "data" / f,
@@ -53,7 +53,8 @@ fs::path CopyMcScenario() {
 }
 
 TEST(ScenarioTemplate, SamplesWithoutReadingItsFilesAgain) {
-  const fs::path dir = CopyMcScenario();
+  const testing_support::ScratchDir scratch;
+  const fs::path dir = CopyMcScenario(scratch);
   const auto t = scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {});
   const std::string before = Describe(t.Sample(RunSeed(1234, 7)));
   ASSERT_FALSE(t.dispersions().empty());

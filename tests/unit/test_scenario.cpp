@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "scratch_dir.hpp"
 
 namespace rocket6::scenario {
 namespace {
@@ -33,13 +34,11 @@ vehicle:
 class ScenarioFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("rocket6_scenario_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<testing_support::ScratchDir>();
+    dir_ = scratch_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { scratch_.reset(); }
+  std::unique_ptr<testing_support::ScratchDir> scratch_;
   std::string Write(const std::string& text, const std::string& name = "s.yaml") {
     const fs::path p = dir_ / name;
     std::ofstream(p) << text;

@@ -18,6 +18,7 @@
 #include "sim/vehicle_sim.hpp"
 #include "vehicle/air_data.hpp"
 #include "vehicle/slv.hpp"
+#include "scratch_dir.hpp"
 
 namespace rocket6 {
 namespace {
@@ -146,8 +147,7 @@ TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
 }
 
 TEST(Shortcuts, TableFileParsedOncePerTextAndEditsAreSeen) {
-  const auto dir = std::filesystem::temp_directory_path() / "rocket6_test_table_cache";
-  std::filesystem::create_directories(dir);
+  const testing_support::ScratchDir dir;
   const std::string file = (dir / "tables.yaml").string();
   const auto write = [&](double v) {
     std::ofstream(file) << "format: rocket6-tables-v1\nheader: {source_file: test}\ntables:\n"
@@ -164,7 +164,6 @@ TEST(Shortcuts, TableFileParsedOncePerTextAndEditsAreSeen) {
   // A bad text after a good one is refused, not answered from the cache.
   std::ofstream(file) << "format: rocket6-tables-v1\n";
   EXPECT_THROW(scenario::LoadTableFile(file), core::InputError);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

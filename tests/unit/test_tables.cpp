@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/table.hpp"
 #include "scenario/table_files.hpp"
+#include "scratch_dir.hpp"
 
 namespace rocket6 {
 namespace {
@@ -205,18 +206,14 @@ std::string InputErrorOf(const std::function<void()>& fn) {
 class TempDir : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rocket6_tables_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<testing_support::ScratchDir>();
+    dir_ = scratch_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { scratch_.reset(); }
   std::string Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return scratch_->Write(name, text);
   }
+  std::unique_ptr<testing_support::ScratchDir> scratch_;
   fs::path dir_;
 };
 
@@ -459,7 +456,8 @@ TEST(CadacDeck, RejectsNulBytes) {
 TEST(CadacDeck, MissingFileAndDirectoryAreInputErrors) {
   EXPECT_EQ(InputErrorOf([] { cadac::ReadCadacTableDeck("/nonexistent/deck.asc"); }),
             "/nonexistent/deck.asc: CADAC table deck not found");
-  const std::string dir = fs::temp_directory_path().string();
+  const testing_support::ScratchDir scratch;
+  const std::string dir = scratch.str();
   EXPECT_EQ(InputErrorOf([&] { cadac::ReadCadacTableDeck(dir); }),
             dir + ": is a directory, expected a CADAC table deck");
 }
