@@ -9,6 +9,10 @@
 mpi_bin="$2"
 set -- "$1" "$3"
 source "$(dirname "$0")/../cli/check_lib.sh"
+# mpirun's session directory and the ranks' scratch directories for traces go into $TMPDIR; a
+# rank killed here cannot remove its own, so they go under $work, which is removed at exit.
+export TMPDIR="$work/tmp"
+mkdir -p "$TMPDIR"
 
 # The dispersed insertion at the fast setting (about 65 ms of CPU a run): 40 runs, so that a
 # kill lands midway, in about 30 s on 2 cores for the whole script.

@@ -29,5 +29,6 @@ s="$src/scenarios"
 for d in short outside failed; do
   [ -f "$work/$d/summary.json" ] || { echo "outputs_doc: $d wrote no summary.json"; exit 1; }
 done
-exec /usr/bin/python3 "$src/tests/outputs/check_outputs_doc.py" "$src/docs/outputs.md" "$src" \
+# Not exec: the EXIT trap must still remove $work (an exec left it in $TMPDIR, issue 26).
+/usr/bin/python3 "$src/tests/outputs/check_outputs_doc.py" "$src/docs/outputs.md" "$src" \
   "$work"/{ideal,full,short,outside,plane,replay,failed} --campaign "$work/mc"
