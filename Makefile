@@ -6,7 +6,7 @@ SAN_BUILD ?= build/sanitize
 JOBS      ?= $(shell nproc)
 DEMO      ?= scenarios/slv_insertion_ideal.yaml
 
-.PHONY: setup build demo test test-sanitize fuzz-short bench bench-mpi format clean
+.PHONY: setup build demo test test-quick build-sanitize test-sanitize fuzz-short bench bench-mpi format clean
 
 setup:
 	@scripts/setup-deps.sh
@@ -22,14 +22,20 @@ demo: build
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
+# The unit tests and lints alone (ctest label quick): about a minute once built.
+test-quick: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L quick
+
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer: clang at -O1, the
 # same build also carries the libFuzzer targets (so that CI compiles the code twice, not
 # three times).
-test-sanitize: setup
+build-sanitize: setup
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
 	  -DCMAKE_CXX_FLAGS="-O1 -g1" -DROCKET6_SANITIZE=ON -DROCKET6_FUZZ=ON \
 	  -DROCKET6_BUILD_BENCH=OFF > /dev/null
 	@cmake --build $(SAN_BUILD) -j$(JOBS)
+
+test-sanitize: build-sanitize
 	ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS)
 
 # Each libFuzzer target for 60 s (clang, ASan + UBSan; scripts/fuzz.sh). Reuses the sanitizer

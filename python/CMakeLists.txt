@@ -47,7 +47,8 @@ if(ROCKET6_BUILD_TESTS)
             ROCKET6_EXE=$<TARGET_FILE:rocket6> ROCKET6_SOURCE_DIR=${CMAKE_SOURCE_DIR}
             /usr/bin/python3 -m pytest -q -p no:cacheprovider
             --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_tmp ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_api PROPERTIES LABELS python TIMEOUT 600)
+  # COST: the long tests start first (tests/CMakeLists.txt says why).
+  set_tests_properties(python_api PROPERTIES LABELS "python;e2e" TIMEOUT 600 COST 100)
 
   # The examples (examples/), as a user runs them, into <build>/examples: their figures are
   # the ones docs/python.md shows.
@@ -57,6 +58,7 @@ if(ROCKET6_BUILD_TESTS)
               /usr/bin/python3 ${CMAKE_SOURCE_DIR}/examples/${example}.py
               --out ${CMAKE_BINARY_DIR}/examples --threads 2
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(example_${example} PROPERTIES LABELS "python;examples" TIMEOUT 300)
+    set_tests_properties(example_${example} PROPERTIES LABELS "python;examples;e2e" TIMEOUT 300
+                         COST 15)
   endforeach()
 endif()

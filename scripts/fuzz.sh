@@ -3,7 +3,9 @@
 # for SECONDS seconds in one process, then prints the executions per target.
 # Usage: scripts/fuzz.sh SECONDS [TARGET...]
 #   (targets: scenario_yaml cadac_deck cadac_table table_file daveml; default all five)
-#   JOBS=N         build parallelism (default 1)
+#   JOBS=N         build parallelism, and how many targets fuzz at once (default 1; each
+#                  target is one process on one core, so 2 cores fuzz two at a time with the
+#                  same SECONDS each: five targets take 3 x SECONDS instead of 5 x SECONDS)
 #   FUZZ_BUILD=DIR build directory (default build/fuzz)
 #   RUNS=N         stop each target after N executions instead (SECONDS still caps the time)
 #   MAX_LEN=N      largest input in bytes (default 65536; smaller is faster for the deck readers)
@@ -46,33 +48,45 @@ seeds_of() {  # the seed directories of a target
 }
 
 # Bounded inputs: 64 KiB each, 2 GiB of memory, 10 s per input; leaks are findings too.
-failed=0
-results=()
-for t in "${targets[@]}"; do
-  corpus="$build/corpus/$t"
-  artifacts="$build/artifacts/$t/"
+fuzz_one() {  # fuzz_one TARGET: runs it, then writes its result line to $build/fuzz_TARGET.result
+  local t="$1" corpus="$build/corpus/$1" artifacts="$build/artifacts/$1/" log="$build/fuzz_$1.log"
+  local status=0 start=$SECONDS seeds execs rate outcome="ok"
   mkdir -p "$corpus" "$artifacts"
-  log="$build/fuzz_$t.log"
   mapfile -t seeds < <(seeds_of "$t")
-  echo "fuzz: $t for $seconds s (log $log)"
-  status=0
-  start=$SECONDS
   "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -runs="${RUNS:--1}" \
     -max_len="${MAX_LEN:-65536}" \
     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -dict="fuzz/$t.dict" \
     -artifact_prefix="$artifacts" "$corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
-  elapsed=$((SECONDS - start))
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   rate="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
-  outcome="ok"
-  if [ "$status" -ne 0 ]; then
-    outcome="FAILED (status $status; see $log and $artifacts)"
-    failed=1
-  fi
-  results+=("$(printf '%-14s %12s executions in %5d s, %6s exec/s  %s' "$t" "${execs:-?}" \
-    "$elapsed" "${rate:-?}" "$outcome")")
-done
+  if [ "$status" -ne 0 ]; then outcome="FAILED (status $status; see $log and $artifacts)"; fi
+  printf '%-14s %12s executions in %5d s, %6s exec/s  %s\n' "$t" "${execs:-?}" \
+    "$((SECONDS - start))" "${rate:-?}" "$outcome" >"$build/fuzz_$t.result"
+}
 
-echo "fuzz: $seconds s per target"
-printf '  %s\n' "${results[@]}"
+parallel="${JOBS:-1}"
+running=0
+for t in "${targets[@]}"; do
+  echo "fuzz: $t for $seconds s (log $build/fuzz_$t.log)"
+  rm -f "$build/fuzz_$t.result"
+  fuzz_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+
+failed=0
+echo "fuzz: $seconds s per target, $parallel at a time"
+for t in "${targets[@]}"; do
+  if [ -f "$build/fuzz_$t.result" ]; then
+    line="$(cat "$build/fuzz_$t.result")"
+  else
+    line="$t: no result (the fuzzing shell failed)"
+  fi
+  printf '  %s\n' "$line"
+  case "$line" in *FAILED* | *"no result"*) failed=1 ;; esac
+done
 exit "$failed"

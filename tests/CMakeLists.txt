@@ -38,7 +38,14 @@ target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
   ROCKET6_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ROCKET6_SHARED_DIR="${ROCKET6_SHARED_DIR}")
-gtest_discover_tests(rocket6_unit_tests DISCOVERY_TIMEOUT 60)
+# Under the sanitizers every test sees ROCKET6_SANITIZED=1: flights that only look for memory
+# and undefined-behaviour errors fly at the fast setting there (tests/unit/sanitized.hpp).
+if(ROCKET6_SANITIZE)
+  gtest_discover_tests(rocket6_unit_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "unit;quick" ENVIRONMENT ROCKET6_SANITIZED=1)
+else()
+  gtest_discover_tests(rocket6_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;quick")
+endif()
 
 add_subdirectory(nesc)
 rocket6_add_nesc_test(nesc_01_dropped_sphere Atmos_01_DroppedSphere
@@ -101,10 +108,15 @@ if(ROCKET6_SANITIZE)
 else()
   set(bad_inputs_vmem_kb 1000000)
 endif()
-add_test(NAME bad_inputs
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_bad_inputs.sh
-                 $<TARGET_FILE:rocket6> ${CMAKE_SOURCE_DIR} ${bad_inputs_vmem_kb})
-set_tests_properties(bad_inputs PROPERTIES LABELS bad_inputs)
+# Four tests of every fourth case each, so that the catalogue (about 140 s of one core in a
+# Release build) shares the cores with the rest of the suite instead of being its tail.
+foreach(k RANGE 1 4)
+  add_test(NAME bad_inputs_${k}of4
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_bad_inputs.sh
+                   $<TARGET_FILE:rocket6> ${CMAKE_SOURCE_DIR} ${bad_inputs_vmem_kb})
+  set_tests_properties(bad_inputs_${k}of4 PROPERTIES LABELS "bad_inputs;e2e" COST 40
+                       ENVIRONMENT "ROCKET6_BAD_INPUTS_SHARD=${k}/4")
+endforeach()
 
 add_test(NAME cli_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rocket6>
@@ -121,7 +133,7 @@ set_tests_properties(mc_campaign_end_to_end PROPERTIES TIMEOUT 300)
 if(ROCKET6_SANITIZE)
   # Under the sanitizers a run costs ten times as much: fewer, coarser runs, the same checks.
   set_tests_properties(mc_campaign_end_to_end PROPERTIES ENVIRONMENT
-    "MC_TEST_RUNS=4;MC_TEST_EXTRA=--set simulation.step_s=0.005 --set control.period_s=0.005")
+    "MC_TEST_RUNS=4;MC_TEST_EXTRA=--set simulation.step_s=0.005 --set control.period_s=0.005 --set simulation.integrator=heun")
 endif()
 
 # Orbit-plane targeting in 100 full-error runs (issue 20); fewer under the sanitizers.
@@ -150,7 +162,7 @@ if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
   target_link_libraries(rocket6_no_alloc_tests PRIVATE rocket6_cadac rocket6_output GTest::gtest_main)
   target_compile_definitions(rocket6_no_alloc_tests PRIVATE ROCKET6_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(rocket6_no_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
-  gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;quick")
 endif()
 
 add_test(NAME cli_outcomes
@@ -203,6 +215,30 @@ add_test(NAME mc_replay_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mc/replay_resume_test.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 600)
+
+
+# Labels: `unit` (GoogleTest cases), `e2e` (the command line end to end), `quick` (the unit
+# tests and lints: `ctest --test-dir build/release -L quick`, about a minute) beside the
+# existing `nesc`, `python`, `examples` and `bad_inputs`.
+# COST: the long tests start first. ctest -j starts the highest cost first; without it, on a
+# fresh build tree (no Testing/Temporary/CTestCostData.txt yet), the end-to-end tests would
+# start after the 300 unit tests and the longest of them would run alone at the end. Seconds
+# of one core in a Release build (2026-12-23); the order is what matters.
+set(rocket6_test_costs
+  behaviour_identity 90 cli_outcomes 85 mc_mpi_end_to_end 80 visualise 55 mc_replay_resume 40
+  mc_campaign_end_to_end 37 cli_safety 25 mc_plane_campaign 22 cadac_profile 18
+  cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3)
+while(rocket6_test_costs)
+  list(POP_FRONT rocket6_test_costs name cost)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+    set_property(TEST ${name} APPEND PROPERTY LABELS e2e)
+  endif()
+endwhile()
+set_property(TEST lint_src APPEND PROPERTY LABELS "lint;quick")
 if(ROCKET6_SANITIZE)
-  set_tests_properties(visualise mc_replay_resume PROPERTIES ENVIRONMENT "ROCKET6_SANITIZED=1")
+  get_property(rocket6_tests DIRECTORY PROPERTY TESTS)
+  foreach(name IN LISTS rocket6_tests)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT ROCKET6_SANITIZED=1)
+  endforeach()
 endif()

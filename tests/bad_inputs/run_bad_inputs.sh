@@ -9,6 +9,8 @@
 #                  allocate for a table claiming 10^9 rows fails this limit instead of passing.
 #   CASE_NAME      run only these cases (default: every directory of tests/bad_inputs).
 #   ROCKET6_BAD_INPUTS_PRINT=1  print what each case produced (for writing expected_stderr).
+#   ROCKET6_BAD_INPUTS_SHARD=K/N  run every N-th case from the K-th (1 <= K <= N) of the
+#                  default list: ctest runs the catalogue as N tests that share the cores.
 #
 # A case is a directory with:
 #   what             one line: what is wrong (the catalogue's table says the same)
@@ -32,7 +34,17 @@ catalogue="$src/tests/bad_inputs"
 
 cases=("$@")
 if [ ${#cases[@]} -eq 0 ]; then
-  for d in "$catalogue"/*/; do cases+=("$(basename "$d")"); done
+  shard="${ROCKET6_BAD_INPUTS_SHARD:-1/1}"
+  k="${shard%/*}" n="${shard#*/}"
+  if ! [[ "$k" =~ ^[1-9][0-9]*$ && "$n" =~ ^[1-9][0-9]*$ ]] || [ "$k" -gt "$n" ]; then
+    echo "run_bad_inputs.sh: ROCKET6_BAD_INPUTS_SHARD=$shard: expected K/N with 1 <= K <= N" >&2
+    exit 2
+  fi
+  i=0
+  for d in "$catalogue"/*/; do
+    [ $((i % n)) -eq $((k - 1)) ] && cases+=("$(basename "$d")")
+    i=$((i + 1))
+  done
 fi
 
 passed=0

@@ -6,6 +6,12 @@ bin="$1"
 src="$2"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+# Under the sanitizers (ROCKET6_SANITIZED=1, which tests/CMakeLists.txt sets for every
+# end-to-end test of that build) a flight costs ten times as much: a script adds
+# "${sanitized_fast[@]}" to the runs whose checks hold at the fast setting too. The sanitizers
+# look for memory and undefined-behaviour errors, which the code paths show at any step.
+sanitized_fast=()
+if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then sanitized_fast=(--step 0.005 --integrator heun); fi
 failures=0
 passes=0
 check() {  # check "description" command...

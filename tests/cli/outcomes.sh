@@ -13,7 +13,7 @@ relax=(--set envelope.alpha_limit_deg=180 --set envelope.qbar_alpha_limit_kpa_de
   --set envelope.body_rate_limit_degps=1e5 --set envelope.load_limit_g=100
   --set envelope.table_range_min_qbar_pa=1e9)
 
-"$bin" run "$ideal" --out "$work/relaxed" --quiet "${relax[@]}" 2> "$work/relaxed.err"
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/relaxed" --quiet "${relax[@]}" 2> "$work/relaxed.err"
 check "ideal run inside a relaxed envelope exits 0" test $? -eq 0
 check "... status completed" test "$(json "$work/relaxed/summary.json" 'j["status"]')" = completed
 check "... nothing exceeded" test "$(json "$work/relaxed/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
@@ -23,7 +23,7 @@ check "... no stderr" test ! -s "$work/relaxed.err"
 one_limit() {  # one_limit NAME --set KEY=VALUE
   local name="$1"
   shift
-  "$bin" run "$ideal" --out "$work/$name" --quiet "${relax[@]}" "$@" 2> "$work/$name.err"
+  "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/$name" --quiet "${relax[@]}" "$@" 2> "$work/$name.err"
   local code=$?
   check "$name exceeded: exit 5" test $code -eq 5
   check "$name exceeded: status" test "$(json "$work/$name/summary.json" 'j["status"]')" = envelope_exceeded
@@ -43,19 +43,19 @@ one_limit aero_table_alpha_range --set envelope.table_range_min_qbar_pa=100 \
   --set guidance.aero_steering_limit.alpha_max_low_deg=90 \
   --set guidance.aero_steering_limit.qbar_alpha_max_kpa_deg=1e5
 # The lateral load factor of the ideal ascent peaks at 0.0085 g, its normal one at 0.45 g.
-"$bin" run "$ideal" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.005 \
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.005 \
   2> /dev/null
 check "lateral load factor listed" grep -q '"lateral_load_factor"' "$work/lateral/summary.json"
 # The shipped ideal ascent at the default limits: inside (it was at 39.9 deg alpha at 65.4 s
 # before deviation 34).
-"$bin" run "$ideal" --out "$work/default" --quiet 2> /dev/null
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/default" --quiet 2> /dev/null
 check "ideal run at the default limits exits 0" test $? -eq 0
 check "... peak alpha at q-bar >= 1 kPa below 20 deg" test "$(json "$work/default/summary.json" 'int(j["envelope"]["max"]["alpha_total_high_qbar_deg"]["value"] < 20)')" = 1
 
 # Unreachable targets: no cut-off; the shortfall at the last stage's burn-out; exit 4.
 unreachable() {  # unreachable NAME KEY=VALUE SHORTFALL-KEY
   local name="$1"
-  "$bin" run "$ideal" --out "$work/$name" --quiet --set "$2" 2> "$work/$name.err"
+  "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/$name" --quiet --set "$2" 2> "$work/$name.err"
   local code=$?
   check "$name: exit 4" test $code -eq 4
   check "$name: status" test "$(json "$work/$name/summary.json" 'j["status"]')" = target_not_reached
@@ -70,47 +70,47 @@ unreachable fpa_30 guidance.target.flight_path_angle_deg=30 flight_path_angle_de
 check "speed 8000: envelope not exceeded" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
 # A radius 230 km too high: LTG cuts off when stage 3's fuel is nearly gone, 161 km short;
 # outside the guidance tolerance that is no insertion either.
-"$bin" run "$ideal" --out "$work/radius" --quiet --set guidance.target.radius_m=6700000 \
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/radius" --quiet --set guidance.target.radius_m=6700000 \
   2> "$work/radius.err"
 check "radius 6700 km: exit 4" test $? -eq 4
 check "... status" test "$(json "$work/radius/summary.json" 'j["status"]')" = target_not_reached
 check "... the cut-off's errors kept" test "$(json "$work/radius/summary.json" 'int(j["insertion"]["radius_error_m"] > 1e5)')" = 1
 check "... one console line" grep -q '^rocket6: target_not_reached: cut-off at t = .* outside the guidance tolerance' "$work/radius.err"
-"$bin" run "$ideal" --out "$work/tol" --quiet --set guidance.target.radius_m=6700000 \
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/tol" --quiet --set guidance.target.radius_m=6700000 \
   --set guidance.tolerance.radius_m=2e5 2> /dev/null
 check "... within a wider tolerance: exit 0" test $? -eq 0
 check "speed 8000: > 1000 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 1000)')" = 1
 
 # Impossible targets are refused before flight (exit 2, one line naming the key).
-"$bin" run "$ideal" --out "$work/below" --quiet --set guidance.target.radius_m=6000000 2> "$work/below.err"
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/below" --quiet --set guidance.target.radius_m=6000000 2> "$work/below.err"
 check "radius below the surface: exit 2" test $? -eq 2
 check "... one line naming the key" test "$(wc -l < "$work/below.err")" -eq 1
 check "... names guidance.target.radius_m" grep -q "guidance.target.radius_m: 6000000 m is below the Earth's surface" "$work/below.err"
 check "... nothing written" test ! -e "$work/below"
-"$bin" run "$ideal" --out "$work/fpa95" --quiet --set guidance.target.flight_path_angle_deg=95 2> "$work/fpa95.err"
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/fpa95" --quiet --set guidance.target.flight_path_angle_deg=95 2> "$work/fpa95.err"
 check "fpa 95 deg: exit 2" test $? -eq 2
 check "... names the key" grep -q "guidance.target.flight_path_angle_deg: value 95 out of range" "$work/fpa95.err"
 
 # Stage 2's fuel flow 2 % lower: its burn (51.54 s) outlasts the 51.5 s stage-3 timer.
-"$bin" run "$ideal" --out "$work/drop" --quiet "${relax[@]}" \
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/drop" --quiet "${relax[@]}" \
   --set 'vehicle.stages[1].fuel_flow_kgps=185.318' 2> "$work/drop.err"
 check "stage dropped burning: run ends (exit 0 or 4)" test $? -le 4
 check "... event in summary.json" test "$(json "$work/drop/summary.json" '[e["name"] for e in j["events"] if "fuel_left_kg" in e]')" = "['stage2_dropped_burning']"
 check "... with the fuel left (about 8 kg)" test "$(json "$work/drop/summary.json" 'int(4 < [e["fuel_left_kg"] for e in j["events"] if "fuel_left_kg" in e][0] < 12)')" = 1
 check "... warning on stderr" grep -q '^rocket6: warning: stage 2 dropped at t = .* while its motor still burned' "$work/drop.err"
 check "... warning in summary.json" test "$(json "$work/drop/summary.json" 'len(j["warnings"])')" = 1
-"$bin" run "$ideal" --out "$work/nodrop" --quiet "${relax[@]}" 2> /dev/null
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/nodrop" --quiet "${relax[@]}" 2> /dev/null
 check "nominal fuel flow: no such event" test "$(json "$work/nodrop/summary.json" 'len(j["warnings"])')" = 0
 
 # Monte Carlo: every status counted, exit 6 when a run did not complete, 0 when all did.
-"$bin" mc "$ideal" --runs 2 --out "$work/mc_bad" --quiet --set guidance.target.inertial_speed_mps=8000 \
+"$bin" mc "$ideal" "${sanitized_fast[@]}" --runs 2 --out "$work/mc_bad" --quiet --set guidance.target.inertial_speed_mps=8000 \
   2> "$work/mc_bad.err"
 check "mc with runs not completed: exit 6" test $? -eq 6
 check "... by_status counts them" test "$(json "$work/mc_bad/statistics.json" 'j["by_status"]["target_not_reached"]')" = 2
 check "... runs.csv status names" test "$(cut -d, -f3 "$work/mc_bad/runs.csv" | tail -n +2 | sort -u)" = target_not_reached
 check "... none outside the envelope" test "$(json "$work/mc_bad/statistics.json" 'j["envelope_exceeded"]["runs"]')" = 0
 check "... one console line" grep -q '^rocket6 mc: 2 of 2 runs did not complete' "$work/mc_bad.err"
-"$bin" mc "$ideal" --runs 2 --out "$work/mc_good" --quiet "${relax[@]}" 2> /dev/null
+"$bin" mc "$ideal" "${sanitized_fast[@]}" --runs 2 --out "$work/mc_good" --quiet "${relax[@]}" 2> /dev/null
 check "mc with every run completed: exit 0" test $? -eq 0
 check "... runs.csv has the envelope columns" grep -q ',max_alpha_total_deg,.*,alpha_outside_tables_s' "$work/mc_good/runs.csv"
 check "... nothing outside the envelope" test "$(json "$work/mc_good/statistics.json" 'j["envelope_exceeded"]["runs"]')" = 0

@@ -7,8 +7,12 @@ rocket6="$1"
 src="$2"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+# Under the sanitizers (ROCKET6_SANITIZED=1) at the fast setting: a tenth of the cost, the same
+# question.
+fast=()
+if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then fast=(--step 0.005 --integrator heun); fi
 for k in 1 2; do
-  "$rocket6" run "$src/scenarios/slv_insertion.yaml" --out "$tmp/run$k" --quiet
+  "$rocket6" run "$src/scenarios/slv_insertion.yaml" --out "$tmp/run$k" --quiet "${fast[@]}"
   grep -v -e '"wall_time_s"' -e '"peak_rss_kib"' "$tmp/run$k/summary.json" > "$tmp/summary$k.json"
 done
 if ! cmp -s "$tmp/summary1.json" "$tmp/summary2.json"; then

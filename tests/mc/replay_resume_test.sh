@@ -29,9 +29,13 @@ beco_json="$(/usr/bin/python3 -c 'import json,sys; print(repr(json.load(open(sys
 check "replay: summary.json's BECO time is runs.csv's ($beco_json, $beco_csv)" test "$beco_json" = "$beco_csv"
 check "replay: summary.json names the run" grep -q '"run": 2' "$work/elsewhere/out/c_run2/summary.json"
 
-# --mc-run without the campaign's flags: a warning, and another run.
+# --mc-run without the campaign's flags: a warning, and another run. Under the sanitizers
+# (ROCKET6_SANITIZED=1) with the campaign's step but not its integrator: still another run, at
+# a fifth of the 1 ms flight's cost.
+m2_flags=()
+[ "${ROCKET6_SANITIZED:-0}" = 1 ] && m2_flags=(--step 0.005)
 "$bin" run "$src/scenarios/slv_insertion_mc.yaml" --mc-run 2 --seed 5 --out "$work/m2" --quiet \
-  2>"$work/err.txt"
+  "${m2_flags[@]}" 2>"$work/err.txt"
 check "--mc-run: warns that the flags cannot be checked" grep -q "^rocket6: warning: --mc-run 2 flies the campaign's run only if .*'rocket6 replay CAMPAIGN_DIR K'" "$work/err.txt"
 beco_m2="$(/usr/bin/python3 -c 'import json,sys; print(repr(json.load(open(sys.argv[1]))["insertion"]["beco_time_s"]))' "$work/m2/summary.json")"
 check "--mc-run without --step/--integrator flies another run ($beco_m2 vs $beco_csv)" test "$beco_m2" != "$beco_csv"

@@ -10,6 +10,7 @@
 #include "cadac/cadac_deck.hpp"
 #include "config/text_file.hpp"
 #include "core/error.hpp"
+#include "sanitized.hpp"
 #include "scratch_dir.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -101,9 +102,11 @@ TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesTheNativeScenario) {
   ASSERT_EQ(imported.vehicles.size(), 1u);
   EXPECT_EQ(imported.monte_runs, 1);
   EXPECT_EQ(imported.monte_seed, 1234u);
-  const LoadedScenario from_deck = LoadCadacScenario(imported, 0, {});
+  const LoadedScenario from_deck =
+      LoadCadacScenario(imported, 0, testing_support::FastUnderSanitizers({}));
   const LoadedScenario native =
-      LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion.yaml", {});
+      LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion.yaml",
+                   testing_support::FastUnderSanitizers({}));
   EXPECT_EQ(from_deck.scenario.run.seed, native.scenario.run.seed);
   const sim::Insertion a = Fly(from_deck.scenario), b = Fly(native.scenario);
   ExpectSameInsertion(a, b);
@@ -120,17 +123,20 @@ TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesItsNativeTwin) {
   EXPECT_NE(yaml.find("docs/deviations.md 24"), std::string::npos);
   EXPECT_NE(yaml.find("docs/deviations.md 23"), std::string::npos);
   EXPECT_NE(yaml.find("model: us76"), std::string::npos);
-  const sim::Insertion in = Fly(LoadCadacScenario(imported, 0, {}).scenario);
-  const sim::Insertion native = Fly(
-      LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion_sensors.yaml", {})
-          .scenario);
+  const sim::Insertion in =
+      Fly(LoadCadacScenario(imported, 0, testing_support::FastUnderSanitizers({})).scenario);
+  const sim::Insertion native =
+      Fly(LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion_sensors.yaml",
+                       testing_support::FastUnderSanitizers({}))
+              .scenario);
   ExpectSameInsertion(in, native);
 }
 
 TEST(CadacInputDeck, BallisticDeckFliesToTheGround) {
   REQUIRE_SHARED_DECK(deck, "input_ballistic.asc");
   const CadacDeck imported = ImportCadacDeck(deck, Options());
-  const LoadedScenario loaded = LoadCadacScenario(imported, 0, {});
+  const LoadedScenario loaded =
+      LoadCadacScenario(imported, 0, testing_support::FastUnderSanitizers({}));
   sim::VehicleSim sim(loaded.scenario, nullptr);
   sim.RunToEnd();
   EXPECT_EQ(sim.status(), sim::RunStatus::kCompleted) << sim.failure_reason();
@@ -149,7 +155,8 @@ TEST(CadacInputDeck, SensitivityDeckFliesEachVehicle) {
   const CadacDeck imported = ImportCadacDeck(deck, Options());
   ASSERT_EQ(imported.vehicles.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
-    const LoadedScenario loaded = LoadCadacScenario(imported, k, {});
+    const LoadedScenario loaded =
+        LoadCadacScenario(imported, k, testing_support::FastUnderSanitizers({}));
     EXPECT_FALSE(loaded.scenario.navigation.star_tracker.enabled);
     const sim::Insertion in = Fly(loaded.scenario);
     EXPECT_GT(in.time_s, 180.0) << "vehicle " << k + 1;
@@ -189,7 +196,7 @@ TEST(CadacInputDeck, LoaderErrorsPointAtTheDeckLine) {
   const std::string bad = EditedDeck(dir, deck, "refa  3.243", "refa  -3.243", "negative_area.asc");
   const CadacDeck imported = ImportCadacDeck(bad, Options());
   try {
-    LoadCadacScenario(imported, 0, {});
+    LoadCadacScenario(imported, 0, testing_support::FastUnderSanitizers({}));
     FAIL() << "a negative area was accepted";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.where().file, bad);

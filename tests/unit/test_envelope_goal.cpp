@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -31,7 +32,8 @@ struct Peaks : Recorder {
 void ExpectInsideTheEnvelope(const std::string& scenario, const std::vector<std::string>& sets,
                              bool ideal) {
   const scenario::LoadedScenario l =
-      scenario::LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/" + scenario, sets);
+      scenario::LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/" + scenario,
+                             testing_support::FastUnderSanitizers(sets));
   Peaks peaks;
   VehicleSim s(l.scenario, &peaks);
   s.RunToEnd();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -20,8 +21,10 @@ constexpr double kGoalRadiusM = 0.2;
 constexpr double kGoalSpeedMps = 0.05;
 constexpr double kGoalAngleDeg = 0.003;
 
-sim::Insertion Fly(const std::vector<std::string>& sets) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kIdeal, sets);
+// `fast_under_sanitizers`: false for a check that holds only at the scenario's own step.
+sim::Insertion Fly(const std::vector<std::string>& sets, bool fast_under_sanitizers = true) {
+  const scenario::LoadedScenario l = scenario::LoadScenario(
+      kIdeal, fast_under_sanitizers ? testing_support::FastUnderSanitizers(sets) : sets);
   sim::VehicleSim sim(l.scenario, nullptr);
   sim.RunToEnd();
   EXPECT_EQ(sim.status(), sim::RunStatus::kCompleted);
@@ -53,7 +56,7 @@ TEST(Insertion, PaperTestCaseMeetsTheGoalWithBecoNear182s) {
 
 TEST(Insertion, HalvingTheStepChangesEachErrorByLessThanTheGoal) {
   const sim::Insertion a = Fly({});
-  const sim::Insertion b = Fly({"simulation.step_s=0.0005"});
+  const sim::Insertion b = Fly({testing_support::HalfStep()});
   EXPECT_LT(std::abs(a.radius_error_m - b.radius_error_m), kGoalRadiusM);
   EXPECT_LT(std::abs(a.speed_error_mps - b.speed_error_mps), kGoalSpeedMps);
   EXPECT_LT(std::abs(a.flight_path_angle_error_deg - b.flight_path_angle_error_deg), kGoalAngleDeg);
@@ -77,7 +80,8 @@ TEST(Insertion, CapeCanaveralEastward) {
   const sim::Insertion in =
       Fly({"initial.lat_deg=28.5", "initial.lon_deg=-80.6", "initial.psi_deg=90",
            "flight.attitude_cmd_deg=[90, 80, 0]", "guidance.target.radius_m=6500000",
-           "guidance.target.inertial_speed_mps=7000", "guidance.target.flight_path_angle_deg=0.5"});
+           "guidance.target.inertial_speed_mps=7000", "guidance.target.flight_path_angle_deg=0.5"},
+          /*fast_under_sanitizers=*/false);  // at 5 ms Heun: dv 0.073 m/s, outside the goal
   ExpectGoal(in);
   // Launched due east from 28.5 deg N, the orbit's inclination is the launch latitude.
   EXPECT_NEAR(in.inclination_deg, 28.5, 0.2);
@@ -101,8 +105,9 @@ class RcsOnSteps : public sim::Recorder {
 // the clock); the pulses are at most the output changes.
 TEST(Insertion, RcsImpulseIsTheMomentTimesTheOnTimeOfEachStage) {
   const scenario::LoadedScenario l = scenario::LoadScenario(
-      kIdeal, {"simulation.step_s=0.005", "control.period_s=0.005", "simulation.integrator=heun",
-               "simulation.record_period_s=0.005"});
+      kIdeal, testing_support::FastUnderSanitizers(
+                  {"simulation.step_s=0.005", "control.period_s=0.005",
+                   "simulation.integrator=heun", "simulation.record_period_s=0.005"}));
   RcsOnSteps rec;
   sim::VehicleSim sim(l.scenario, &rec);
   sim.RunToEnd();

@@ -13,6 +13,7 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "gnc/orbit_plane.hpp"
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -132,7 +133,7 @@ struct Flown {
 };
 
 Flown Fly(const std::vector<std::string>& sets) {
-  Flown f{{}, scenario::LoadScenario(kIdeal, sets)};
+  Flown f{{}, scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers(sets))};
   sim::VehicleSim sim(f.loaded.scenario, nullptr);
   sim.RunToEnd();
   EXPECT_EQ(sim.status(), sim::RunStatus::kCompleted);
@@ -259,8 +260,9 @@ TEST(MissionPlanning, ApsidesTargetIsConvertedToRadiusSpeedAngle) {
 // Beyond the estimated reach the run carries the pre-flight warning.
 TEST(MissionPlanning, PayloadEdgeOnThePapersTarget) {
   const auto fly = [](double payload_kg) {
-    const scenario::LoadedScenario l =
-        scenario::LoadScenario(kIdeal, {fmt::format("vehicle.payload_mass_kg={}", payload_kg)});
+    const scenario::LoadedScenario l = scenario::LoadScenario(
+        kIdeal, testing_support::FastUnderSanitizers(
+                    {fmt::format("vehicle.payload_mass_kg={}", payload_kg)}));
     sim::VehicleSim sim(l.scenario, nullptr);
     sim.RunToEnd();
     return std::pair{sim.insertion().has_value(), sim.warnings()};
@@ -287,7 +289,8 @@ TEST(MissionPlanning, ThrustScaleWithStagingOnBurnout) {
   EXPECT_LE(std::abs(f.in.flight_path_angle_error_deg), kGoalAngleDeg);
   // Cut-off later by about the longer burn (182.15 s nominal, staged on burn-out).
   EXPECT_NEAR(f.in.time_s, 182.15 + 9552.0 / 189.1 * (1.0 / 0.9 - 1.0), 0.5);
-  const scenario::LoadedScenario l = scenario::LoadScenario(kIdeal, slow);
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers(slow));
   sim::VehicleSim sim(l.scenario, nullptr);
   sim.RunToEnd();
   ASSERT_FALSE(sim.warnings().empty());
@@ -297,7 +300,7 @@ TEST(MissionPlanning, ThrustScaleWithStagingOnBurnout) {
 TEST(MissionPlanning, ContradictionsAreRefused) {
   const auto refused = [](const std::vector<std::string>& sets) {
     try {
-      (void)scenario::LoadScenario(kIdeal, sets);
+      (void)scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers(sets));
     } catch (const core::InputError&) {
       return true;
     }

@@ -13,6 +13,7 @@
 #include "gnc/ins.hpp"
 #include "gnc/kalman.hpp"
 #include "gnc/star_tracker.hpp"
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -174,9 +175,10 @@ const char* kFull = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml";
 
 // An INS whose every error is zero is the truth: the whole flight equals the ideal one.
 TEST(Ins, WithAllErrorsZeroEqualsTheTruth) {
-  const scenario::LoadedScenario ideal = scenario::LoadScenario(kIdeal, {});
-  const scenario::LoadedScenario zero =
-      scenario::LoadScenario(kIdeal, {"navigation.ins.mode=errors"});
+  const scenario::LoadedScenario ideal =
+      scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers({}));
+  const scenario::LoadedScenario zero = scenario::LoadScenario(
+      kIdeal, testing_support::FastUnderSanitizers({"navigation.ins.mode=errors"}));
   ASSERT_FALSE(zero.scenario.navigation.ins.ideal);
   sim::VehicleSim a(ideal.scenario, nullptr), b(zero.scenario, nullptr);
   a.RunToEnd();
@@ -200,8 +202,10 @@ sim::VehicleSim* RunFor(const scenario::LoadedScenario& l, double t_end_s) {
 // Every noise source has its own stream and clock: halving the integration step leaves the
 // drawn instrument errors and the sampled receiver noise exactly as they were.
 TEST(Navigation, HalvingTheStepKeepsTheNoiseDraws) {
-  const scenario::LoadedScenario a = scenario::LoadScenario(kFull, {});
-  const scenario::LoadedScenario b = scenario::LoadScenario(kFull, {"simulation.step_s=0.0005"});
+  const scenario::LoadedScenario a =
+      scenario::LoadScenario(kFull, testing_support::FastUnderSanitizers({}));
+  const scenario::LoadedScenario b = scenario::LoadScenario(
+      kFull, testing_support::FastUnderSanitizers({testing_support::HalfStep()}));
   std::unique_ptr<sim::VehicleSim> sa(RunFor(a, 20.0)), sb(RunFor(b, 20.0));
   const auto& ea = sa->ins().instrument_errors();
   const auto& eb = sb->ins().instrument_errors();
@@ -222,7 +226,8 @@ TEST(Navigation, HalvingTheStepKeepsTheNoiseDraws) {
 // The deck's sensor errors with weather and turbulence, seed 1234: the bounds; the
 // navigation error at insertion is of the order of the GPS filter's one sigma.
 TEST(Navigation, InsertionWithSensorErrorsMeetsTheBounds) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {});
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kFull, testing_support::FastUnderSanitizers({}));
   sim::VehicleSim s(l.scenario, nullptr);
   s.RunToEnd();
   ASSERT_TRUE(s.insertion());
@@ -244,10 +249,13 @@ TEST(Navigation, InsertionWithSensorErrorsMeetsTheBounds) {
 }
 
 TEST(Navigation, SameSeedSameRunDifferentSeedDifferentRun) {
-  const scenario::LoadedScenario a = scenario::LoadScenario(kFull, {"simulation.end_time_s=30"});
-  const scenario::LoadedScenario b = scenario::LoadScenario(kFull, {"simulation.end_time_s=30"});
-  const scenario::LoadedScenario c =
-      scenario::LoadScenario(kFull, {"simulation.end_time_s=30", "simulation.seed=99"});
+  const scenario::LoadedScenario a = scenario::LoadScenario(
+      kFull, testing_support::FastUnderSanitizers({"simulation.end_time_s=30"}));
+  const scenario::LoadedScenario b = scenario::LoadScenario(
+      kFull, testing_support::FastUnderSanitizers({"simulation.end_time_s=30"}));
+  const scenario::LoadedScenario c = scenario::LoadScenario(
+      kFull,
+      testing_support::FastUnderSanitizers({"simulation.end_time_s=30", "simulation.seed=99"}));
   sim::VehicleSim sa(a.scenario, nullptr), sb(b.scenario, nullptr), sc(c.scenario, nullptr);
   sa.RunToEnd();
   sb.RunToEnd();

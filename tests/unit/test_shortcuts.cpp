@@ -15,10 +15,10 @@
 #include "gnc/autopilot.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/table_files.hpp"
+#include "scratch_dir.hpp"
 #include "sim/vehicle_sim.hpp"
 #include "vehicle/air_data.hpp"
 #include "vehicle/slv.hpp"
-#include "scratch_dir.hpp"
 
 namespace rocket6 {
 namespace {

@@ -9,6 +9,7 @@
 #include "core/constants.hpp"
 #include "dynamics/slv_model.hpp"
 #include "gnc/autopilot.hpp"
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 #include "vehicle/slv.hpp"
@@ -65,10 +66,11 @@ TEST(SlvModel, BurnoutAndIgnitionActOnItsSegment) {
 // fuel / flow seconds.
 void RocketEquation(int n) {
   scenario::LoadedScenario l = scenario::LoadScenario(
-      kBallistic, {"atmosphere.model=none", "earth.gravity=point_mass", "earth.gm_m3ps2=1e-9",
-                   "earth.rotating=false", "initial.alt_m=1e8", "flight.control=none",
-                   "flight.ignite_stage=" + std::to_string(n), "sequence=[]",
-                   "simulation.end_time_s=120", "simulation.stop_at_ground=false"});
+      kBallistic, testing_support::FastUnderSanitizers(
+                      {"atmosphere.model=none", "earth.gravity=point_mass", "earth.gm_m3ps2=1e-9",
+                       "earth.rotating=false", "initial.alt_m=1e8", "flight.control=none",
+                       "flight.ignite_stage=" + std::to_string(n), "sequence=[]",
+                       "simulation.end_time_s=120", "simulation.stop_at_ground=false"}));
   const auto& stage = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages[n - 1];
   sim::VehicleSim sim(l.scenario, nullptr);
   const double v0 = sim.state().v_BI_I().norm();
@@ -93,7 +95,8 @@ TEST(Slv, RocketEquationStage2) { RocketEquation(2); }
 TEST(Slv, RocketEquationStage3) { RocketEquation(3); }
 
 TEST(Slv, BurnTimesFromTheDeck) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kBallistic, testing_support::FastUnderSanitizers({}));
   const auto& s = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages;
   // MODELS.md 10.4: 31175/514.1, 9552/189.1, 3291/44.77 s.
   EXPECT_NEAR(s[0].BurnTime(), 60.64, 0.005);
@@ -110,7 +113,8 @@ TEST(Slv, BurnTimesFromTheDeck) {
 // empty (xcg 6.76 m): cma = 0.0127688, margin -0.263913 (still unstable). The SLV has no fins:
 // its centre of pressure lies ahead of the centre of mass and the autopilot must stabilise it.
 TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kBallistic, testing_support::FastUnderSanitizers({}));
   const auto& slv = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params;
   const auto& stage = slv.stages[0];
   vehicle::AirData air;
@@ -130,7 +134,8 @@ TEST(Slv, StaticMarginFromTheAeroDeckIsNegative) {
 }
 
 TEST(Slv, MassPropertiesInterpolateInFuelExpended) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kBallistic, testing_support::FastUnderSanitizers({}));
   const auto& st = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages[0];
   const auto half = vehicle::StageMassProperties(st, 0.5 * st.fuel_mass_kg);
   EXPECT_DOUBLE_EQ(half.mass_kg, 48984.0 - 31175.0 / 2);
@@ -143,8 +148,8 @@ TEST(Slv, MassPropertiesInterpolateInFuelExpended) {
 // The pitch program (t = 10 s to stage-1 burn-out) must respect the deck's limits:
 // total alpha below alplimx = 20 deg and the load factor below alimitx = 5 g.
 TEST(Slv, PitchProgramStaysInsideTheDeckLimits) {
-  const scenario::LoadedScenario l =
-      scenario::LoadScenario(kBallistic, {"simulation.end_time_s=61"});
+  const scenario::LoadedScenario l = scenario::LoadScenario(
+      kBallistic, testing_support::FastUnderSanitizers({"simulation.end_time_s=61"}));
   Buffer rec;
   sim::VehicleSim sim(l.scenario, &rec);
   sim.RunToEnd();

@@ -5,6 +5,7 @@
 #include <cfenv>
 #include <filesystem>
 
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 
@@ -20,7 +21,8 @@ class FpTraps {
 };
 
 void RunToCompletion(const std::string& file, const std::vector<std::string>& sets) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(file, sets);
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(file, testing_support::FastUnderSanitizers(sets));
   FpTraps traps;
   sim::VehicleSim sim(l.scenario, nullptr);
   sim.RunToEnd();
