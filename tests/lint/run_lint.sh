@@ -3,7 +3,9 @@
 # - check_src.py (architecture of src/) on bad_example/: three pieces of mutable state and a
 #   folder with more than a third of the lines;
 # - check_tests.py (tests write only into directories of their own) on bad_tests/: five
-#   shared temporary paths, and nothing in bad_tests/fine.sh.
+#   shared temporary paths, and nothing in bad_tests/fine.sh;
+# - check_layers.py (the layer order of docs/architecture.md's table) on bad_layers/: a
+#   declared cycle, a folder without a row, an include up and one sideways, a cycle of includes.
 # Usage: run_lint.sh SOURCE_DIR
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -23,6 +25,8 @@ expect_findings() {  # expect_findings N LINT ARGS...: the lint must fail with N
 }
 expect_findings 4 check_src.py "$here/bad_example"
 expect_findings 5 check_tests.py "$here/bad_tests"
+expect_findings 5 check_layers.py "$here/bad_layers/architecture.md" "$here/bad_layers"
 /usr/bin/python3 "$here/check_tests.py" "$here/bad_tests/fine.sh"
 /usr/bin/python3 "$here/check_src.py" "$src/src"
 /usr/bin/python3 "$here/check_tests.py" "$src/tests" "$src/python/tests" "$src/fuzz"
+/usr/bin/python3 "$here/check_layers.py" "$src/docs/architecture.md" "$src"
