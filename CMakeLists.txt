@@ -117,7 +117,8 @@ target_link_libraries(rocket6_sim PUBLIC rocket6_dynamics rocket6_gnc)
 # Reading and writing files, split by concern: generic strict readers (text, YAML, CSV); the
 # native scenario and table formats; the original's CADAC decks translated; run outputs.
 find_package(Threads REQUIRED)
-add_library(rocket6_config src/config/yaml_reader.cpp src/config/text_file.cpp src/config/csv.cpp)
+add_library(rocket6_config src/config/yaml_reader.cpp src/config/text_file.cpp src/config/csv.cpp
+            src/config/row_file.cpp)
 target_link_libraries(rocket6_config PUBLIC rocket6_core rocket6_yaml_cpp)
 
 add_library(rocket6_scenario src/scenario/scenario_loader.cpp src/scenario/dispersion.cpp
@@ -137,11 +138,11 @@ target_link_libraries(rocket6_output PUBLIC rocket6_scenario nlohmann_json::nloh
 
 # The runner: load a scenario or deck, sample a run, fly it, deliver its results to sinks.
 # Every front end calls it.
-add_library(rocket6_runner src/runner/runner.cpp src/runner/report.cpp)
+add_library(rocket6_runner src/runner/runner.cpp src/runner/report.cpp src/runner/commands.cpp)
 target_link_libraries(rocket6_runner PUBLIC rocket6_cadac rocket6_output)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.
-add_library(rocket6_mc src/mc/campaign.cpp src/mc/run_table.cpp src/mc/statistics.cpp
+add_library(rocket6_mc src/mc/campaign.cpp src/mc/commands.cpp src/mc/run_table.cpp src/mc/statistics.cpp
                       src/mc/progress.cpp src/mc/run_queue.cpp src/mc/shard.cpp
                       src/mc/campaign_statistics.cpp src/mc/column_spill.cpp src/mc/replay.cpp)
 target_link_libraries(rocket6_mc PUBLIC rocket6_runner Threads::Threads)

@@ -41,7 +41,8 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IDEAL = "scenarios/slv_insertion_ideal.yaml"
 FULL = "scenarios/slv_insertion.yaml"
-STEP_5MS = ("simulation.step_s=0.005", "control.period_s=0.005")  # what --step 0.005 sets
+# What --step 0.005 sets: the control period follows the step.
+STEP_5MS = ("simulation.step_s=0.005",)
 # The fast setting, --step 0.005 --integrator heun (docs/performance.md).
 FAST = STEP_5MS + ("simulation.integrator=heun",)
 
@@ -219,8 +220,7 @@ def main():
             study = []
             for method in ("rk4", "heun"):
                 for h in args.steps.split(","):
-                    sets = [f"simulation.step_s={h}", f"control.period_s={h}",
-                            f"simulation.integrator={method}"]
+                    sets = [f"simulation.step_s={h}", f"simulation.integrator={method}"]
                     r = repeat_runs(rocket6, IDEAL, scratch, args.step_repeats, sets)
                     r["step_s"] = float(h)
                     r["integrator"] = method

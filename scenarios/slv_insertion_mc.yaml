@@ -115,8 +115,7 @@ vehicle:
       rcs_roll_moment_max_nm: 100
       rcs_pitch_yaw_moment_max_nm: 2000
 
-control:
-  period_s: 0.001
+control:                    # period_s: the integration step (simulation.step_s)
   autopilot:                # acceleration autopilots, pitch and yaw
     zeta_pitch: 1.0         # zaclp
     zeta_yaw: 1.0           # zacly

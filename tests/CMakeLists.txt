@@ -33,6 +33,7 @@ add_executable(rocket6_unit_tests
   unit/test_envelope.cpp
   unit/test_daveml.cpp
   unit/test_mission.cpp
+  unit/test_front_end.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
@@ -172,6 +173,12 @@ add_test(NAME outputs_documented
 
 add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+
+# runs.csv and sweep.csv through one appender: a row that cannot be written is exit 2 with
+# its cause, for both.
+add_test(NAME cli_row_write_error
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/row_write_error.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
 
 # A CADAC deck flown as the original (the compatibility profile): against the original's own

@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "dynamics/plant.hpp"
 #include "mc/campaign.hpp"
+#include "mc/commands.hpp"
 #include "output/fields.hpp"
 #include "output/plot.hpp"
 #include "runner/runner.hpp"
@@ -182,20 +183,19 @@ py::dict Run(const Scenario& s, std::optional<int64_t> mc_run, std::optional<uin
 
 py::dict Mc(const Scenario& s, int64_t runs, std::optional<uint64_t> seed, int threads,
             const std::string& out, bool resume, int64_t traces, bool progress) {
-  const std::size_t k = VehicleIndex(s, std::nullopt);
+  VehicleIndex(s, std::nullopt);
   if (runs < 1) throw core::InputError({"runs", 0, 0, ""}, "expected a whole number >= 1");
-  mc::CampaignOptions c;
-  c.spec.scenario = &s.loaded->vehicles[k].scenario;
-  c.spec.scenario_file = s.source.file;
-  c.spec.overrides = s.source.overrides;
-  c.spec.translation = s.loaded->vehicles[k].translation;
-  c.spec.master_seed = seed.value_or(s.loaded->master_seed);
-  c.spec.runs = runs;
-  c.out_dir = out;
-  c.threads = threads;
-  c.resume = resume;
-  c.trace_runs = traces;
-  c.show_progress = progress;
+  mc::CampaignRequest request;
+  request.scenario = s.source.file;
+  request.overrides = s.source.overrides;
+  request.runs = runs;
+  request.seed = seed;
+  request.out_dir = out;
+  request.threads = threads;
+  request.resume = resume;
+  request.traces = traces;
+  request.quiet = !progress;
+  mc::CampaignOptions c = mc::CampaignOptionsOf(request, *s.loaded);
   const mc::CampaignResult r = Interruptible([&](const std::atomic<bool>* cancel) {
     c.cancel = cancel;
     return mc::RunCampaign(c);
@@ -251,39 +251,23 @@ class Simulation {
   bool Step(int64_t n) {
     if (n <= 1000) {  // a few milliseconds at most: no thread of its own
       py::gil_scoped_release release;
-      for (int64_t i = 0; i < n && !sim_->Done(); ++i) sim_->Step();
-      return sim_->Done();
+      return runner::Advance(*sim_, runner::StepLimit::Steps(n));
     }
-    Interruptible([&](const std::atomic<bool>* cancel) {
-      for (int64_t i = 0; i < n && !sim_->Done(); ++i) {
-        sim_->Step();
-        if (i % 1000 == 999 && *cancel) throw runner::Interrupted();
-      }
-      return 0;
+    return Interruptible([&](const std::atomic<bool>* cancel) {
+      return runner::Advance(*sim_, runner::StepLimit::Steps(n), cancel);
     });
-    return sim_->Done();
   }
   /// Steps until the simulation time reaches t_s or the run ends.
   bool RunUntil(double t_s) {
     const auto until = core::SimTime::FromSeconds(t_s);
-    Interruptible([&](const std::atomic<bool>* cancel) {
-      for (int64_t i = 0; !sim_->Done() && sim_->time() < until; ++i) {
-        sim_->Step();
-        if (i % 1000 == 999 && *cancel) throw runner::Interrupted();
-      }
-      return 0;
+    return Interruptible([&](const std::atomic<bool>* cancel) {
+      return runner::Advance(*sim_, runner::StepLimit::Until(until), cancel);
     });
-    return sim_->Done();
   }
   /// Steps to the run's end, then records its final state as Fly does.
   void Finish() {
-    Interruptible([&](const std::atomic<bool>* cancel) {
-      for (int64_t i = 0; !sim_->Done(); ++i) {
-        sim_->Step();
-        if (i % 1000 == 999 && *cancel) throw runner::Interrupted();
-      }
-      return 0;
-    });
+    Interruptible(
+        [&](const std::atomic<bool>* cancel) { return runner::Advance(*sim_, {}, cancel); });
     if (!finished_) sim_->RunToEnd();
     finished_ = true;
   }

@@ -79,8 +79,7 @@ def test_overrides_and_text_source(tmp_path):
     b = rocket6.load(IDEAL, overrides=["simulation.end_time_s=30"], step=0.005)
     ra, rb = rocket6.run(a), rocket6.run(b)
     assert a.file == "<string>" and b.file == IDEAL
-    assert a.overrides == ["simulation.step_s=0.005", "control.period_s=0.005",
-                           "simulation.end_time_s=30.0"]
+    assert a.overrides == ["simulation.step_s=0.005", "simulation.end_time_s=30.0"]
     assert np.array_equal(ra.trajectory["alt_m"], rb.trajectory["alt_m"])
     assert ra.summary["final"] == rb.summary["final"]
 

@@ -820,10 +820,9 @@ class Translator {
       }
     }
 
-    // control
+    // control: no period_s, which then follows simulation.step_s (int_step) as the original's
+    // modules do, and follows --step too.
     w.Line(0, "control:");
-    w.Line(2, fmt::format("period_s: {}", Num(p_.step_s_)), p_.step_line_,
-           "every integration step, as the original's modules");
     w.Line(2, "autopilot:");
     w.Line(4, fmt::format("zeta_pitch: {}", s.Yaml("zaclp", 1)), s.Line("zaclp"), "zaclp");
     w.Line(4, fmt::format("zeta_yaw: {}", s.Yaml("zacly", 1)), s.Line("zacly"), "zacly");

@@ -263,4 +263,10 @@ std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
   return deck.tables.size();
 }
 
+int ConvertDeckCommand(DeckKind kind, const std::string& deck_file, const std::string& out_file) {
+  const std::size_t n = ConvertDeckFile(kind, deck_file, out_file);
+  fmt::print("rocket6: wrote {} ({} tables from {})\n", out_file, n, deck_file);
+  return 0;
+}
+
 }  // namespace rocket6::cadac

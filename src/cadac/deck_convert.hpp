@@ -39,4 +39,8 @@ scenario::TableSet ReadTablesOrCadacDeck(const std::string& file);
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
                             const std::string& out_file);
 
+/// convert-aero-deck, convert-weather-deck: ConvertDeckFile, and a line on stdout saying what
+/// was written. Returns the exit status (0).
+int ConvertDeckCommand(DeckKind kind, const std::string& deck_file, const std::string& out_file);
+
 }  // namespace rocket6::cadac

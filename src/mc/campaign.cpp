@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "config/row_file.hpp"
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -40,42 +41,6 @@
 namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
-
-// runs.csv opened for appending; each row is on disk (fsync) before Append returns.
-class RowWriter {
- public:
-  explicit RowWriter(const fs::path& file) : file_(file.string()) {
-    fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) {
-      throw core::OutputError(fmt::format("cannot write {}: {}", file_, std::strerror(errno)));
-    }
-  }
-  ~RowWriter() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  RowWriter(const RowWriter&) = delete;
-  RowWriter& operator=(const RowWriter&) = delete;
-
-  void Append(const std::string& line) {
-    const std::string text = line + "\n";
-    std::size_t written = 0;
-    while (written < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        throw core::OutputError(fmt::format("error writing {}: {}", file_, std::strerror(errno)));
-      }
-      written += static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd_) != 0) {
-      throw core::OutputError(fmt::format("error syncing {}: {}", file_, std::strerror(errno)));
-    }
-  }
-
- private:
-  std::string file_;
-  int fd_ = -1;
-};
 
 // One writer per campaign directory: an advisory lock (flock) on its .rocket6.lock, held for
 // the campaign's life and released by the system however the process ends. The holder writes
@@ -334,7 +299,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
     CheckCampaignJson(dir / "campaign.json", spec, fingerprint);
     std::tie(done, failed) = AdoptExistingRows(runs_csv, header, spec, range);
   }
-  RowWriter writer(runs_csv);
+  config::RowAppender writer(runs_csv.string());
   if (fs::file_size(runs_csv) == 0) writer.Append(header);
   if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
   if (opt.interrupt != nullptr) {

@@ -11,6 +11,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 
 #include "config/text_file.hpp"
 #include "core/error.hpp"
+#include "output/run_record.hpp"
 #include "runner/runner.hpp"
 
 namespace rocket6::mc {
@@ -333,12 +335,9 @@ std::optional<RankFailure> MpiWorld::Agree(const std::function<void()>& f) {
   bool failed = false;
   try {
     f();
-  } catch (const core::InputError& e) {
-    failed = true;
-    mine = {2, false, e.what()};
   } catch (const std::exception& e) {
     failed = true;
-    mine = {1, false, e.what()};
+    mine = {output::ExitStatusOfError(e), false, e.what()};
   }
   // The lowest rank that failed, and its exit status.
   int64_t lowest = failed ? rank_ : size_;
@@ -378,8 +377,7 @@ MpiCampaignOutcome RunMpiCampaign(MpiWorld& world, const CampaignOptions& option
     out.result = RunCampaign(opt);
     out.status = exit_code(*out.result);
   } catch (const std::exception& e) {
-    const bool input = dynamic_cast<const core::InputError*>(&e) != nullptr;
-    out.failure = RankFailure{input ? 2 : 1, true, e.what()};
+    out.failure = RankFailure{output::ExitStatusOfError(e), true, e.what()};
     if (coordinator.started()) {
       // Runs are out on the other ranks: end the job (what is written stays; --resume).
       fmt::print(stderr, "rocket6: error: {}\n", e.what());
@@ -409,6 +407,36 @@ MpiCampaignOutcome RunMpiCampaign(MpiWorld& world, const CampaignOptions& option
   while (TryReceive(MPI_ANY_SOURCE, kTagWork)) {
   }
   return out;
+}
+
+int MpiCampaignCommand(MpiWorld& world, CampaignRequest request, runner::Source source,
+                       const std::optional<std::string>& seed_text) {
+  const bool rank0 = world.rank() == 0;
+  if (!rank0) source.on_warning = {};
+  std::optional<runner::Loaded> loaded;
+  CampaignOptions c;
+  const auto failure = world.Agree([&] {
+    loaded.emplace(runner::Load(source));
+    if (seed_text) {
+      request.seed =
+          runner::WholeNumber("--seed", *seed_text, std::numeric_limits<uint64_t>::max());
+    }
+    c = CampaignOptionsOf(request, *loaded);
+  });
+  const auto report = [](const RankFailure& f) {
+    if (f.print_here) fmt::print(stderr, "rocket6: error: {}\n", runner::OneLine(f.message));
+    return f.exit_code;
+  };
+  if (failure) return report(*failure);
+  const auto outcome = RunMpiCampaign(world, c, [](const CampaignResult& r) {
+    return output::ExitStatusOfCampaign(r.statistics["failed"].get<int64_t>());
+  });
+  if (outcome.failure) return report(*outcome.failure);
+  if (outcome.result) {
+    if (!request.quiet) PrintCampaignSummary(stdout, c.spec, *outcome.result, c.out_dir);
+    CampaignStatus(*outcome.result);
+  }
+  return outcome.status;
 }
 
 }  // namespace rocket6::mc

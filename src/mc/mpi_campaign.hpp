@@ -15,6 +15,7 @@
 #include <string>
 
 #include "mc/campaign.hpp"
+#include "mc/commands.hpp"
 
 namespace rocket6::mc {
 
@@ -65,5 +66,12 @@ struct MpiCampaignOutcome {
 };
 MpiCampaignOutcome RunMpiCampaign(MpiWorld& world, const CampaignOptions& options,
                                   const std::function<int(const CampaignResult&)>& exit_code);
+
+/// rocket6-mpi mc: every rank loads `request.scenario` (from `source`, with warnings printed
+/// by rank 0) and reads `seed_text` (runner::WholeNumber); a failure on any is printed once, by
+/// the lowest failing rank. Then RunMpiCampaign, with rank 0 printing the summary (unless
+/// quiet) and the runs that did not complete. Returns every rank's exit status.
+int MpiCampaignCommand(MpiWorld& world, CampaignRequest request, runner::Source source,
+                       const std::optional<std::string>& seed_text);
 
 }  // namespace rocket6::mc

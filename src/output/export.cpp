@@ -263,4 +263,9 @@ std::vector<std::string> ExportRun(const ExportOptions& opt) {
   return written;
 }
 
+int ExportCommand(const ExportOptions& options) {
+  for (const auto& f : ExportRun(options)) fmt::print("rocket6: wrote {}\n", f);
+  return 0;
+}
+
 }  // namespace rocket6::output

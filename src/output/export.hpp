@@ -31,4 +31,8 @@ inline constexpr const char* kCzmlEpoch = "2000-01-01T12:00:00Z";
 /// files written.
 std::vector<std::string> ExportRun(const ExportOptions& options);
 
+/// rocket6 export: ExportRun, and a line on stdout for each file written. Returns the exit
+/// status (0).
+int ExportCommand(const ExportOptions& options);
+
 }  // namespace rocket6::output

@@ -15,6 +15,23 @@ int Plot(const std::string& dir, const std::string& script);
 /// Runs `script` with `args` (RUN_DIR..., options) as Plot does.
 int PlotWith(const std::vector<std::string>& args, const std::string& script);
 
+/// The script to run: the one the environment variable `env` names when it is set (tests
+/// give their own), else `built_in` (the tools/ script of the build).
+std::string PlotScript(const char* env, const std::string& built_in);
+
+/// rocket6 plot: the figures of one run or campaign directory (Plot) or, with `columns`
+/// ("a,b,c"), those trajectory columns of every directory overlaid, into `out` (default
+/// FIRST_DIR/columns.png; an existing file only with `overwrite`). Returns the script's exit
+/// status; throws core::InputError for several directories or `out` without `columns`.
+struct PlotRequest {
+  std::vector<std::string> dirs;
+  std::string columns;
+  std::string out;
+  bool overwrite = false;
+  std::string script;
+};
+int PlotCommand(const PlotRequest& request);
+
 /// `s` as one word of the POSIX shell: as it is when it needs no quotes, else in single quotes.
 std::string ShellQuote(const std::string& s);
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace rocket6::output {
 
 const char* OutcomeName(RunOutcome o) {
@@ -40,6 +42,26 @@ int ExitStatusOf(RunOutcome o) {
       return 1;
   }
   return 1;
+}
+
+int ExitStatusOfRuns(const std::vector<RunOutcome>& outcomes) {
+  int status = 0;
+  for (const RunOutcome o : outcomes) {
+    const int code = ExitStatusOf(o);
+    if (status != kExitRunFailed && code > status) status = code;
+    if (code == kExitRunFailed) status = kExitRunFailed;
+  }
+  return status;
+}
+
+int ExitStatusOfCampaign(int64_t not_completed) {
+  return not_completed > 0 ? kExitSomeRunsNotCompleted : 0;
+}
+
+int ExitStatusOfError(const std::exception& e) {
+  const bool input = dynamic_cast<const core::InputError*>(&e) != nullptr ||
+                     dynamic_cast<const core::OutputError*>(&e) != nullptr;
+  return input ? kExitInputError : kExitError;
 }
 
 std::string ExceededNames(const sim::EnvelopeReport& e) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,14 +44,30 @@ struct RunRecord {
   std::vector<scenario::DispersedValue> dispersed;
 };
 
-/// Fills the outcome, the insertion and the end state of a run from its simulation at the end.
+/// The exit statuses of every front end (the command line, rocket6-mpi, the Python module's
+/// exit_status), here once: 0 success, 1 another error, 2 bad input or an output that could
+/// not be written, 3 to 5 a run's outcome (ExitStatusOf), 6 a campaign's runs not all
+/// completed.
+inline constexpr int kExitError = 1;
+inline constexpr int kExitInputError = 2;
+inline constexpr int kExitRunFailed = 3;
+inline constexpr int kExitSomeRunsNotCompleted = 6;
+
 /// The exit status of `rocket6 run` for a run's outcome: 0 completed, 3 failed,
-/// 4 target_not_reached, 5 envelope_exceeded (1 and 2 are the command line's own: error, bad
-/// input).
+/// 4 target_not_reached, 5 envelope_exceeded, 2 invalid_draw, 1 error.
 int ExitStatusOf(RunOutcome o);
+/// The exit status of several runs flown one after the other (a deck's vehicles): failed (3)
+/// if any failed, else the highest of the others.
+int ExitStatusOfRuns(const std::vector<RunOutcome>& outcomes);
+/// The exit status of a campaign with `not_completed` runs whose outcome was not completed.
+int ExitStatusOfCampaign(int64_t not_completed);
+/// The exit status of an error caught at a front end's edge: 2 for core::InputError (bad
+/// input) and core::OutputError (an output that could not be written), else 1.
+int ExitStatusOfError(const std::exception& e);
 /// The names of the exceeded limits, joined by ';' (empty inside the envelope).
 std::string ExceededNames(const sim::EnvelopeReport& e);
 
+/// Fills the outcome, the insertion and the end state of a run from its simulation at the end.
 void RecordOutcome(const sim::Scenario& scenario, const sim::VehicleSim& sim, RunRecord& r);
 
 }  // namespace rocket6::output

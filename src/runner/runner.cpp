@@ -89,7 +89,7 @@ std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optio
   if (integrator) overrides.insert(overrides.begin(), "simulation.integrator=" + *integrator);
   if (step_s) {
     const std::string s = fmt::format("{}", *step_s);
-    overrides.insert(overrides.begin(), {"simulation.step_s=" + s, "control.period_s=" + s});
+    overrides.insert(overrides.begin(), "simulation.step_s=" + s);
   }
   return overrides;
 }
@@ -162,21 +162,30 @@ std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::stri
   return written;
 }
 
+bool Advance(sim::VehicleSim& sim, const StepLimit& limit, const std::atomic<bool>* cancel,
+             const FlightProgress& progress) {
+  // Cancel and progress are looked at every 1000 steps: a few milliseconds of flight.
+  constexpr int64_t kLookEvery = 1000;
+  for (int64_t i = 1; !sim.Done(); ++i) {
+    if (limit.steps && i > *limit.steps) break;
+    if (limit.until && sim.time() >= *limit.until) break;
+    sim.Step();
+    if (i % kLookEvery == 0) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw Interrupted();
+      if (progress) progress(sim);
+    }
+  }
+  return sim.Done();
+}
+
 Flight Fly(scenario::LoadedScenario run, sim::Recorder* recorder, const std::atomic<bool>* cancel,
            const FlightProgress& progress) {
   Flight f;
   f.run = std::make_unique<const scenario::LoadedScenario>(std::move(run));
   const auto t0 = std::chrono::steady_clock::now();
   f.sim = std::make_unique<sim::VehicleSim>(f.run->scenario, recorder);
-  if (cancel != nullptr || progress) {
-    // Looked at every 1000 steps (a few milliseconds); RunToEnd then records the end.
-    while (!f.sim->Done()) {
-      for (int i = 0; i < 1000 && !f.sim->Done(); ++i) f.sim->Step();
-      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw Interrupted();
-      if (progress) progress(*f.sim);
-    }
-  }
-  f.sim->RunToEnd();
+  Advance(*f.sim, {}, cancel, progress);
+  f.sim->RunToEnd();  // records the end
   f.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.record.seed = f.run->scenario.run.seed;
   f.record.dispersed = f.run->dispersed;

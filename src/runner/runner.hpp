@@ -63,8 +63,9 @@ Loaded Load(const Source& source);
 
 /// The most runs a campaign may have (mc --runs); a replayed run's index is below it.
 inline constexpr int64_t kMaxCampaignRuns = 100000000;
-/// The overrides of --step S (simulation.step_s and control.period_s) and --integrator M
-/// (simulation.integrator), put before `overrides` so that an explicit --set has the last word.
+/// The overrides of --step S (simulation.step_s; control.period_s follows the step unless a
+/// scenario sets it) and --integrator M (simulation.integrator), put before `overrides` so that
+/// an explicit --set has the last word. Every front end's --step and --integrator is this.
 std::vector<std::string> WithStep(std::vector<std::string> overrides, std::optional<double> step_s,
                                   const std::optional<std::string>& integrator);
 
@@ -112,6 +113,22 @@ struct Flight {
 
 /// Called every 1000 steps of a flight with its simulation (a progress display).
 using FlightProgress = std::function<void(const sim::VehicleSim&)>;
+
+/// How far Advance steps a flight: at most `steps` steps, and only while its time is before
+/// `until` (each when given); never beyond its end.
+struct StepLimit {
+  std::optional<int64_t> steps;
+  std::optional<core::SimTime> until;
+  static StepLimit Steps(int64_t n) { return {n, std::nullopt}; }
+  static StepLimit Until(core::SimTime t) { return {std::nullopt, t}; }
+};
+
+/// The one step loop of every front end (Fly, the Python module's Simulation): steps `sim`
+/// until it is done or `limit` is reached. Every 1000 steps it looks at `cancel` (may be null;
+/// true throws Interrupted) and calls `progress` (may be empty); neither changes the run.
+/// Returns whether the run has ended.
+bool Advance(sim::VehicleSim& sim, const StepLimit& limit = {},
+             const std::atomic<bool>* cancel = nullptr, const FlightProgress& progress = {});
 
 /// Flies a sampled run to its end; every recorded sample goes to `recorder` (may be null).
 /// When `cancel` (may be null) becomes true, the flight stops within 1000 steps and throws

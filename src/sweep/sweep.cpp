@@ -1,6 +1,5 @@
 #include "sweep/sweep.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <unistd.h>
@@ -18,14 +17,18 @@
 #include <stdexcept>
 #include <thread>
 
+#include "config/row_file.hpp"
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "mc/campaign.hpp"
+#include "mc/commands.hpp"
 #include "mc/progress.hpp"
 #include "mc/run_table.hpp"
 #include "mc/statistics.hpp"
 #include "output/fields.hpp"
+#include "output/plot.hpp"
+#include "runner/commands.hpp"
 
 namespace rocket6::sweep {
 namespace fs = std::filesystem;
@@ -58,36 +61,6 @@ std::vector<std::string> Split(const std::string& s, char sep) {
     start = at + 1;
   }
 }
-
-// sweep.csv opened for appending; each row is on disk (fsync) before Append returns.
-class RowWriter {
- public:
-  explicit RowWriter(const fs::path& file) : file_(file.string()) {
-    fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(fmt::format("cannot write {}", file_));
-  }
-  ~RowWriter() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  RowWriter(const RowWriter&) = delete;
-  RowWriter& operator=(const RowWriter&) = delete;
-
-  void Append(const std::string& line) {
-    const std::string text = line + "\n";
-    std::size_t written = 0;
-    while (written < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw std::runtime_error(fmt::format("error writing {}", file_));
-      written += static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd_) != 0) throw std::runtime_error(fmt::format("error syncing {}", file_));
-  }
-
- private:
-  std::string file_;
-  int fd_ = -1;
-};
 
 runner::Source PointSource(const SweepSpec& spec, const std::vector<std::size_t>& point) {
   runner::Source s = spec.source;
@@ -356,7 +329,7 @@ SweepResult RunSweep(const SweepOptions& opt) {
     CheckSweepJson(dir / "sweep.json", fingerprint);
     done = AdoptExistingRows(table, header, spec, points);
   }
-  RowWriter writer(table);
+  config::RowAppender writer(table.string());
   if (fs::file_size(table) == 0) writer.Append(header);
 
   const auto total = static_cast<int64_t>(points.size());
@@ -384,17 +357,17 @@ SweepResult RunSweep(const SweepOptions& opt) {
       const auto& p = points[static_cast<std::size_t>(written)];
       const runner::Loaded loaded = runner::Load(PointSource(spec, p));
       const fs::path point_dir = dir / "points" / fmt::format("point_{}", written);
-      mc::CampaignOptions c;
-      c.spec.scenario = &loaded.vehicles[0].scenario;
-      c.spec.scenario_file = spec.source.file;
-      c.spec.overrides = PointSource(spec, p).overrides;
-      c.spec.master_seed = master_seed;
-      c.spec.runs = spec.runs;
-      c.out_dir = point_dir.string();
-      c.threads = threads;
-      c.resume = fs::exists(point_dir / "runs.csv");
-      c.trace_runs = 0;
-      c.show_progress = false;
+      mc::CampaignRequest request;
+      request.scenario = spec.source.file;
+      request.overrides = PointSource(spec, p).overrides;
+      request.runs = spec.runs;
+      request.seed = master_seed;
+      request.out_dir = point_dir.string();
+      request.threads = threads;
+      request.resume = fs::exists(point_dir / "runs.csv");
+      request.traces = 0;
+      request.quiet = true;
+      mc::CampaignOptions c = mc::CampaignOptionsOf(request, loaded);
       c.cancel = opt.cancel;
       mc::RunCampaign(c);
       writer.Append(
@@ -471,6 +444,25 @@ SweepResult RunSweep(const SweepOptions& opt) {
   r.table = table.string();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+int SweepCommand(const SweepRequest& request) {
+  SweepOptions o;
+  o.spec.source = request.source;
+  for (const auto& v : request.vary) o.spec.axes.push_back(ParseAxis(v));
+  o.spec.runs = request.runs;
+  o.spec.master_seed = request.seed;
+  o.out_dir = runner::DefaultOutDir(request.out_dir, request.source.file, "_sweep");
+  o.threads = request.threads;
+  o.resume = request.resume;
+  o.show_progress = !request.quiet;
+  const SweepResult r = RunSweep(o);
+  if (!request.quiet) {
+    fmt::print("rocket6 sweep: {} points of {}, {} flown now on {} threads in {:.1f} s: {}\n",
+               r.points, request.source.file, r.ran, r.threads, r.wall_time_s, r.table);
+  }
+  std::fflush(stdout);  // before the plot script's lines
+  return output::Plot(o.out_dir, request.plot_script);
 }
 
 }  // namespace rocket6::sweep

@@ -85,4 +85,21 @@ struct SweepResult {
 /// Single-run points fly in parallel on `threads`; a campaign point's runs do.
 SweepResult RunSweep(const SweepOptions& options);
 
+/// rocket6 sweep as a front end asks for it.
+struct SweepRequest {
+  runner::Source source;          ///< the scenario, its overrides (runner::WithStep applied)
+  std::vector<std::string> vary;  ///< the --vary options (ParseAxis)
+  int64_t runs = 0;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  std::string out_dir;  ///< runner::DefaultOutDir(out_dir, source.file, "_sweep")
+  bool resume = false;
+  bool quiet = false;
+  std::string plot_script;  ///< draws sweep_<key>.png (output::Plot)
+};
+
+/// rocket6 sweep: RunSweep, its line on stdout (unless quiet), then its plots. Returns the
+/// plot script's exit status.
+int SweepCommand(const SweepRequest& request);
+
 }  // namespace rocket6::sweep

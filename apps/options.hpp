@@ -1,0 +1,73 @@
+// Options shared by rocket6 and rocket6-mpi: --step and --integrator, --physics and all of mc's
+// (rocket6-mpi mc takes exactly those of rocket6 mc). Parsing only.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mc/commands.hpp"
+#include "runner/runner.hpp"
+
+namespace rocket6::apps {
+
+/// --step and --integrator, which runner::WithStep turns into overrides.
+struct StepOptions {
+  std::optional<double> step;
+  std::optional<std::string> integrator;
+  void Add(CLI::App* cmd) {
+    cmd->add_option("--step", step,
+                    "Integration step S s, the control period following it (the original's "
+                    "int_step): --set simulation.step_s=S; 0.005 with --integrator heun is the "
+                    "fast setting of docs/performance.md")
+        ->check(CLI::Range(1e-6, 1.0));
+    cmd->add_option("--integrator", integrator,
+                    "rk4 (the default) or heun (second order, half the evaluations): --set "
+                    "simulation.integrator=M")
+        ->check(CLI::IsMember({"rk4", "heun"}));
+  }
+  std::vector<std::string> Apply(const std::vector<std::string>& sets) const {
+    return runner::WithStep(sets, step, integrator);
+  }
+};
+
+inline void AddPhysics(CLI::App* cmd, std::string& physics) {
+  cmd->add_option("--physics", physics,
+                  "For a CADAC deck: 'original' (its own values, profile rocket6g) or 'rocket6' "
+                  "(rocket6's physics; docs/cadac_decks.md)")
+      ->check(CLI::IsMember({"original", "rocket6"}));
+}
+
+/// mc's options. A seed is text for runner::WholeNumber: CLI11 wraps a negative number or one
+/// beyond 64 bits silently.
+struct McOptions {
+  mc::CampaignRequest request;
+  std::optional<std::string> seed;
+  StepOptions step;
+  CLI::App* Add(CLI::App& app, const char* about, const char* threads_help) {
+    CLI::App* cmd = app.add_subcommand("mc", about);
+    cmd->add_option("scenario", request.scenario, "Scenario file (YAML)")->required();
+    cmd->add_option("--runs,-n", request.runs, "Number of runs")
+        ->required()
+        ->check(CLI::Range(int64_t{1}, runner::kMaxCampaignRuns));
+    cmd->add_option("--seed", seed, "Master seed: run k's is MixSeed(seed, k) (simulation.seed)");
+    cmd->add_option("--threads,-j", request.threads, threads_help)->check(CLI::Range(1, 1024));
+    cmd->add_option("--out,-o", request.out_dir, "Campaign directory (out/<name>_mc)");
+    cmd->add_flag("--resume", request.resume, "Fly only the runs missing from --out's runs.csv");
+    cmd->add_option(
+        "--set,-s", request.overrides,
+        "As for run; a value may be a distribution: 'KEY={gauss: {mean: 1, sigma: 1}}'");
+    cmd->add_option("--traces", request.traces, "Keep the first N runs' trajectories (5)")
+        ->check(CLI::Range(0, 100000));
+    AddPhysics(cmd, request.physics);
+    step.Add(cmd);
+    cmd->add_flag("--quiet,-q", request.quiet, "No progress and no summary");
+    cmd->add_option("--shard", request.shard,
+                    "Fly only shard I/N: runs floor(I R/N) .. floor((I+1) R/N) - 1 into a "
+                    "directory of its own, for rocket6 mc-merge (docs/cluster.md)");
+    return cmd;
+  }
+};
+
+}  // namespace rocket6::apps

@@ -1,0 +1,115 @@
+#include "mc/commands.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "mc/replay.hpp"
+#include "mc/shard.hpp"
+#include "output/plot.hpp"
+#include "output/run_record.hpp"
+#include "runner/report.hpp"
+
+namespace rocket6::mc {
+
+CampaignOptions CampaignOptionsOf(const CampaignRequest& request, const runner::Loaded& loaded) {
+  if (loaded.vehicles.size() != 1) {
+    throw core::InputError({loaded.file, 0, 0, "MONTE"},
+                           "a Monte Carlo campaign of a deck with several vehicles: import it "
+                           "('rocket6 import-cadac') and run 'rocket6 mc' on each vehicle's "
+                           "scenario");
+  }
+  CampaignOptions c;
+  c.spec.scenario = &loaded.vehicles[0].scenario;
+  c.spec.scenario_file = request.scenario;
+  c.spec.overrides = request.overrides;
+  c.spec.runs = request.runs;
+  c.spec.master_seed = request.seed.value_or(loaded.master_seed);
+  c.spec.translation = loaded.vehicles[0].translation;
+  if (loaded.is_deck) c.spec.physics = request.physics;
+  if (!request.shard.empty()) c.spec.shard = ParseShard(request.shard, request.runs);
+  c.out_dir = runner::DefaultOutDir(request.out_dir, request.scenario, "_mc");
+  c.threads = request.threads;
+  c.resume = request.resume;
+  c.trace_runs = request.traces;
+  c.show_progress = !request.quiet;
+  c.inputs = loaded.inputs;
+  c.interrupt = request.interrupt;
+  c.program = request.program;
+  return c;
+}
+
+int CampaignStatus(const CampaignResult& r) {
+  const auto not_completed = r.statistics["failed"].get<int64_t>();
+  if (not_completed > 0) {
+    fmt::print(stderr, "rocket6 mc: {} of {} runs did not complete (statistics.json by_status)\n",
+               not_completed, r.runs);
+  }
+  return output::ExitStatusOfCampaign(not_completed);
+}
+
+int CampaignCommand(const CampaignRequest& request, const runner::Loaded& loaded,
+                    const std::string& plot_script) {
+  const CampaignOptions c = CampaignOptionsOf(request, loaded);
+  const CampaignResult r = RunCampaign(c);
+  if (!request.quiet) PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
+  // Plots drawn earlier (of an interrupted campaign, or before --resume) are redrawn.
+  if (std::filesystem::exists(std::filesystem::path(c.out_dir) / "insertion_errors.png")) {
+    std::fflush(stdout);
+    output::PlotWith(request.quiet ? std::vector<std::string>{c.out_dir, "--quiet"}
+                                   : std::vector<std::string>{c.out_dir},
+                     plot_script);
+  }
+  return CampaignStatus(r);
+}
+
+int RunCommand(const runner::RunRequest& request, const runner::Source& source,
+               const std::string& plot_script) {
+  const runner::Loaded loaded = runner::Load(source);
+  if (loaded.is_deck && loaded.monte_runs > 1 && !request.mc_run && !request.seed) {
+    CampaignRequest mc;
+    mc.scenario = request.scenario;
+    mc.overrides = source.overrides;
+    mc.out_dir = runner::DefaultOutDir(request.out_dir, request.scenario, "_mc");
+    mc.runs = loaded.monte_runs;
+    mc.quiet = request.quiet;
+    mc.physics = source.rocket6_physics ? "rocket6" : "original";
+    mc.interrupt = request.interrupt;
+    mc.program = request.program;
+    return CampaignCommand(mc, loaded, plot_script);
+  }
+  return runner::FlyVehicles(request, loaded);
+}
+
+int ReplayCommand(ReplayOptions o, const std::string& run_text, bool quiet) {
+  o.run =
+      static_cast<int64_t>(runner::WholeNumber("replay K", run_text, runner::kMaxCampaignRuns - 1));
+  const ReplayResult r = ReplayCampaignRun(o);
+  if (!quiet) runner::PrintRunSummary(stdout, r.flight, r.out_dir);
+  std::fflush(stdout);
+  if (!r.campaign_row) {
+    fmt::print(stderr,
+               "rocket6 replay: run {} is not in {}/runs.csv yet (an interrupted campaign): "
+               "nothing to compare\n",
+               o.run, o.campaign_dir);
+  } else if (!r.differing.empty()) {
+    fmt::print(stderr, "rocket6 replay: run {} differs from its row in {}/runs.csv in {}\n", o.run,
+               o.campaign_dir, fmt::join(r.differing, ", "));
+    return output::kExitError;
+  } else {
+    fmt::print("rocket6 replay: run {} of {} matches its runs.csv row bit for bit\n", o.run,
+               o.campaign_dir);
+  }
+  return output::ExitStatusOf(r.flight.record.outcome);
+}
+
+int MergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  const MergeResult m = MergeShards(shard_dirs, out_dir);
+  fmt::print("rocket6 mc-merge: {} runs from {} shards into {}\n", m.runs, m.shards, out_dir);
+  return output::ExitStatusOfCampaign(m.statistics["failed"].get<int64_t>());
+}
+
+}  // namespace rocket6::mc
