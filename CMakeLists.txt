@@ -78,8 +78,8 @@ else()
   target_link_libraries(rocket6_yaml_cpp INTERFACE yaml-cpp)
 endif()
 
-# Layers, each linking only those below (STYLE.md):
-# core <- frames <- env, vehicle <- dynamics <- sim; io serves sim's users; mc; apps on top.
+# Layers, each linking only those below: the order is the table of docs/architecture.md,
+# which tests/lint/check_layers.py (ctest lint_src) holds the includes to.
 add_library(rocket6_core src/core/error.cpp src/core/table.cpp src/core/random.cpp)
 target_include_directories(rocket6_core PUBLIC src)
 target_link_libraries(rocket6_core PUBLIC Eigen3::Eigen ${ROCKET6_FMT})

@@ -552,7 +552,8 @@ void ReadCompatibility(MapReader r, sim::Scenario& s) {
 }
 
 void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) {
-  c.period = ReadDuration(r, "period_s", run.step.Seconds(), Range{0.0, 10.0, true, false, "s"}, false);
+  c.period =
+      ReadDuration(r, "period_s", run.step.Seconds(), Range{0.0, 10.0, true, false, "s"}, false);
   if (c.period.us % run.step.us != 0) {
     r.Fail("period_s", fmt::format("{} s is not a whole multiple of simulation.step_s = {} s",
                                    SecondsText(c.period), SecondsText(run.step)));
