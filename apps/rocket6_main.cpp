@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "options.hpp"
 #include "cadac/deck_convert.hpp"
 #include "mc/replay.hpp"
+#include "options.hpp"
 #include "output/export.hpp"
 #include "output/plot.hpp"
 #include "sweep/sweep.hpp"
@@ -26,9 +26,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const char* set_help = "Override a scenario value: KEY=VALUE (YAML, validated as the file)";
   r6::runner::RunRequest run;
-  std::vector<std::string> run_sets, sweep_sets;
+  std::vector<std::string> run_sets, sweep_sets, merge_dirs;
   bool lenient = false, replay_quiet = false;
-  std::string physics = "original", import_deck, import_out, replay_run;
+  std::string physics = "original", import_deck, import_out, replay_run, sweep_scenario;
+  std::string merge_out, deck, deck_out;
   r6::apps::StepOptions run_step, sweep_step;
   std::optional<std::string> run_mc_run, run_seed, sweep_seed;  // for WholeNumber
   CLI::App* run_cmd = app.add_subcommand(
@@ -46,21 +47,15 @@ int main(int argc, char** argv) {
   r6::apps::AddPhysics(run_cmd, physics);
 
   CLI::App* import_cmd = app.add_subcommand(
-      "import-cadac",
-      "Translate a CADAC ROCKET6 input deck into a rocket6 scenario "
-      "(docs/cadac_decks.md); a deck with several vehicles gives OUT_1.yaml, ...");
+      "import-cadac", "A CADAC input deck to a rocket6 scenario (OUT_1.yaml, ... for several)");
   import_cmd->add_option("deck", import_deck, "CADAC input deck (.asc)")->required();
   import_cmd->add_option("--out,-o", import_out, "Scenario file to write (YAML)")->required();
   import_cmd->add_flag("--lenient", lenient, "Unknown deck variables are warnings, not errors");
   r6::apps::AddPhysics(import_cmd, physics);
 
   r6::apps::McOptions mc;
-  CLI::App* mc_cmd = mc.Add(app,
-                            "Monte Carlo campaign: the scenario flown --runs times, its "
-                            "dispersions drawn anew each run: runs.csv, statistics.json",
+  CLI::App* mc_cmd = mc.Add(app, "Monte Carlo campaign: --runs runs, each with its own draws",
                             "Worker threads (default: all cores)");
-  std::vector<std::string> merge_dirs;
-  std::string merge_out, deck, deck_out;
   CLI::App* merge_cmd = app.add_subcommand("mc-merge", "Merge a campaign's shard directories");
   merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' directories, each once")->required();
   merge_cmd->add_option("--out,-o", merge_out, "Directory of the merged campaign")->required();
@@ -75,7 +70,6 @@ int main(int argc, char** argv) {
   }
 
   r6::sweep::SweepRequest sweep;
-  std::string sweep_scenario;
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep",
       "Trade study: the scenario flown at every point of the grid of --vary values (or "

@@ -6,8 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "options.hpp"
 #include "mc/mpi_campaign.hpp"
+#include "options.hpp"
 
 int main(int argc, char** argv) {
   rocket6::mc::MpiWorld world(&argc, &argv);

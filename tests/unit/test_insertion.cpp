@@ -53,7 +53,8 @@ TEST(Insertion, PaperTestCaseMeetsTheGoalWithBecoNear182s) {
 
 TEST(Insertion, HalvingTheStepChangesEachErrorByLessThanTheGoal) {
   const sim::Insertion a = Fly({});
-  const sim::Insertion b = Fly({"simulation.step_s=0.0005"});
+  // The integration step alone: the control period stays 1 ms (it follows the step unless set).
+  const sim::Insertion b = Fly({"simulation.step_s=0.0005", "control.period_s=0.001"});
   EXPECT_LT(std::abs(a.radius_error_m - b.radius_error_m), kGoalRadiusM);
   EXPECT_LT(std::abs(a.speed_error_mps - b.speed_error_mps), kGoalSpeedMps);
   EXPECT_LT(std::abs(a.flight_path_angle_error_deg - b.flight_path_angle_error_deg), kGoalAngleDeg);
