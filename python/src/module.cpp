@@ -183,7 +183,7 @@ py::dict Run(const Scenario& s, std::optional<int64_t> mc_run, std::optional<uin
 
 py::dict Mc(const Scenario& s, int64_t runs, std::optional<uint64_t> seed, int threads,
             const std::string& out, bool resume, int64_t traces, bool progress) {
-  VehicleIndex(s, std::nullopt);
+  VehicleIndex(s, std::nullopt);  // a deck of several vehicles: refused, naming vehicle=
   if (runs < 1) throw core::InputError({"runs", 0, 0, ""}, "expected a whole number >= 1");
   mc::CampaignRequest request;
   request.scenario = s.source.file;
