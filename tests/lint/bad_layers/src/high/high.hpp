@@ -1,3 +1,3 @@
 #pragma once
-#include "mid/mid.hpp"
 #include "low/low.hpp"
+#include "mid/mid.hpp"

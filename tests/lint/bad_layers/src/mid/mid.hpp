@@ -1,5 +1,6 @@
 #pragma once
 #include "low/low.hpp"
 // Sideways: side is not below mid (finding 4).
-#include "side/side.hpp"
 #include <vector>
+
+#include "side/side.hpp"
