@@ -1,6 +1,6 @@
+// side/ is not below mid: an include sideways (finding 4).
 #pragma once
-#include "low/low.hpp"
-// Sideways: side is not below mid (finding 4).
 #include <vector>
 
+#include "low/low.hpp"
 #include "side/side.hpp"
