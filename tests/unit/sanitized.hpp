@@ -28,10 +28,12 @@ inline std::vector<std::string> FastUnderSanitizers(std::vector<std::string> set
   return sets;
 }
 
-// The override that halves the step a test flies: the scenarios' 1 ms to 0.5 ms, or under
-// the sanitizers the fast setting's 5 ms to 2.5 ms.
-inline std::string HalfStep() {
-  return Sanitized() ? "simulation.step_s=0.0025" : "simulation.step_s=0.0005";
+// The overrides that halve the integration step a test flies, the control period kept (it
+// follows the step unless set): the scenarios' 1 ms to 0.5 ms, or under the sanitizers the
+// fast setting's 5 ms to 2.5 ms.
+inline std::vector<std::string> HalfStep() {
+  if (Sanitized()) return {"simulation.step_s=0.0025", "control.period_s=0.005"};
+  return {"simulation.step_s=0.0005", "control.period_s=0.001"};
 }
 
 }  // namespace rocket6::testing_support

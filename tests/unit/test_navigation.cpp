@@ -205,7 +205,7 @@ TEST(Navigation, HalvingTheStepKeepsTheNoiseDraws) {
   const scenario::LoadedScenario a =
       scenario::LoadScenario(kFull, testing_support::FastUnderSanitizers({}));
   const scenario::LoadedScenario b = scenario::LoadScenario(
-      kFull, testing_support::FastUnderSanitizers({testing_support::HalfStep()}));
+      kFull, testing_support::FastUnderSanitizers(testing_support::HalfStep()));
   std::unique_ptr<sim::VehicleSim> sa(RunFor(a, 20.0)), sb(RunFor(b, 20.0));
   const auto& ea = sa->ins().instrument_errors();
   const auto& eb = sb->ins().instrument_errors();
