@@ -33,6 +33,7 @@ add_executable(rocket6_unit_tests
   unit/test_envelope.cpp
   unit/test_daveml.cpp
   unit/test_mission.cpp
+  unit/test_mission_step.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE

@@ -209,9 +209,13 @@ const MapReader::Entry* MapReader::Misspelling(const std::string& key) const {
   return nullptr;
 }
 
-void MapReader::Fail(const std::string& key, const std::string& message) const {
+core::InputLocation MapReader::Where(const std::string& key) const {
   const Entry* e = Find(key);
-  throw core::InputError(ctx_.Locate(e != nullptr ? e->value : node_, Child(key)), message);
+  return ctx_.Locate(e != nullptr ? e->value : node_, Child(key));
+}
+
+void MapReader::Fail(const std::string& key, const std::string& message) const {
+  throw core::InputError(Where(key), message);
 }
 
 double MapReader::ToNumber(const YAML::Node& n, const std::string& key, const Range& range) const {

@@ -105,6 +105,8 @@ class MapReader {
   /// Rejects unknown keys. Call once every key of this mapping has been read.
   void Finish();
 
+  /// Where key stands (or this mapping, when the key is absent), for a refusal made later.
+  core::InputLocation Where(const std::string& key) const;
   /// Throws InputError located at key (or at this mapping when the key is absent).
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
   const std::string& path() const { return path_; }

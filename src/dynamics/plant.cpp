@@ -10,7 +10,7 @@ namespace rocket6::dynamics {
 env::AirState Atmosphere(const PlantParams& p, double alt_m) {
   switch (p.atmosphere) {
     case AtmosphereModel::kUs76:
-      if (p.us76_original_top) return env::Us76OriginalTop(alt_m);
+      if (p.us76_vacuum_above_84852_m) return env::Us76OriginalTop(alt_m);
       return p.us76_isothermal_top ? env::Us76IsothermalTop(alt_m) : env::Us76(alt_m);
     case AtmosphereModel::kTable:
       return env::WeatherAtmosphere(p.table_atmosphere, alt_m);
@@ -63,7 +63,7 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
       p.vehicle);
   SetRcsMoment(e, u.m_rcs_B_Nm);
   e.f_sp_B = e.loads.f_B_N / e.mass.mass_kg;
-  e.g_I = p.gravity_original_north_sign ? env::GravitationOriginalNorthSign(r_BI_I, p.earth)
+  e.g_I = p.gravity_j2_north_reversed ? env::GravitationOriginalNorthSign(r_BI_I, p.earth)
                                         : env::Gravitation(r_BI_I, p.earth);
   return e;
 }

@@ -23,9 +23,12 @@ struct PlantParams {
   frames::EarthParams earth;
   AtmosphereModel atmosphere = AtmosphereModel::kUs76;
   /// US76 as the original's atmosphere76: no air from 84.852 km (docs/deviations.md 3).
-  bool us76_original_top = false;
+  bool us76_vacuum_above_84852_m = false;
   /// Gravity's J2 north component with the original's sign (docs/deviations.md 37).
-  bool gravity_original_north_sign = false;
+  bool gravity_j2_north_reversed = false;
+  /// The original's air data one step old: the airspeed in alpha', Mach and dynamic pressure
+  /// lags by its change over the last step (docs/deviations.md 36; the simulation feeds the lag).
+  bool air_data_lag_one_step = false;
   /// US76's seven layers continued isothermally above 86 km (atmosphere.above_86km).
   bool us76_isothermal_top = false;
   env::WeatherAtmosphereParams table_atmosphere;

@@ -45,7 +45,7 @@ AccelAutopilotOutput AccelAutopilotStep(const AccelAutopilotParams& p,
   z = p.zeta_yaw;
   const double k3y = -wc * wc * pc / (d.dyb * d.dndr);
   const double k2y = (2 * z * wc + pc + d.dnr + d.dyb / v) / d.dndr;
-  const double k1_term = p.yaw_k1_with_dnb ? d.dnb : d.dyb;
+  const double k1_term = p.yaw_gain_dnb ? d.dnb : d.dyb;
   const double k1y =
       (-wc * wc - 2 * z * wc * pc + d.dnb + d.dnr * d.dyb / v - k2y * d.dndr * k1_term / v) /
           (d.dyb * d.dndr) -

@@ -20,7 +20,7 @@ struct AccelAutopilotParams {
   /// Nozzle command limit [delimx, drlimx].
   double delta_limit_rad = kDefaultDeltaLimitDeg * core::kDegToRad;
   /// The original's yaw gain k1 with dnb/V where the pitch law has dla/V (docs/deviations.md 9).
-  bool yaw_k1_with_dnb = false;
+  bool yaw_gain_dnb = false;
 };
 
 /// Integrator states of the two loops.

@@ -95,7 +95,7 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
   double big[4] = {0.0, 0.0, 0.0, 0.0};
   double t0 = 0.0;     // start of the stage segment, s from now
   double l_sum = 0.0;  // velocity capability of the segments so far
-  SeriesSums series;   // p.series_integrals: the original's sums
+  SeriesSums series;   // p.ltg_series_integrals: the original's sums
   for (int k = i; k < n; ++k) {
     const LtgStageParams& st = p.stages[k];
     const double stage_start = k == 0 ? 0.0 : p.stages[k - 1].burnout_epoch_s;
@@ -121,7 +121,7 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
       tb = std::min(-tau * std::expm1(-l / st.exhaust_velocity_mps), 0.999 * tau);
       l = -st.exhaust_velocity_mps * std::log1p(-tb / tau);
     }
-    if (p.series_integrals) {
+    if (p.ltg_series_integrals) {
       AddSeriesSegment(st.exhaust_velocity_mps, tau, tb, l, t0, t0 + tb, k == i, series);
       t0 += tb;
       l_sum += l;
@@ -140,7 +140,7 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
     if (last) break;
   }
   out.tgo = t0;
-  if (p.series_integrals) {
+  if (p.ltg_series_integrals) {
     out.l = series.l;
     out.j = series.j;
     out.h = series.h;
@@ -211,7 +211,9 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
   st.tgo = ti.tgo;
   out.tgo_s = ti.tgo;
 
-  if (!st.frozen && ti.tgo < p.freeze_tgo_s && st.cycles > p.settle_cycles) st.frozen = true;
+  // The original's cut-off recomputes the steering to the end: it freezes only below tgo 0.
+  const double freeze_tgo_s = p.ltg_cutoff_ten_steps ? 0.0 : p.freeze_tgo_s;
+  if (!st.frozen && ti.tgo < freeze_tgo_s && st.cycles > p.settle_cycles) st.frozen = true;
   if (!st.frozen && ti.tgo > 0.0 && ti.l > 0.0) {
     const double t_lam_rel = ti.j / ti.l;
     const Eigen::Vector3d lambda = st.v_go / vgo;
@@ -224,7 +226,7 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
     // Range to go: its radial and cross-range parts from the target; its down-range part so
     // that the thrust's range along lambda is S (down range is not a target).
     Eigen::Vector3d r_go = st.r_d - (r_I + v_I * ti.tgo + st.r_grav) - st.r_bias;
-    if (p.oblique_range_to_go) {
+    if (p.ltg_oblique_range_to_go) {
       const Eigen::Vector3d ud = st.r_d.normalized();
       r_go = ud * r_go.dot(ud) + st.u_y * r_go.dot(st.u_y);
     } else {

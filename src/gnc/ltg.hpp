@@ -44,10 +44,14 @@ struct LtgParams {
   /// added as if they were orthogonal, which they are not once the predicted cut-off point
   /// lies off the current trajectory plane (docs/deviations.md 35). rocket6 removes the
   /// down-range part by a projection instead.
-  bool oblique_range_to_go = false;
+  bool ltg_oblique_range_to_go = false;
   /// The original's thrust integrals: series in tb/tau with J's integer-division bug
   /// (docs/deviations.md 20), instead of the exact moments.
-  bool series_integrals = false;
+  bool ltg_series_integrals = false;
+  /// The original's cut-off (docs/deviations.md 22): at the guidance cycle where less than ten
+  /// integration steps are to go, with the steering recomputed to the end (no freeze: the
+  /// steering is not frozen, whatever freeze_tgo_s says), and no command after it.
+  bool ltg_cutoff_ten_steps = false;
 };
 
 /// Guidance memory between cycles.

@@ -43,7 +43,7 @@ RcsOutput RcsUpdate(const RcsParams& p, const Eigen::Vector3d& error_rad, RcsSta
   RcsOutput out;
   for (int i = 0; i < 3; ++i) {
     const int next =
-        p.trigger.original_previous_sample
+        p.trigger.rcs_original_trigger
             ? OriginalSchmittTrigger(error_rad[i], state.previous_error_rad[i], p.trigger)
             : SchmittTrigger(state.output[i], error_rad[i], p.trigger);
     state.previous_error_rad[i] = error_rad[i];

@@ -42,7 +42,7 @@ struct SchmittTriggerParams {
   double hysteresis_rad = kDefaultHysteresisDeg * core::kDegToRad;  ///< hy [rad]
   /// The original's rcs_schmitt instead of the latch (docs/deviations.md 10): see
   /// OriginalSchmittTrigger.
-  bool original_previous_sample = false;
+  bool rcs_original_trigger = false;
 };
 
 /// e_on = (dz + hy)/2 [rad].

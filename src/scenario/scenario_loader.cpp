@@ -20,6 +20,7 @@
 #include "gnc/orbit_plane.hpp"
 #include "scenario/daveml_vehicle.hpp"
 #include "scenario/table_files.hpp"
+#include "sim/mission.hpp"
 
 namespace rocket6::scenario {
 namespace {
@@ -239,28 +240,6 @@ void ReadRun(MapReader r, sim::RunParams& run) {
   r.Finish();
 }
 
-// The launch heading: initial.psi_deg as written, initial.launch_azimuth_deg, or the azimuth
-// computed for guidance.target.inclination_deg. Where they disagree the one given by --set
-// supersedes the file's; two given in the same place (both in the file, or both by --set) that
-// disagree are refused. The attitude commands whose heading repeats the written psi_deg were
-// derived from the launch heading, and follow it (shift_rad).
-struct Heading {
-  bool psi_given = false;
-  bool psi_from_set = false;
-  double written_psi_rad = 0.0;
-  std::optional<double> azimuth_rad;  ///< initial.launch_azimuth_deg
-  bool azimuth_from_set = false;
-  std::optional<double> epoch_days_j2000;  ///< initial.epoch_utc
-  double shift_rad = 0.0;                  ///< flown heading minus the written psi_deg
-  // Agreement of two headings (a reloaded effective configuration repeats them in text).
-  static bool Same(double a_rad, double b_rad) { return std::abs(a_rad - b_rad) < 1e-9; }
-  // The heading psi_rad of an attitude command, moved with the launch heading when it repeats
-  // the written one.
-  double Follow(double psi_rad) const {
-    return psi_given && Same(psi_rad, written_psi_rad) ? psi_rad + shift_rad : psi_rad;
-  }
-};
-
 // initial.epoch_utc: "YYYY-MM-DDTHH:MM:SS[.s]Z", as days from J2000 (UTC taken for UT1).
 double ReadEpoch(MapReader& r) {
   const std::string text = r.String("epoch_utc", "");
@@ -278,7 +257,9 @@ double ReadEpoch(MapReader& r) {
   return gnc::DaysFromJ2000(y, mo, d, h, mi, sec);
 }
 
-void ReadInitial(MapReader r, sim::InitialParams& ini, Heading& heading) {
+// The launch heading is read as written (psi_deg, launch_azimuth_deg, epoch_utc): the mission
+// step resolves it (sim/mission.hpp).
+void ReadInitial(MapReader r, sim::InitialParams& ini, sim::MissionRequest::Heading& heading) {
   // Declared first: lon_deg is no misspelling of a missing lat_deg.
   r.Known({"lat_deg", "lon_deg", "alt_m", "velocity_ned_mps", "psi_deg", "theta_deg", "phi_deg",
            "body_rates_degps", "body_rates_frame", "launch_azimuth_deg", "epoch_utc"});
@@ -289,25 +270,13 @@ void ReadInitial(MapReader r, sim::InitialParams& ini, Heading& heading) {
   ini.euler_BD.psi_rad =
       r.Number("psi_deg", sim::InitialParams::kDefaultEulerDeg, Between(-360, 360, "deg")) *
       kDegToRad;
-  heading.psi_given = r.Has("psi_deg");
+  if (r.Has("psi_deg")) heading.psi_rad = ini.euler_BD.psi_rad;
   heading.psi_from_set = r.FromOverride("psi_deg");
-  heading.written_psi_rad = ini.euler_BD.psi_rad;
   if (r.Has("launch_azimuth_deg")) {
-    const double az = r.Number("launch_azimuth_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
-    heading.azimuth_rad = az;
+    heading.azimuth_rad =
+        r.Number("launch_azimuth_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
     heading.azimuth_from_set = r.FromOverride("launch_azimuth_deg");
-    if (heading.psi_given && heading.psi_from_set == heading.azimuth_from_set &&
-        !Heading::Same(az, heading.written_psi_rad)) {
-      r.Fail("launch_azimuth_deg",
-             fmt::format("{:g} deg contradicts initial.psi_deg = {:g} deg given beside it (give "
-                         "one; --set initial.launch_azimuth_deg supersedes the file's psi_deg)",
-                         az / kDegToRad, heading.written_psi_rad / kDegToRad));
-    }
-    // A psi_deg given by --set supersedes an azimuth written in the file.
-    if (!(heading.psi_from_set && !heading.azimuth_from_set)) {
-      ini.euler_BD.psi_rad = az;
-      heading.shift_rad = az - heading.written_psi_rad;
-    }
+    heading.azimuth_at = r.Where("launch_azimuth_deg");
   }
   if (r.Has("epoch_utc")) heading.epoch_days_j2000 = ReadEpoch(r);
   ini.euler_BD.theta_rad =
@@ -339,7 +308,8 @@ vehicle::AeroTables ReadAeroConfig(const TableSet& t, const std::string& config)
   return a;
 }
 
-void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
+// The stages as written: the payload and thrust scales are the mission step's (sim/mission.hpp).
+void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files, sim::MissionRequest& req) {
   const TableSet& aero = files.Tables(r.ExistingFile("aero_deck"));
   slv.ref_area_m2 = r.RequiredNumber("ref_area_m2", Range{0.0, 1e3, true, false, "m^2"});
   slv.ref_length_m = r.RequiredNumber("ref_length_m", Range{0.0, 100.0, true, false, "m"});
@@ -372,8 +342,9 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
   // original").
   r.Known({"payload_mass_kg"});
   if (r.Has("payload_mass_kg")) {
-    slv.payload_mass_kg = r.Number("payload_mass_kg", 0.0, Between(0.0, 1e6, "kg"));
+    req.payload_mass_kg = r.Number("payload_mass_kg", 0.0, Between(0.0, 1e6, "kg"));
   }
+  const double payload_kg = req.payload_mass_kg;
   std::vector<MapReader> stages = r.MapList("stages");
   if (stages.empty()) r.Fail("stages", "expected a list of at least one stage");
   for (MapReader& st : stages) {
@@ -384,23 +355,20 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
               "rcs_roll_moment_max_nm", "rcs_pitch_yaw_moment_max_nm"});
     const std::string config = st.RequiredString("aero_config");
     p.aero = ReadAeroConfig(aero, config);
-    p.gross_mass_kg = st.RequiredNumber("gross_mass_kg", Range{0.0, 1e7, true, false, "kg"}) +
-                      slv.payload_mass_kg;
+    p.gross_mass_kg = st.RequiredNumber("gross_mass_kg", Range{0.0, 1e7, true, false, "kg"});
     p.fuel_mass_kg = st.RequiredNumber("fuel_mass_kg", Range{0.0, 1e7, true, false, "kg"});
-    if (p.fuel_mass_kg >= p.gross_mass_kg) {
+    if (p.fuel_mass_kg >= p.gross_mass_kg + payload_kg) {
       st.Fail("fuel_mass_kg", fmt::format("{} kg of fuel is not less than the gross mass {} kg",
-                                          p.fuel_mass_kg, p.gross_mass_kg));
+                                          p.fuel_mass_kg, p.gross_mass_kg + payload_kg));
     }
     p.isp_s = st.RequiredNumber("isp_s", Range{0.0, 1e4, true, false, "s"});
     p.fuel_flow_kgps = st.RequiredNumber("fuel_flow_kgps", Range{0.0, 1e6, true, false, "kg/s"});
-    // A trade or a dispersion of the motor's thrust: the flow scaled, the fuel and Isp kept,
-    // so the burn shortens as the thrust grows and the impulse stays.
+    // A trade or a dispersion of the motor's thrust (the mission step scales the flow).
     st.Known({"thrust_scale"});
     if (st.Has("thrust_scale")) {
       const double scale = st.Number("thrust_scale", 1.0, Range{0.1, 10.0, false, false, "-"});
-      p.fuel_flow_kgps *= scale;
-      slv.thrust_scales.resize(slv.stages.size() + 1, 1.0);
-      slv.thrust_scales.back() = scale;
+      req.thrust_scales.resize(slv.stages.size() + 1, 1.0);
+      req.thrust_scales.back() = scale;
     }
     p.nozzle_exit_area_m2 =
         st.Number("nozzle_exit_area_m2", p.nozzle_exit_area_m2, Between(0.0, 100.0, "m^2"));
@@ -435,13 +403,15 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files) {
     st.Finish();
     slv.stages.push_back(std::move(p));
   }
+  // Compared as flown, the payload in every stage.
   for (std::size_t i = 1; i < slv.stages.size(); ++i) {
     const auto& prev = slv.stages[i - 1];
-    if (slv.stages[i].gross_mass_kg > prev.gross_mass_kg - prev.fuel_mass_kg) {
+    const double gross_kg = slv.stages[i].gross_mass_kg + payload_kg;
+    const double prev_burnout_kg = prev.gross_mass_kg + payload_kg - prev.fuel_mass_kg;
+    if (gross_kg > prev_burnout_kg) {
       r.Fail("stages", fmt::format("stage {} gross mass {} kg exceeds stage {} burn-out mass {} kg "
                                    "(a stage carries the stages above it, not more)",
-                                   i + 1, slv.stages[i].gross_mass_kg, i,
-                                   prev.gross_mass_kg - prev.fuel_mass_kg));
+                                   i + 1, gross_kg, i, prev_burnout_kg));
     }
   }
 }
@@ -499,10 +469,11 @@ void ReadRigidBody(MapReader& r, dynamics::RigidBodyModel& p) {
   }
 }
 
-void ReadVehicle(MapReader r, dynamics::PlantParams& p, DataFiles& files) {
+void ReadVehicle(MapReader r, dynamics::PlantParams& p, DataFiles& files,
+                 sim::MissionRequest& req) {
   const std::string model = r.Choice("model", "rigid_body", {"rigid_body", "slv", "daveml"});
   if (model == "slv") {
-    ReadSlv(r, p.vehicle.emplace<dynamics::SlvModel>().params, files);
+    ReadSlv(r, p.vehicle.emplace<dynamics::SlvModel>().params, files, req);
   } else if (model == "daveml") {
     ReadDaveMlVehicle(r, p.vehicle.emplace<dynamics::DaveMlRocketModel>(), files);
   } else {
@@ -525,30 +496,17 @@ frames::Euler321 ToEuler(const Eigen::Vector3d& psi_theta_phi_deg) {
           psi_theta_phi_deg[2] * kDegToRad};
 }
 
-// compatibility: the profile, then each switch (sim/compatibility.hpp), into the parameters of
-// the modules they change.
-void ReadCompatibility(MapReader r, sim::Scenario& s) {
+// compatibility: the profile, then each switch as given (the mission step sets them into the
+// parameters of the modules they change).
+sim::CompatibilitySettings ReadCompatibility(MapReader r) {
   const std::string profile = r.Choice("profile", "none", {"none", "rocket6g"});
-  sim::Compatibility c = profile == "rocket6g" ? sim::OriginalProfile() : sim::Compatibility{};
-  for (const sim::CompatibilitySwitch& sw : sim::kCompatibilitySwitches) {
-    c.*sw.flag = r.Bool(std::string(sw.key), c.*sw.flag);
+  sim::CompatibilitySettings c =
+      profile == "rocket6g" ? sim::OriginalProfile() : sim::CompatibilitySettings{};
+  for (std::size_t i = 0; i < sim::kCompatibilitySwitches.size(); ++i) {
+    c[i] = r.Bool(std::string(sim::kCompatibilitySwitches[i].key), c[i]);
   }
   r.Finish();
-  s.compatibility = c;
-  s.control.autopilot.yaw_k1_with_dnb = c.yaw_gain_dnb;
-  s.guidance.ltg.oblique_range_to_go = c.ltg_oblique_range_to_go;
-  s.guidance.ltg.series_integrals = c.ltg_series_integrals;
-  s.guidance.original_cutoff = c.ltg_cutoff_ten_steps;
-  if (c.ltg_cutoff_ten_steps) s.guidance.ltg.freeze_tgo_s = 0.0;
-  s.plant.us76_original_top = c.us76_vacuum_above_84852_m;
-  s.plant.gravity_original_north_sign = c.gravity_j2_north_reversed;
-  s.control.rcs_trigger.original_previous_sample = c.rcs_original_trigger;
-  s.control.rcs_euler_angle_errors = c.rcs_euler_angle_errors;
-  if (auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle)) {
-    slv->params.original.derivatives_at_alpha = c.autopilot_derivatives_at_alpha;
-    slv->params.original.aero_roll_dangling_else = c.aero_roll_angle_dangling_else;
-    slv->params.original.pitch_damping_rate_in_deg = c.pitch_damping_rate_in_deg;
-  }
+  return c;
 }
 
 void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) {
@@ -593,21 +551,10 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
   r.Finish();
 }
 
-// A target radius below the semi-minor axis is below the Earth's surface everywhere: no
-// ascent reaches it, so it is refused before flight.
-void CheckTargetAboveSurface(const MapReader& t, const gnc::LtgTarget& target,
-                             const frames::EarthParams& earth) {
-  const double b_m = earth.semi_major_axis_m * (1.0 - earth.flattening);
-  if (target.radius_m < b_m) {
-    t.Fail("radius_m", fmt::format("{} m is below the Earth's surface (its smallest radius, the "
-                                   "semi-minor axis, is {:.1f} m): no ascent reaches it",
-                                   target.radius_m, b_m));
-  }
-}
-
 // Perigee and apogee altitudes (above the equatorial radius, as summary.json reports them)
 // and the insertion altitude (default: the perigee), instead of radius, speed and angle.
-void ReadApsidesTarget(MapReader& t, gnc::LtgParams& l, const frames::EarthParams& earth) {
+// The mission step converts them (sim/mission.hpp); the Earth's radius bounds them here.
+void ReadApsidesTarget(MapReader& t, sim::MissionRequest& req, const frames::EarthParams& earth) {
   for (const char* key : {"radius_m", "inertial_speed_mps", "flight_path_angle_deg"}) {
     if (t.Has(key)) {
       t.Fail(key,
@@ -629,67 +576,30 @@ void ReadApsidesTarget(MapReader& t, gnc::LtgParams& l, const frames::EarthParam
            fmt::format("{} m is not on the orbit: expected [{}, {}] m (perigee to apogee)", hi, hp,
                        ha));
   }
-  const gnc::ApsidesPoint pt = gnc::PointOnOrbit(a + hp, a + ha, a + hi, earth.gm_m3ps2);
-  l.target = {pt.radius_m, pt.speed_mps, pt.flight_path_angle_rad};
+  req.apsides = sim::MissionRequest::Apsides{hp, ha, hi};
 }
 
-// guidance.target.inclination_deg, direction, ascending_node_deg: the plane to be met, and
-// the launch azimuth it asks for over the rotating Earth (initial.psi_deg follows it).
-void ReadPlaneTarget(MapReader& t, gnc::LtgParams& l, sim::Scenario& s, Heading& heading) {
-  gnc::OrbitPlaneTarget plane;
+// guidance.target.inclination_deg, direction, ascending_node_deg: the plane to be met (the
+// mission step gives the launch azimuth it asks for).
+void ReadPlaneTarget(MapReader& t, sim::MissionRequest& req) {
+  sim::MissionRequest::Plane plane;
   plane.inclination_rad = t.Number("inclination_deg", 0.0, Between(0, 180, "deg")) * kDegToRad;
   plane.direction =
       t.Choice("direction", "northbound", {"northbound", "southbound"}) == "southbound"
           ? gnc::PlaneDirection::kSouthbound
           : gnc::PlaneDirection::kNorthbound;
-  const auto& earth = s.plant.earth;
-  const Eigen::Vector3d r_site_E =
-      frames::GeodeticToEcef({s.initial.lat_rad, s.initial.lon_rad, s.initial.alt_m}, earth);
-  const double lat_gc = std::asin(r_site_E.z() / r_site_E.norm());
-  if (!gnc::PlaneReachable(lat_gc, plane.inclination_rad)) {
-    t.Fail("inclination_deg",
-           fmt::format("{:g} deg is not reachable from the launch site: no plane of it passes "
-                       "over geocentric latitude {:.3f} deg (inclinations from {:.3f} to {:.3f} "
-                       "deg do)",
-                       plane.inclination_rad / kDegToRad, lat_gc / kDegToRad,
-                       std::abs(lat_gc) / kDegToRad, 180.0 - std::abs(lat_gc) / kDegToRad));
-  }
-  if (heading.epoch_days_j2000) {
-    plane.sidereal_angle_at_liftoff_rad = gnc::GreenwichMeanSiderealTime(*heading.epoch_days_j2000);
-  }
+  plane.from_set = t.FromOverride("inclination_deg");
+  plane.inclination_at = t.Where("inclination_deg");
+  plane.node_at = t.Where("ascending_node_deg");
   if (t.Has("ascending_node_deg")) {
-    if (!heading.epoch_days_j2000) {
-      t.Fail("ascending_node_deg", "needs initial.epoch_utc (the launch epoch places the node)");
-    }
-    // Right ascension of the node, less Greenwich's at lift-off: I is Earth-fixed at t = 0.
-    const double raan = t.Number("ascending_node_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
-    plane.node_right_ascension_rad = raan;
-    plane.normal_I = gnc::PlaneNormalFromNode(plane.inclination_rad,
-                                              raan - *plane.sidereal_angle_at_liftoff_rad);
+    plane.node_right_ascension_rad =
+        t.Number("ascending_node_deg", 0.0, Between(-360, 360, "deg")) * kDegToRad;
   }
-  if (heading.azimuth_rad) {
-    t.Fail("inclination_deg",
-           "initial.launch_azimuth_deg is given too: the inclination sets the launch azimuth "
-           "(give one of them)");
-  }
-  const double az =
-      gnc::LaunchAzimuthOverRotatingEarth(lat_gc, r_site_E.norm(), plane.inclination_rad,
-                                          plane.direction, l.target.speed_mps, earth.omega_radps);
-  // A psi_deg by --set beside an inclination in the file, or beside it by --set, is a second
-  // heading: refused unless it agrees (as in a reloaded effective configuration).
-  if (heading.psi_given && (heading.psi_from_set || !t.FromOverride("inclination_deg")) &&
-      !Heading::Same(az, heading.written_psi_rad)) {
-    t.Fail("inclination_deg",
-           fmt::format("asks for the launch azimuth {:.6f} deg, but initial.psi_deg = {:g} deg is "
-                       "given beside it (leave psi_deg out, or --set the inclination)",
-                       az / kDegToRad, heading.written_psi_rad / kDegToRad));
-  }
-  s.initial.euler_BD.psi_rad = az;
-  heading.shift_rad = az - heading.written_psi_rad;
-  l.plane = plane;
+  req.plane = plane;
 }
 
-void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading& heading) {
+void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s,
+                  sim::MissionRequest& req) {
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
              "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit",
@@ -705,7 +615,6 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading
                                    SecondsText(g.period), SecondsText(s.run.step)));
   }
   auto& l = g.ltg;
-  l.gm_m3ps2 = s.plant.earth.gm_m3ps2;
   {
     if (!r.Has("target")) r.Fail("target", "missing required key 'target'");
     MapReader t = r.Map("target");
@@ -713,7 +622,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading
              "apogee_altitude_m", "insertion_altitude_m", "inclination_deg", "direction",
              "ascending_node_deg"});
     if (t.Has("perigee_altitude_m") || t.Has("apogee_altitude_m")) {
-      ReadApsidesTarget(t, l, s.plant.earth);
+      ReadApsidesTarget(t, req, s.plant.earth);
     } else {
       l.target.radius_m = t.RequiredNumber("radius_m", Range{1e6, 1e9, false, false, "m"});
       l.target.speed_mps =
@@ -722,9 +631,9 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading
           t.RequiredNumber("flight_path_angle_deg", Range{-89.0, 89.0, false, false, "deg"}) *
           kDegToRad;
     }
-    CheckTargetAboveSurface(t, l.target, s.plant.earth);
+    req.target_at = t.Where("radius_m");
     if (t.Has("inclination_deg")) {
-      ReadPlaneTarget(t, l, s, heading);
+      ReadPlaneTarget(t, req);
     } else if (t.Has("direction") || t.Has("ascending_node_deg")) {
       t.Fail(t.Has("direction") ? "direction" : "ascending_node_deg",
              "needs guidance.target.inclination_deg (the plane it is of)");
@@ -749,28 +658,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading
     l.stages.push_back(p);
   }
   if (l.stages.empty()) r.Fail("stages", "expected a list of the guided stages, at least one");
-  // The payload and the thrust scales, given for the stack, change what guidance expects of
-  // its stages (the stack's last ones): the characteristic time m0 / flow, and with the flow
-  // scaled by k the burn fuel / flow, so each burn-out epoch moves by the burns' changes so
-  // far (a sequence staging on burn-out, `after_burnout_s`, follows them).
-  if (const auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle);
-      slv != nullptr && (slv->params.payload_mass_kg > 0.0 || !slv->params.thrust_scales.empty())) {
-    const auto& vp = slv->params;
-    if (l.stages.size() > vp.stages.size()) {
-      r.Fail("stages", fmt::format("{} guided stages, but the vehicle has {}", l.stages.size(),
-                                   vp.stages.size()));
-    }
-    double epoch_shift_s = 0.0;
-    for (std::size_t j = 0; j < l.stages.size(); ++j) {
-      const std::size_t k = vp.stages.size() - l.stages.size() + j;
-      const auto& v = vp.stages[k];
-      const double scale = k < vp.thrust_scales.size() ? vp.thrust_scales[k] : 1.0;
-      l.stages[j].characteristic_time_s =
-          l.stages[j].characteristic_time_s / scale + vp.payload_mass_kg / v.fuel_flow_kgps;
-      epoch_shift_s += v.fuel_mass_kg / v.fuel_flow_kgps * (1.0 - scale);
-      l.stages[j].burnout_epoch_s += epoch_shift_s;
-    }
-  }
+  req.guided_stages_at = r.Where("stages");
   l.ignition_delay_s = r.Number("ignition_delay_s", l.ignition_delay_s, Between(0, 100, "s"));
   l.min_accel_mps2 = r.Number("min_accel_mps2", l.min_accel_mps2, Between(0, 1000, "m/s^2"));
   l.turn_rate_limit_radps = r.Number("turn_rate_limit_radps", l.turn_rate_limit_radps,
@@ -785,7 +673,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, sim::Scenario& s, Heading
     x.flight_path_angle_deg = tol.Number("flight_path_angle_deg", x.flight_path_angle_deg,
                                          Range{0.0, 90.0, true, false, "deg"});
     tol.Known({"inclination_deg"});
-    if (l.plane) {
+    if (req.plane) {
       x.inclination_deg =
           tol.Number("inclination_deg", x.inclination_deg, Range{0.0, 180.0, true, false, "deg"});
     } else if (tol.Has("inclination_deg")) {
@@ -941,16 +829,6 @@ void ReadNavigation(MapReader r, sim::NavigationParams& n, const sim::RunParams&
   r.Finish();
 }
 
-// An attitude command whose heading repeats the written launch heading follows the flown one;
-// returns that heading (deg), which the effective configuration is to show.
-std::optional<double> FollowHeading(const Heading& heading, sim::EventAction& a) {
-  if (!a.attitude_cmd) return std::nullopt;
-  const double psi = heading.Follow(a.attitude_cmd->psi_rad);
-  if (psi == a.attitude_cmd->psi_rad) return std::nullopt;
-  a.attitude_cmd->psi_rad = psi;
-  return psi / kDegToRad;
-}
-
 // What an event (or the initial flight mode) sets; `stages` for validating stage numbers.
 sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
   sim::EventAction a;
@@ -1002,12 +880,10 @@ sim::EventAction ReadAction(MapReader& r, int stages, bool in_event) {
   return a;
 }
 
-// Returns the events whose attitude command moved with the launch heading, with its heading.
-std::vector<std::pair<std::size_t, double>> ReadSequence(MapReader& top, sim::Scenario& s,
-                                                         const Heading& heading) {
-  std::vector<std::pair<std::size_t, double>> moved;
+// The events as written (their attitude commands follow the launch heading in the mission step).
+void ReadSequence(MapReader& top, sim::Scenario& s, const sim::EventAction& flight) {
   const int stages = dynamics::StageCount(s.plant.vehicle);
-  int last_stage = s.initial_mode.engine_on ? s.initial_mode.stage + 1 : 0;
+  int last_stage = flight.ignite_stage.value_or(0);
   for (MapReader& ev : top.MapList("sequence")) {
     sim::EventSpec spec;
     ev.Known({"name", "when", "set"});
@@ -1053,9 +929,6 @@ std::vector<std::pair<std::size_t, double>> ReadSequence(MapReader& top, sim::Sc
     MapReader set = ev.Map("set");
     spec.action = ReadAction(set, stages, true);
     set.Finish();
-    if (const auto psi_deg = FollowHeading(heading, spec.action)) {
-      moved.emplace_back(s.sequence.size(), *psi_deg);
-    }
     if ((spec.action.start_guidance ||
          spec.action.control == sim::FlightControl::kRcsThrustDirection) &&
         !s.guidance.configured) {
@@ -1074,68 +947,71 @@ std::vector<std::pair<std::size_t, double>> ReadSequence(MapReader& top, sim::Sc
     ev.Finish();
     s.sequence.push_back(std::move(spec));
   }
-  return moved;
 }
 
-// The flight envelope the run is checked against (sim/envelope.hpp). The alpha and load
-// limits default to the vehicle's (the deck's alplimx and alimitx); the others are not in the
-// deck: docs/scenarios.md says where their defaults come from.
-void ReadEnvelope(MapReader r, sim::Scenario& s) {
-  sim::EnvelopeLimits& e = s.envelope;
-  const auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle);
-  // The SLV is checked against every limit by default; a model without stages (the rigid
-  // bodies of the NESC check cases, a tumbling brick among them) only against the limits given.
+// The flight envelope the run is checked against (sim/envelope.hpp). A limit not given is
+// left to the mission step: the SLV's defaults are its own (the deck's alplimx and alimitx) and
+// docs/scenarios.md's; a model without stages is checked only against the limits given.
+void ReadEnvelope(MapReader r, sim::EnvelopeLimits& e, sim::MissionRequest::Envelope& given) {
   r.Known({"alpha_limit_deg", "qbar_alpha_limit_kpa_deg", "load_limit_g", "body_rate_limit_degps"});
-  const auto limit = [&](const char* key, double slv_default, const Range& range) {
+  const auto limit = [&](const char* key, const Range& range) {
     std::optional<double> v;
-    if (slv != nullptr || r.Has(key)) v = r.Number(key, slv_default, range);
+    if (r.Has(key)) v = r.Number(key, 0.0, range);
     return v;
   };
-  const double alpha_default = slv != nullptr ? slv->params.alpha_limit_rad * core::kRadToDeg : 0;
-  if (const auto v = limit("alpha_limit_deg", alpha_default, Range{0.0, 180.0, true, false, "deg"}))
-    e.alpha_total_max_rad = *v * kDegToRad;
+  if (const auto v = limit("alpha_limit_deg", Range{0.0, 180.0, true, false, "deg"})) {
+    given.alpha_total_max_rad = *v * kDegToRad;
+  }
   e.alpha_qbar_threshold_pa =
       r.Number("alpha_limit_min_qbar_pa", e.alpha_qbar_threshold_pa, Between(0.0, 1e9, "Pa"));
-  if (const auto v =
-          limit("qbar_alpha_limit_kpa_deg", 1000.0, Range{0.0, 1e9, true, false, "kPa deg"}))
-    e.qbar_alpha_max_parad = *v * 1e3 * kDegToRad;
-  const double load_default = slv != nullptr ? slv->params.load_limit_g : 0.0;
-  e.load_factor_max_g = limit("load_limit_g", load_default, Range{0.0, 1e4, true, false, "g"});
-  if (const auto v = limit("body_rate_limit_degps", 30.0, Range{0.0, 1e6, true, false, "deg/s"}))
-    e.body_rate_max_radps = *v * kDegToRad;
+  if (const auto v = limit("qbar_alpha_limit_kpa_deg", Range{0.0, 1e9, true, false, "kPa deg"})) {
+    given.qbar_alpha_max_parad = *v * 1e3 * kDegToRad;
+  }
+  given.load_factor_max_g = limit("load_limit_g", Range{0.0, 1e4, true, false, "g"});
+  if (const auto v = limit("body_rate_limit_degps", Range{0.0, 1e6, true, false, "deg/s"})) {
+    given.body_rate_max_radps = *v * kDegToRad;
+  }
   e.table_qbar_threshold_pa =
       r.Number("table_range_min_qbar_pa", e.table_qbar_threshold_pa, Between(0.0, 1e9, "Pa"));
   r.Finish();
-  if (slv != nullptr) {
-    for (const auto& st : slv->params.stages) {
-      const auto& alpha = st.aero.cn0.x2();
-      const auto& mach = st.aero.cn0.x1();
-      e.aero_range_by_stage.push_back(
-          {alpha.front() * kDegToRad, alpha.back() * kDegToRad, mach.front(), mach.back()});
-    }
-  }
 }
 
-std::optional<double> ReadFlight(MapReader r, sim::Scenario& s, const Heading& heading) {
-  sim::FlightMode& m = s.initial_mode;
-  m.rcs_trigger = s.control.rcs_trigger;
-  m.rcs_lead_time_s = s.control.rcs_lead_time_s;
-  // Hold the initial attitude unless told otherwise.
-  m.attitude_cmd = s.initial.euler_BD;
+// What the flight section sets at t = 0 (the mission step makes the initial mode of it).
+sim::EventAction ReadFlight(MapReader r, const sim::Scenario& s) {
   // Only the SLV has stages, nozzle and RCS (vehicle.model: slv).
   const int stages = dynamics::StageCount(s.plant.vehicle);
   sim::EventAction a = ReadAction(r, stages, false);
   r.Finish();
-  const std::optional<double> moved_psi_deg = FollowHeading(heading, a);
   if (a.ignite_stage && stages == 0) {
     r.Fail("ignite_stage", "needs a vehicle with stages (vehicle.model: slv or daveml)");
   }
-  sim::ApplyToMode(a, s.plant.vehicle, m);
-  if (m.control != sim::FlightControl::kNone &&
+  if (a.control && *a.control != sim::FlightControl::kNone &&
       !std::holds_alternative<dynamics::SlvModel>(s.plant.vehicle)) {
     r.Fail("control", "flight control needs vehicle.model: slv");
   }
-  return moved_psi_deg;
+  return a;
+}
+
+// Writes a value the mission step set into the effective scenario, at its dotted key
+// ("sequence[2].set.attitude_cmd_deg[0]").
+void SetEffective(YAML::Node root, const std::string& key, double value) {
+  YAML::Node node = root;
+  std::size_t pos = 0;
+  while (pos < key.size()) {
+    const std::size_t end = key.find_first_of(".[", pos);
+    const std::string name = key.substr(pos, end - pos);
+    if (!name.empty()) node.reset(node[name]);
+    if (end == std::string::npos) break;
+    if (key[end] == '[') {
+      const std::size_t close = key.find(']', end);
+      node.reset(node[std::stoul(key.substr(end + 1, close - end - 1))]);
+      pos = close + 1;
+      if (pos < key.size() && key[pos] == '.') ++pos;
+    } else {
+      pos = end + 1;
+    }
+  }
+  node = value;
 }
 
 // Reads the whole scenario from its tree: the one schema, for a template's load and for each
@@ -1175,26 +1051,23 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
     s.run.seed = *run_seed;
     out.effective["simulation"]["seed"] = *run_seed;
   }
-  Heading heading;
-  ReadInitial(top.RequiredMap("initial"), s.initial, heading);
-  ReadVehicle(top.RequiredMap("vehicle"), s.plant, files);
+  // Each section is read on its own; what one gives another is the mission step's.
+  sim::MissionRequest request;
+  ReadInitial(top.RequiredMap("initial"), s.initial, request.heading);
+  ReadVehicle(top.RequiredMap("vehicle"), s.plant, files, request);
   ReadTurbulence(top.Map("turbulence"), s.turbulence, s.run);
   ReadControl(top.Map("control"), s.control, s.run);
-  ReadGuidance(top.Map("guidance"), s.guidance, s, heading);
-  if (s.initial.euler_BD.psi_rad != heading.written_psi_rad) {
-    out.effective["initial"]["psi_deg"] = s.initial.euler_BD.psi_rad / kDegToRad;
-  }
-  ReadCompatibility(top.Map("compatibility"), s);
+  ReadGuidance(top.Map("guidance"), s.guidance, s, request);
+  request.compatibility = ReadCompatibility(top.Map("compatibility"));
   ReadNavigation(top.Map("navigation"), s.navigation, s.run);
-  ReadEnvelope(top.Map("envelope"), s);
-  // Attitude commands moved with the launch heading are shown as flown.
-  if (const auto psi_deg = ReadFlight(top.Map("flight"), s, heading)) {
-    out.effective["flight"]["attitude_cmd_deg"][0] = *psi_deg;
-  }
-  for (const auto& [index, psi_deg] : ReadSequence(top, s, heading)) {
-    out.effective["sequence"][index]["set"]["attitude_cmd_deg"][0] = psi_deg;
-  }
+  ReadEnvelope(top.Map("envelope"), s.envelope, request.envelope);
+  request.flight = ReadFlight(top.Map("flight"), s);
+  ReadSequence(top, s, request.flight);
   top.Finish();
+  sim::Mission mission = sim::ResolveMission(request, std::move(s));
+  out.scenario = std::move(mission.scenario);
+  // The effective scenario shows what the mission step set, as flown.
+  for (const sim::MissionChange& c : mission.changes) SetEffective(out.effective, c.key, c.value);
   out.known_keys = std::move(ctx.known_keys);
   return out;
 }

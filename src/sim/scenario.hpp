@@ -18,7 +18,6 @@
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "gnc/star_tracker.hpp"
-#include "sim/compatibility.hpp"
 #include "sim/envelope.hpp"
 #include "sim/sequencer.hpp"
 
@@ -78,10 +77,6 @@ struct GuidanceParams {
   /// The attitude control's limit on the thrust direction's angle from the air-relative
   /// velocity (guidance.aero_steering_limit).
   gnc::AeroSteeringLimit aero_limit;
-  /// The original's cut-off: at the guidance cycle where less than ten integration steps are
-  /// to go, with the steering recomputed to the end, and no command after it (the RCS damps
-  /// the rates; docs/deviations.md 22).
-  bool original_cutoff = false;
   /// A cut-off farther from the target than this has not reached it (guidance.tolerance):
   /// LTG may cut off at the end of its fuel with the target still far away.
   struct Tolerance {
@@ -130,9 +125,8 @@ struct Scenario {
   NavigationParams navigation;
   TurbulenceParams turbulence;
   EnvelopeLimits envelope;  ///< what the run is checked against (sim/envelope.hpp)
-  /// The original's behaviours restored (sim/compatibility.hpp); each is also in the parameters
-  /// of the module it changes.
-  Compatibility compatibility;
+  /// Said before the flight (the mission step's feasibility estimate, sim/mission.hpp).
+  std::vector<std::string> preflight_warnings;
   FlightMode initial_mode;          ///< mode at t = 0
   std::vector<EventSpec> sequence;  ///< events, tested strictly in order
 };

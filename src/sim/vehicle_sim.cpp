@@ -14,7 +14,6 @@
 #include "dynamics/plant.hpp"
 #include "gnc/attitude_control.hpp"
 #include "gnc/kepler.hpp"
-#include "sim/feasibility.hpp"
 
 namespace rocket6::sim {
 namespace {
@@ -48,10 +47,8 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
       guidance_rate_{scenario.guidance.period, core::SimTime{0}},
       envelope_(scenario.envelope),
       ins_(scenario.navigation.ins, scenario.plant.earth, scenario.run.seed) {
-  // A target the stack is not estimated to reach is said before the flight.
-  if (std::string w = FeasibilityWarning(EstimateFeasibility(scenario)); !w.empty()) {
-    warnings_.push_back(std::move(w));
-  }
+  // What the mission step found before the flight (a target the stack may not reach).
+  warnings_ = scenario.preflight_warnings;
   if (scenario.navigation.gps.enabled) {
     gnc::GpsParams gps = scenario.navigation.gps;
     gps.earth_radius_m = scenario.plant.earth.semi_major_axis_m;
@@ -307,7 +304,7 @@ void VehicleSim::RunGuidance() {
   // Cut-off before the next cycle: schedule it at its exact instant; the step that contains
   // it is split there.
   const bool burning = mode_.engine_on && !mode_.burned_out;
-  if (scenario_.guidance.original_cutoff) {
+  if (scenario_.guidance.ltg.ltg_cutoff_ten_steps) {
     // The original's rule: cut-off at this cycle once less than ten integration steps are to
     // go (docs/deviations.md 22).
     if (burning && out.tgo_s < 10.0 * scenario_.run.step.Seconds()) {
@@ -384,7 +381,7 @@ void VehicleSim::RunTasks() {
   // angles of the gust models, which are added when a gust is due.
   task_eval_ = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, task_inputs_,
                                   dynamics::EvalPurpose::kDerivatives);
-  if (scenario_.compatibility.air_data_lag_one_step) {
+  if (scenario_.plant.air_data_lag_one_step) {
     // The change of the airspeed over the last step: what the original's air data lag by.
     const double v = task_eval_.air_data.v_BA_B.norm();
     if (previous_airspeed_mps_) airspeed_lag_mps_ = v - *previous_airspeed_mps_;
@@ -472,7 +469,7 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
     // are the truth, as for the autopilot).
     in.u_B = nav_.T_BI * gnc::SteeringLaw(*steering_, (time_ - guidance_start_).Seconds());
     // The original zeroes guidance's command after cut-off (mguide 0): the RCS damps the rates.
-    if (mode_.beco && scenario_.guidance.original_cutoff) in.u_B.setZero();
+    if (mode_.beco && scenario_.guidance.ltg.ltg_cutoff_ten_steps) in.u_B.setZero();
     const gnc::AeroSteeringLimit& limit = scenario_.guidance.aero_limit;
     if (limit.enabled) {
       in.u_B = gnc::LimitAngleToward(in.u_B, e.air_data.v_BA_B,

@@ -207,7 +207,7 @@ class VehicleSim {
   std::vector<RcsStageTally> rcs_tally_;
   ControlOutputs control_;
   bool have_derivatives_ = false;
-  /// The original's lagging air data (Compatibility::air_data_lag_one_step).
+  /// The original's lagging air data (PlantParams::air_data_lag_one_step).
   std::optional<double> previous_airspeed_mps_;
   double airspeed_lag_mps_ = 0.0;  ///< control_.derivatives holds a computed set
   std::optional<env::DrydenGust> dryden_;

@@ -41,7 +41,7 @@ SlvAeroCoefficients SlvAero(const AeroTables& t, const AirData& air, const Eigen
   const double alpha_deg = c.alpha_total_rad * core::kRadToDeg;
   const double mach = air.mach;
   double sphi = air.sin_phi_aero, cphi = air.cos_phi_aero;
-  if (original.aero_roll_dangling_else && air.v_BA_B.z() < 0.0) {
+  if (original.aero_roll_angle_dangling_else && air.v_BA_B.z() < 0.0) {
     // The original's phi' = 180 deg for every w < 0 (docs/deviations.md 5).
     sphi = 0.0;
     cphi = -1.0;
@@ -105,7 +105,7 @@ AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const Stage
   const double mach = air.mach;
   const double speed = air.airspeed_mps;
   const double alpha_limit_deg = slv.alpha_limit_rad * kRadToDeg;
-  const bool original = slv.original.derivatives_at_alpha;
+  const bool original = slv.original.autopilot_derivatives_at_alpha;
   const double alpha_deg =
       original ? alpha_total_deg : std::min(alpha_total_deg, alpha_limit_deg - 3.0);
   const double hi = alpha_deg + 3.0;

@@ -59,24 +59,21 @@ struct SlvOriginalWays {
   /// Deviation 5: the aerodynamic roll angle forced to 180 deg whenever the body z component
   /// of the air-relative velocity is negative (alpha < 0), whatever the sideslip: the side
   /// force and yaw moment of a sideslip vanish there (MODELS.md 12 item 1).
-  bool aero_roll_dangling_else = false;
+  bool aero_roll_angle_dangling_else = false;
   /// Deviation 6: the pitch damping clmq (per rad of q d / 2V) multiplied by the rate in deg/s.
   bool pitch_damping_rate_in_deg = false;
   /// Deviation 8: the autopilot's slopes cla, cma taken by +-3 deg about the current total
   /// alpha (the lower point not below 0), each kept at its previous value while the window
   /// reaches the alpha limit: cla while alpha + 3 >= alplimx, cma while alpha >= alplimx (the
   /// original's two tests differ), cma then formed with the cla in use.
-  bool derivatives_at_alpha = false;
+  bool autopilot_derivatives_at_alpha = false;
 };
 
 /// The Small Launch Vehicle: stages (index 0 = first stage) and shared geometry.
 struct SlvParams {
+  /// The stages as flown: the payload (vehicle.payload_mass_kg) in every gross mass and each
+  /// thrust scale in its flow, both put there by the mission step (sim/mission.hpp).
   std::vector<StageParams> stages;
-  /// Payload on top of the stack (vehicle.payload_mass_kg), already in every stage's gross mass.
-  double payload_mass_kg = 0.0;
-  /// Each stage's thrust (flow) scale (vehicle.stages[].thrust_scale), already in its flow; empty
-  /// when none is given, else one per stage up to the last scaled one.
-  std::vector<double> thrust_scales;
   double ref_area_m2 = 0.0;
   double ref_length_m = 0.0;      ///< reference diameter
   double nozzle_station_m = 0.0;  ///< first-stage nozzle gimbal from the nose (parm)
@@ -135,8 +132,8 @@ Loads NozzleLoads(double thrust_n, double eta_rad, double zeta_rad, double nozzl
 /// the aero tables of `stage` by differences of +-3 deg about the total angle of attack
 /// alpha_total_deg (one-sided below 3 deg, at most 3 deg below the alpha limit), at the Mach
 /// number and dynamic pressure of `air`. dmde is per nozzle command (the TVC gain included).
-/// With slv.original.derivatives_at_alpha the window follows the original instead (no clamp;
-/// cla and cma kept from `held`, the previous derivatives, where SlvOriginalWays says).
+/// With slv.original.autopilot_derivatives_at_alpha the window follows the original instead (no
+/// clamp; cla and cma kept from `held`, the previous derivatives, where SlvOriginalWays says).
 AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const StageParams& stage,
                                                const MassProperties& mass, const AirData& air,
                                                double thrust_n, double alpha_total_deg,

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "core/constants.hpp"
 #include "dynamics/slv_model.hpp"
@@ -12,6 +14,7 @@
 #include "gnc/ltg.hpp"
 #include "gnc/rcs.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "sim/compatibility.hpp"
 #include "vehicle/air_data.hpp"
 #include "vehicle/slv.hpp"
 
@@ -107,7 +110,7 @@ TEST(Compatibility, SeriesThrustIntegralsDropTwoThirdsInJ) {
   p.stages = {{3000.0, 100.0, 50.0}};          // tau 100 s, tb 50 s: x = 0.5
   const double vgo = -3000.0 * std::log(0.5);  // what the stage gives: tb = 50 s
   const gnc::ThrustIntegrals exact = gnc::ComputeThrustIntegrals(p, 0.0, 0.0, vgo);
-  p.series_integrals = true;
+  p.ltg_series_integrals = true;
   const gnc::ThrustIntegrals series = gnc::ComputeThrustIntegrals(p, 0.0, 0.0, vgo);
   EXPECT_EQ(series.tgo, exact.tgo);
   EXPECT_NEAR(series.l, exact.l, 1e-9 * exact.l);
@@ -127,7 +130,7 @@ TEST(Compatibility, SeriesThrustIntegralsDropTwoThirdsInJ) {
 TEST(Compatibility, SlopesAreKeptNearTheAlphaLimit) {
   const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
   vehicle::SlvParams slv = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params;
-  slv.original.derivatives_at_alpha = true;
+  slv.original.autopilot_derivatives_at_alpha = true;
   const auto& stage = slv.stages[0];
   const auto mass = vehicle::StageMassProperties(stage, 0.0);
   vehicle::AirData air;
@@ -155,32 +158,64 @@ TEST(Compatibility, SlopesAreKeptNearTheAlphaLimit) {
   EXPECT_EQ(beyond.cla_per_deg, 1.0);
   EXPECT_EQ(beyond.cma_per_deg, -1.0);
   // rocket6's own way clamps the window 3 deg below the limit instead.
-  slv.original.derivatives_at_alpha = false;
+  slv.original.autopilot_derivatives_at_alpha = false;
   const auto own = vehicle::ComputeAirframeDerivatives(slv, stage, mass, air, 1.4e6, 21.0, &held);
   EXPECT_NEAR(own.cla_per_deg, window(14.0, 20.0), 1e-12);
 }
 
+// Each switch's flag, read from the module parameters it sets, by the switch's own key: the key
+// is the flag's name, nothing renamed on the way.
+std::map<std::string, bool> Flags(const sim::Scenario& s) {
+  const auto& slv = std::get<dynamics::SlvModel>(s.plant.vehicle).params.original;
+  return {
+      {"autopilot_derivatives_at_alpha", slv.autopilot_derivatives_at_alpha},
+      {"aero_roll_angle_dangling_else", slv.aero_roll_angle_dangling_else},
+      {"pitch_damping_rate_in_deg", slv.pitch_damping_rate_in_deg},
+      {"yaw_gain_dnb", s.control.autopilot.yaw_gain_dnb},
+      {"rcs_original_trigger", s.control.rcs_trigger.rcs_original_trigger},
+      {"rcs_euler_angle_errors", s.control.rcs_euler_angle_errors},
+      {"air_data_lag_one_step", s.plant.air_data_lag_one_step},
+      {"us76_vacuum_above_84852_m", s.plant.us76_vacuum_above_84852_m},
+      {"gravity_j2_north_reversed", s.plant.gravity_j2_north_reversed},
+      {"ltg_series_integrals", s.guidance.ltg.ltg_series_integrals},
+      {"ltg_cutoff_ten_steps", s.guidance.ltg.ltg_cutoff_ten_steps},
+      {"ltg_oblique_range_to_go", s.guidance.ltg.ltg_oblique_range_to_go},
+  };
+}
+
 // compatibility.profile rocket6g turns every switch on, a switch set alone overrides it, and
-// the switches reach the modules' parameters.
+// the switches reach the modules' parameters, each to the flag of its own name.
 TEST(Compatibility, ProfileTurnsEverySwitchOnAndASwitchOverridesIt) {
   const scenario::LoadedScenario own = scenario::LoadScenario(kBallistic, {});
-  EXPECT_EQ(own.scenario.compatibility, sim::Compatibility{});
   const scenario::LoadedScenario all =
       scenario::LoadScenario(kBallistic, {"compatibility.profile=rocket6g"});
-  EXPECT_EQ(all.scenario.compatibility, sim::OriginalProfile());
+  const auto own_flags = Flags(own.scenario);
+  const auto all_flags = Flags(all.scenario);
+  ASSERT_EQ(all_flags.size(), sim::kCompatibilitySwitches.size());
   for (const sim::CompatibilitySwitch& sw : sim::kCompatibilitySwitches) {
-    EXPECT_TRUE(all.scenario.compatibility.*sw.flag) << sw.key;
+    const std::string key(sw.key);
+    ASSERT_EQ(all_flags.count(key), 1u) << key;
+    EXPECT_FALSE(own_flags.at(key)) << key;
+    EXPECT_TRUE(all_flags.at(key)) << key;
+    EXPECT_TRUE(all.effective["compatibility"][key].as<bool>()) << key;
   }
-  const auto& slv = std::get<dynamics::SlvModel>(all.scenario.plant.vehicle).params;
-  EXPECT_TRUE(slv.original.derivatives_at_alpha);
-  EXPECT_TRUE(slv.original.aero_roll_dangling_else);
-  EXPECT_TRUE(all.scenario.control.rcs_trigger.original_previous_sample);
-  EXPECT_TRUE(all.scenario.plant.us76_original_top);
+  EXPECT_TRUE(all.scenario.initial_mode.rcs_trigger.rcs_original_trigger);
   const scenario::LoadedScenario but_one = scenario::LoadScenario(
       kBallistic, {"compatibility.profile=rocket6g", "compatibility.rcs_original_trigger=false"});
-  EXPECT_FALSE(but_one.scenario.compatibility.rcs_original_trigger);
-  EXPECT_FALSE(but_one.scenario.control.rcs_trigger.original_previous_sample);
-  EXPECT_TRUE(but_one.scenario.compatibility.ltg_oblique_range_to_go);
+  EXPECT_FALSE(but_one.scenario.control.rcs_trigger.rcs_original_trigger);
+  EXPECT_FALSE(but_one.scenario.initial_mode.rcs_trigger.rcs_original_trigger);
+  EXPECT_TRUE(but_one.scenario.guidance.ltg.ltg_oblique_range_to_go);
+}
+
+// A switch writes nothing over a value read: with the profile, guidance.freeze_tgo_s stays as
+// given, in the parameters and in the effective scenario, and the original's cut-off
+// (ltg_cutoff_ten_steps) is what does without the freeze.
+TEST(Compatibility, ProfileLeavesFreezeTgoAsRead) {
+  const scenario::LoadedScenario s = scenario::LoadScenario(
+      ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {"compatibility.profile=rocket6g"});
+  EXPECT_EQ(s.scenario.guidance.ltg.freeze_tgo_s, 2.0);
+  EXPECT_EQ(s.effective["guidance"]["freeze_tgo_s"].as<double>(), 2.0);
+  EXPECT_TRUE(s.scenario.guidance.ltg.ltg_cutoff_ten_steps);
 }
 
 }  // namespace
