@@ -125,6 +125,8 @@ add_library(rocket6_scenario src/scenario/scenario_loader.cpp src/scenario/dispe
                              src/scenario/data_files.cpp src/scenario/daveml_vehicle.cpp
                              src/scenario/table_files.cpp)
 target_link_libraries(rocket6_scenario PUBLIC rocket6_sim rocket6_config Threads::Threads)
+# rocket6's own data/, the last directory of the data search path (docs/scenarios.md).
+target_compile_definitions(rocket6_scenario PRIVATE ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 add_library(rocket6_cadac src/cadac/cadac_deck.cpp src/cadac/cadac_tables.cpp
                           src/cadac/deck_convert.cpp)

@@ -15,10 +15,10 @@ earth:
   rotating: true
 atmosphere:                 # matmo 2: the weather deck's density, pressure, temperature
   model: table
-  file: ../data/slv/weather_wallops.yaml
+  file: slv/weather_wallops.yaml
 wind:                       # mwind 2: the deck's speed and direction, lagged by twind
   model: weather_deck
-  file: ../data/slv/weather_wallops.yaml
+  file: slv/weather_wallops.yaml
   smoothing_time_s: 1.0
 turbulence:                 # mturb 1: the original's Dryden gust
   model: dryden
@@ -46,7 +46,7 @@ initial:                    # deck: lonx, latx, alt, dvbe, psibdx, thtbdx, phibd
 
 vehicle:
   model: slv
-  aero_deck: ../data/slv/aero_deck.yaml
+  aero_deck: slv/aero_deck.yaml
   ref_area_m2: 3.243        # refa
   ref_length_m: 2.032       # refd
   nozzle_station_m: 16.84   # parm, nozzle gimbal from the nose

@@ -26,11 +26,11 @@ earth:
   rotating: true
 atmosphere:                 # matmo 2: the weather deck's density, pressure, temperature
   model: table
-  file: ../data/slv/weather_wallops.yaml
+  file: slv/weather_wallops.yaml
   density_scale: {gauss: {mean: 1.0, sigma: 0.02}}
 wind:                       # mwind 2: the deck's speed and direction, lagged by twind
   model: weather_deck
-  file: ../data/slv/weather_wallops.yaml
+  file: slv/weather_wallops.yaml
   smoothing_time_s: 1.0
   speed_scale: {gauss: {mean: 1.0, sigma: 0.25}}
 turbulence:                 # mturb 1: the original's Dryden gust
@@ -59,7 +59,7 @@ initial:                    # deck: lonx, latx, alt, dvbe, psibdx, thtbdx, phibd
 
 vehicle:
   model: slv
-  aero_deck: ../data/slv/aero_deck.yaml
+  aero_deck: slv/aero_deck.yaml
   ref_area_m2: 3.243        # refa
   ref_length_m: 2.032       # refd
   nozzle_station_m: 16.84   # parm, nozzle gimbal from the nose

@@ -35,7 +35,7 @@ initial:                    # deck: lonx, latx, alt, dvbe, psibdx, thtbdx, phibd
 
 vehicle:
   model: slv
-  aero_deck: ../data/slv/aero_deck.yaml
+  aero_deck: slv/aero_deck.yaml
   ref_area_m2: 3.243        # refa
   ref_length_m: 2.032       # refd
   nozzle_station_m: 16.84   # parm, nozzle gimbal from the nose

@@ -175,6 +175,19 @@ add_test(NAME cli_run_failure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_failure.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
 
+# The effective scenario is the flown scenario (issue 27): every shipped scenario and deck
+# reloaded from its scenario_effective.yaml elsewhere flies the same bytes; a copied scenario
+# finds its data along the data path. One of each kind under the sanitizers.
+add_test(NAME cli_effective_roundtrip
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/effective_roundtrip.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_effective_roundtrip PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+if(ROCKET6_SANITIZE)
+  set_tests_properties(cli_effective_roundtrip PROPERTIES ENVIRONMENT
+    "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR};ROCKET6_SANITIZED=1")
+endif()
+
 # A CADAC deck flown as the original (the compatibility profile): against the original's own
 # time history of the ideal deck (../shared/reference/rocket6g/original_ideal_plot1.csv).
 add_test(NAME cadac_profile

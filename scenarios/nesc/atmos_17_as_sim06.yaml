@@ -33,9 +33,9 @@ initial:
   body_rates_frame: earth
 vehicle:
   model: daveml
-  aero_file: ../../data/nesc/two_stage/twostage_aero.dml
-  propulsion_file: ../../data/nesc/two_stage/twostage_prop.dml
-  inertia_file: ../../data/nesc/two_stage/twostage_inertia.dml
+  aero_file: nesc/two_stage/twostage_aero.dml
+  propulsion_file: nesc/two_stage/twostage_prop.dml
+  inertia_file: nesc/two_stage/twostage_inertia.dml
   reference_area_m2: 7.0685834705770345   # sim 06: pi (3 m / 2)^2
   inertia_rate_moment_factor: 0.5         # sim 06: -1/2 dJ/dt w_BE
   stages_dropped_input: rocketHasStaged

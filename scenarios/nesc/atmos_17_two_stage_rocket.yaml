@@ -25,9 +25,9 @@ initial:
   body_rates_frame: earth             # no rotation wrt the launch site
 vehicle:
   model: daveml
-  aero_file: ../../data/nesc/two_stage/twostage_aero.dml
-  propulsion_file: ../../data/nesc/two_stage/twostage_prop.dml
-  inertia_file: ../../data/nesc/two_stage/twostage_inertia.dml
+  aero_file: nesc/two_stage/twostage_aero.dml
+  propulsion_file: nesc/two_stage/twostage_prop.dml
+  inertia_file: nesc/two_stage/twostage_inertia.dml
   stages_dropped_input: rocketHasStaged
   stages:
     - firing_input: stage1firing_flag

@@ -389,17 +389,42 @@ Eigen::Vector3d MapReader::Vector3(const std::string& key, const Eigen::Vector3d
 
 std::string MapReader::ExistingFile(const std::string& key) {
   const std::string given = RequiredString(key);
-  fs::path p(given);
-  if (p.is_relative()) p = fs::path(ctx_.directory) / p;
-  // Refused here, so that the message points at the key that names the file. A tree read
-  // again (a run sampled from a scenario template) has had its files checked and read.
-  if (ctx_.files_checked) return p.string();
-  try {
-    CheckUserFile(p.string(), "data file", std::numeric_limits<std::uintmax_t>::max());
-  } catch (const core::InputError& e) {
-    Fail(key, fmt::format("{}: {}", p.string(), e.message()));
+  std::string found;
+  if (const auto it = ctx_.found_files.find(given); it != ctx_.found_files.end()) {
+    found = it->second;
+  } else {
+    const fs::path p(given);
+    found = (p.is_relative() ? fs::path(ctx_.directory) / p : p).string();
+    // A relative path not in the scenario's folder (not even as a dangling link) is looked for
+    // along the data path, as JSBSim looks for an aircraft along its aircraft path.
+    std::error_code ec;
+    const bool searched = p.is_relative() && !fs::exists(fs::symlink_status(found, ec));
+    if (searched) {
+      for (const std::string& dir : ctx_.data_path) {
+        const fs::path candidate = fs::path(dir) / p;
+        if (fs::exists(candidate, ec)) {
+          found = candidate.string();
+          break;
+        }
+      }
+    }
+    // Refused here, so that the message points at the key that names the file. A tree read
+    // again (a run sampled from a scenario template) has had its files checked and read.
+    if (!ctx_.files_checked) {
+      try {
+        CheckUserFile(found, "data file", std::numeric_limits<std::uintmax_t>::max());
+      } catch (const core::InputError& e) {
+        Fail(key, fmt::format("{}: {}{}", found, e.message(),
+                              searched ? " in the scenario's folder or the data path (data_path, "
+                                         "ROCKET6_DATA_PATH, rocket6's data/)"
+                                       : ""));
+      }
+    }
+    ctx_.found_files[given] = found;
   }
-  return p.string();
+  // Absolute, so that the effective configuration loads from anywhere.
+  effective_[key] = fs::absolute(found).lexically_normal().string();
+  return found;
 }
 
 int64_t MapReader::Integer(const std::string& key, int64_t default_value, int64_t lo, int64_t hi) {

@@ -49,7 +49,13 @@ class NumberResolver {
 /// Shared by all readers of one document: where it came from, which keys came from --set.
 struct ReaderContext {
   std::string file;
-  std::string directory;                         ///< for resolving relative data-file paths
+  std::string directory;  ///< for resolving relative data-file paths
+  /// Where a data file given by a relative path is looked for when it is not in `directory`,
+  /// in order (docs/scenarios.md, "Where data files are found").
+  std::vector<std::string> data_path;
+  /// Each data file found: its path as written -> the path it was found at. A tree read again
+  /// (files_checked) finds its files where the first reading did.
+  std::map<std::string, std::string> found_files;
   std::map<std::string, std::string> overrides;  ///< dotted path -> "--set path=value"
   std::set<std::string> known_keys;              ///< every dotted key the schema asked about
   /// The data files this document names were checked (and read) by an earlier reading of the
@@ -79,7 +85,9 @@ class MapReader {
                      const std::vector<std::string>& choices);
   Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& default_value,
                           const Range& range);
-  /// A required path to an existing regular file, resolved relative to the scenario file.
+  /// A required path to an existing regular file: as written when absolute; when relative, in
+  /// the scenario's folder, else in the first directory of the data path that has it. The
+  /// effective configuration records the absolute path found.
   std::string ExistingFile(const std::string& key);
   /// A whole number in [lo, hi].
   int64_t Integer(const std::string& key, int64_t default_value, int64_t lo, int64_t hi);

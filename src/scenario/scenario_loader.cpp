@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <tuple>
@@ -1014,6 +1015,30 @@ void SetEffective(YAML::Node root, const std::string& key, double value) {
   node = value;
 }
 
+// data_path: directories where data files are looked for after the scenario's folder, before
+// ROCKET6_DATA_PATH and rocket6's data/. Read first: every file key uses it. The effective
+// scenario lists them absolute, as it does the files.
+void ReadDataPath(MapReader& top, ReaderContext& ctx, YAML::Node effective) {
+  top.Known({"data_path"});
+  if (!top.Has("data_path")) return;
+  std::vector<std::string> dirs;
+  YAML::Node listed(YAML::NodeType::Sequence);
+  for (const auto& [given, where] : top.StringList("data_path", {})) {
+    std::filesystem::path dir(given);
+    if (dir.is_relative()) dir = std::filesystem::path(ctx.directory) / dir;
+    std::error_code ec;
+    if (!ctx.files_checked && !std::filesystem::is_directory(dir, ec)) {
+      throw core::InputError(where, fmt::format("{}: not a directory (data_path lists the "
+                                                "directories where data files are looked for)",
+                                                dir.string()));
+    }
+    dirs.push_back(dir.string());
+    listed.push_back(std::filesystem::absolute(dir).lexically_normal().string());
+  }
+  effective["data_path"] = listed;
+  ctx.data_path.insert(ctx.data_path.begin(), dirs.begin(), dirs.end());
+}
+
 // Reads the whole scenario from its tree: the one schema, for a template's load and for each
 // run sampled from it. With a run seed the run flies with it (shown in the effective
 // configuration); without, with simulation.seed.
@@ -1023,6 +1048,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   out.effective = YAML::Node(YAML::NodeType::Map);
   sim::Scenario& s = out.scenario;
   MapReader top(ctx, root, "", out.effective);
+  ReadDataPath(top, ctx, out.effective);
   s.name = top.RequiredString("name");
   s.description = top.String("description", "");
   ReadEarth(top.Map("earth"), s.plant.earth);
@@ -1081,6 +1107,7 @@ ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::
   ScenarioTemplate t;
   t.file_ = file;
   t.directory_ = directory;
+  t.data_path_ = DefaultDataPath();
   t.files_ = DataFiles(tables);
   ReaderContext ctx = t.Context();
   t.root_ = config::ParseScenarioText(text, file);
@@ -1089,6 +1116,7 @@ ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::
   DispersionFinder finder;
   ctx.numbers = &finder;
   t.nominal_ = ReadScenario(ctx, t.root_, t.files_, std::nullopt);
+  t.found_files_ = ctx.found_files;
   t.dispersions_ = finder.found();
   for (const Dispersion& d : t.dispersions_) {
     t.nominal_.dispersed.push_back({d.key, d.distribution.Mean()});
@@ -1107,6 +1135,8 @@ ReaderContext ScenarioTemplate::Context() const {
   ReaderContext ctx;
   ctx.file = file_;
   ctx.directory = directory_;
+  ctx.data_path = data_path_;
+  ctx.found_files = found_files_;
   ctx.overrides = overrides_;
   return ctx;
 }
@@ -1132,6 +1162,22 @@ LoadedScenario ScenarioTemplate::Sample(std::optional<uint64_t> run_seed) const 
 LoadedScenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
                             const LoadOptions& options) {
   return ScenarioTemplate::FromFile(file, overrides).Sample(options.run_seed);
+}
+
+std::vector<std::string> DefaultDataPath() {
+  std::vector<std::string> dirs;
+  // Read once per scenario load (the template keeps it), never by a run.
+  if (const char* env = std::getenv("ROCKET6_DATA_PATH"); env != nullptr) {
+    const std::string text(env);
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+      const std::size_t end = std::min(text.find(':', begin), text.size());
+      if (end > begin) dirs.push_back(text.substr(begin, end - begin));
+      begin = end + 1;
+    }
+  }
+  dirs.emplace_back(ROCKET6_DATA_DIR);
+  return dirs;
 }
 
 std::string EmitYaml(const YAML::Node& node) {

@@ -67,7 +67,11 @@ class ScenarioTemplate {
 
   std::string file_;
   std::string directory_;
-  YAML::Node root_;  ///< the text's tree with the overrides applied
+  /// ROCKET6_DATA_PATH's directories, then rocket6's data/ (the scenario's data_path goes
+  /// before them).
+  std::vector<std::string> data_path_;
+  std::map<std::string, std::string> found_files_;  ///< where the load found each data file
+  YAML::Node root_;                                 ///< the text's tree with the overrides applied
   std::map<std::string, std::string> overrides_;
   DataFiles files_;
   std::vector<Dispersion> dispersions_;
@@ -84,6 +88,11 @@ struct LoadOptions {
 /// ScenarioTemplate::FromFile(file, overrides).Sample(options.run_seed), for a single run.
 LoadedScenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
                             const LoadOptions& options = {});
+
+/// Where a data file given by a relative path is looked for when the scenario's folder (then the
+/// scenario's data_path) does not have it: the directories of the environment variable
+/// ROCKET6_DATA_PATH (separated by ':'), then rocket6's own data/ directory.
+std::vector<std::string> DefaultDataPath();
 
 /// The effective configuration as YAML text (full double precision).
 std::string EmitYaml(const YAML::Node& node);

@@ -45,8 +45,9 @@ fs::path CopyMcScenario(const testing_support::ScratchDir& scratch) {
                   fs::copy_options::overwrite_existing);
   }
   std::string text = ReadText(fs::path(kSource) / "scenarios/slv_insertion_mc.yaml");
-  for (std::size_t at; (at = text.find("../data/slv/")) != std::string::npos;) {
-    text.replace(at, 12, "data/");
+  // Its own copies, beside it, rather than the shipped data/ along the data path.
+  for (std::size_t at; (at = text.find(": slv/")) != std::string::npos;) {
+    text.replace(at, 6, ": data/");
   }
   std::ofstream(dir / "mc.yaml") << text;
   return dir;
