@@ -73,6 +73,12 @@ for s in "${nesc[@]}"; do
   same_flight "$name" "$work/first" "$status"
   rm -rf "$work/first"
 done
+# A campaign's run flown alone: its draws and run seed are in its effective scenario.
+run "$work" "$src/scenarios/slv_insertion_mc.yaml" "${fast[@]}" --mc-run 3 --seed 1234 \
+  --out "$work/first"
+flown "slv_insertion_mc.yaml --mc-run 3" "$status"
+same_flight "slv_insertion_mc.yaml --mc-run 3" "$work/first" "$status"
+rm -rf "$work/first"
 if [ -d "$decks" ]; then
   for d in "${deck_names[@]}"; do
     run "$work" "$decks/$d.asc" --out "$work/first"
