@@ -73,6 +73,16 @@ for s in "${nesc[@]}"; do
   same_flight "$name" "$work/first" "$status"
   rm -rf "$work/first"
 done
+# Headings the mission step resolves (an azimuth, a target plane): the effective scenario holds
+# them, and the attitude commands that follow them, as flown.
+for heading in "initial.launch_azimuth_deg=-75" "guidance.target.inclination_deg=97.5"; do
+  run "$work" "$src/scenarios/slv_insertion_ideal.yaml" "${fast[@]}" --set "$heading" \
+    --out "$work/first"
+  flown "slv_insertion_ideal.yaml --set $heading" "$status"
+  same_flight "slv_insertion_ideal.yaml --set $heading" "$work/first" "$status"
+  rm -rf "$work/first"
+done
+
 # A campaign's run flown alone: its draws and run seed are in its effective scenario.
 run "$work" "$src/scenarios/slv_insertion_mc.yaml" "${fast[@]}" --mc-run 3 --seed 1234 \
   --out "$work/first"
