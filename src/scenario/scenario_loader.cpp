@@ -599,8 +599,10 @@ void ReadPlaneTarget(MapReader& t, sim::MissionRequest& req) {
   req.plane = plane;
 }
 
-void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s,
-                  sim::MissionRequest& req) {
+// Validated against the step (periods) and the Earth (the apsides' bound): no value of them is
+// taken.
+void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::RunParams& run,
+                  const frames::EarthParams& earth, sim::MissionRequest& req) {
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
              "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit",
@@ -611,9 +613,9 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s,
   g.configured = true;
   g.period =
       ReadDuration(r, "period_s", g.period.Seconds(), Range{0.0, 10.0, true, false, "s"}, false);
-  if (g.period.us % s.run.step.us != 0) {
+  if (g.period.us % run.step.us != 0) {
     r.Fail("period_s", fmt::format("{} s is not a whole multiple of simulation.step_s = {} s",
-                                   SecondsText(g.period), SecondsText(s.run.step)));
+                                   SecondsText(g.period), SecondsText(run.step)));
   }
   auto& l = g.ltg;
   {
@@ -623,7 +625,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::Scenario& s,
              "apogee_altitude_m", "insertion_altitude_m", "inclination_deg", "direction",
              "ascending_node_deg"});
     if (t.Has("perigee_altitude_m") || t.Has("apogee_altitude_m")) {
-      ReadApsidesTarget(t, req, s.plant.earth);
+      ReadApsidesTarget(t, req, earth);
     } else {
       l.target.radius_m = t.RequiredNumber("radius_m", Range{1e6, 1e9, false, false, "m"});
       l.target.speed_mps =
@@ -1077,13 +1079,15 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
     s.run.seed = *run_seed;
     out.effective["simulation"]["seed"] = *run_seed;
   }
-  // Each section is read on its own; what one gives another is the mission step's.
+  // Each section is read on its own: no value read depends on another section, what one gives
+  // another is the mission step's. Sections read earlier only validate later ones (periods
+  // against simulation.step_s, events against the vehicle's stages and the guidance section).
   sim::MissionRequest request;
   ReadInitial(top.RequiredMap("initial"), s.initial, request.heading);
   ReadVehicle(top.RequiredMap("vehicle"), s.plant, files, request);
   ReadTurbulence(top.Map("turbulence"), s.turbulence, s.run);
   ReadControl(top.Map("control"), s.control, s.run);
-  ReadGuidance(top.Map("guidance"), s.guidance, s, request);
+  ReadGuidance(top.Map("guidance"), s.guidance, s.run, s.plant.earth, request);
   request.compatibility = ReadCompatibility(top.Map("compatibility"));
   ReadNavigation(top.Map("navigation"), s.navigation, s.run);
   ReadEnvelope(top.Map("envelope"), s.envelope, request.envelope);

@@ -2,8 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -186,6 +189,35 @@ TEST(ScenarioDocs, EveryKnownKeyOfTheShippedScenariosIsDocumented) {
     }
   }
   EXPECT_GE(scenarios, 5);
+}
+
+// Where data files are found (docs/scenarios.md): the scenario's folder first, then its
+// data_path, then rocket6's data/; the effective scenario names each by its absolute path.
+TEST(DataPath, ScenarioFolderThenDataPathThenShippedData) {
+  const testing_support::ScratchDir scratch;
+  const fs::path src(ROCKET6_SOURCE_DIR);
+  std::ifstream in(src / "scenarios/slv_ballistic.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string file = scratch.Write("study/ballistic.yaml", text);
+  const auto deck = [](const std::string& f, const std::vector<std::string>& overrides) {
+    return fs::path(LoadScenario(f, overrides).effective["vehicle"]["aero_deck"].as<std::string>());
+  };
+  // Alone in its folder: the shipped deck.
+  EXPECT_EQ(deck(file, {}), fs::absolute(src / "data/slv/aero_deck.yaml").lexically_normal());
+  // A data_path directory that has it comes first.
+  fs::create_directories(scratch / "mydata/slv");
+  fs::copy_file(src / "data/slv/aero_deck.yaml", scratch / "mydata/slv/aero_deck.yaml");
+  EXPECT_EQ(deck(file, {"data_path=[../mydata]"}),
+            fs::absolute(scratch / "mydata/slv/aero_deck.yaml").lexically_normal());
+  // The scenario's own folder comes before both.
+  fs::create_directories(scratch / "study/slv");
+  fs::copy_file(src / "data/slv/aero_deck.yaml", scratch / "study/slv/aero_deck.yaml");
+  EXPECT_EQ(deck(file, {"data_path=[../mydata]"}),
+            fs::absolute(scratch / "study/slv/aero_deck.yaml").lexically_normal());
+  // The effective scenario lists data_path absolute.
+  const LoadedScenario s = LoadScenario(file, {"data_path=[../mydata]"});
+  EXPECT_EQ(fs::path(s.effective["data_path"][0].as<std::string>()),
+            fs::absolute(scratch / "mydata").lexically_normal());
 }
 
 }  // namespace
