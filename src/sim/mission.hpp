@@ -26,7 +26,8 @@ struct MissionRequest {
   /// epoch initial.epoch_utc. Where two disagree the one given by --set supersedes the file's;
   /// two given in the same place that disagree are refused.
   struct Heading {
-    std::optional<double> psi_rad;  ///< initial.psi_deg (the scenario's initial psi when absent)
+    /// initial.psi_deg when given (the scenario holds it as read, 0 when absent).
+    std::optional<double> psi_rad;
     bool psi_from_set = false;
     std::optional<double> azimuth_rad;  ///< initial.launch_azimuth_deg
     bool azimuth_from_set = false;
