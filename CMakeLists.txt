@@ -110,7 +110,8 @@ add_library(rocket6_gnc src/gnc/attitude_control.cpp src/gnc/autopilot.cpp src/g
 target_link_libraries(rocket6_gnc PUBLIC rocket6_dynamics)
 
 add_library(rocket6_sim src/sim/scenario.cpp src/sim/sequencer.cpp src/sim/observation.cpp
-                        src/sim/envelope.cpp src/sim/feasibility.cpp
+                        src/sim/envelope.cpp src/sim/feasibility.cpp src/sim/compatibility.cpp
+                        src/sim/mission.cpp
                         src/sim/vehicle_sim.cpp)
 target_link_libraries(rocket6_sim PUBLIC rocket6_dynamics rocket6_gnc)
 
@@ -125,6 +126,8 @@ add_library(rocket6_scenario src/scenario/scenario_loader.cpp src/scenario/dispe
                              src/scenario/data_files.cpp src/scenario/daveml_vehicle.cpp
                              src/scenario/table_files.cpp)
 target_link_libraries(rocket6_scenario PUBLIC rocket6_sim rocket6_config Threads::Threads)
+# rocket6's own data/, the last directory of the data search path (docs/scenarios.md).
+target_compile_definitions(rocket6_scenario PRIVATE ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 add_library(rocket6_cadac src/cadac/cadac_deck.cpp src/cadac/cadac_tables.cpp
                           src/cadac/deck_convert.cpp)

@@ -34,6 +34,7 @@ add_executable(rocket6_unit_tests
   unit/test_daveml.cpp
   unit/test_mission.cpp
   unit/test_front_end.cpp
+  unit/test_mission_step.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
@@ -193,6 +194,15 @@ add_test(NAME cli_row_write_error
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/row_write_error.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
 
+# The effective scenario is the flown scenario (issue 27): every shipped scenario and deck
+# reloaded from its scenario_effective.yaml elsewhere flies the same bytes; a copied scenario
+# finds its data along the data path. One of each kind under the sanitizers.
+add_test(NAME cli_effective_roundtrip
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/effective_roundtrip.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_effective_roundtrip PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+
 # A CADAC deck flown as the original (the compatibility profile): against the original's own
 # time history of the ideal deck (../shared/reference/rocket6g/original_ideal_plot1.csv).
 add_test(NAME cadac_profile
@@ -234,7 +244,7 @@ set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 600)
 set(rocket6_test_costs
   behaviour_identity 90 cli_outcomes 85 mc_mpi_end_to_end 80 visualise 55 mc_replay_resume 40
   mc_campaign_end_to_end 37 cli_safety 25 mc_plane_campaign 22 cadac_profile 18
-  cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3)
+  cli_effective_roundtrip 30 cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3)
 while(rocket6_test_costs)
   list(POP_FRONT rocket6_test_costs name cost)
   if(TEST ${name})
