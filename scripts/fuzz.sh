@@ -53,10 +53,15 @@ fuzz_one() {  # fuzz_one TARGET: runs it, then writes its result line to $build/
   local status=0 start=$SECONDS seeds execs rate outcome="ok"
   mkdir -p "$corpus" "$artifacts"
   mapfile -t seeds < <(seeds_of "$t")
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -runs="${RUNS:--1}" \
+  # The file-based targets write each input into a scratch directory (fuzz/fuzz_files.hpp) that
+  # lives as long as the process: under the build directory, removed when the target ends.
+  local scratch="$build/fuzz_tmp/$t"
+  rm -rf "$scratch" && mkdir -p "$scratch"
+  TMPDIR="$scratch" "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -runs="${RUNS:--1}" \
     -max_len="${MAX_LEN:-65536}" \
     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -dict="fuzz/$t.dict" \
     -artifact_prefix="$artifacts" "$corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
+  rm -rf "$scratch"
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   rate="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
   if [ "$status" -ne 0 ]; then outcome="FAILED (status $status; see $log and $artifacts)"; fi
