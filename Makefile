@@ -22,9 +22,9 @@ demo: build
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# The unit tests and lints alone (ctest label quick): about a minute once built.
+# The unit tests and lints alone (ctest labels unit and lint): under half a minute once built.
 test-quick: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L quick
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L 'unit|lint'
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer: clang at -O1, the
 # same build also carries the libFuzzer targets (so that CI compiles the code twice, not

@@ -44,9 +44,9 @@ target_compile_definitions(rocket6_unit_tests PRIVATE
 # and undefined-behaviour errors fly at the fast setting there (tests/unit/sanitized.hpp).
 if(ROCKET6_SANITIZE)
   gtest_discover_tests(rocket6_unit_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "unit;quick" ENVIRONMENT ROCKET6_SANITIZED=1)
+                       PROPERTIES LABELS unit ENVIRONMENT ROCKET6_SANITIZED=1)
 else()
-  gtest_discover_tests(rocket6_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;quick")
+  gtest_discover_tests(rocket6_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 
 add_subdirectory(nesc)
@@ -164,7 +164,7 @@ if(NOT ROCKET6_SANITIZE AND NOT ROCKET6_FUZZ)
   target_link_libraries(rocket6_no_alloc_tests PRIVATE rocket6_cadac rocket6_output GTest::gtest_main)
   target_compile_definitions(rocket6_no_alloc_tests PRIVATE ROCKET6_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(rocket6_no_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
-  gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;quick")
+  gtest_discover_tests(rocket6_no_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 
 add_test(NAME cli_outcomes
@@ -234,9 +234,8 @@ add_test(NAME mc_replay_resume
 set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 600)
 
 
-# Labels: `unit` (GoogleTest cases), `e2e` (the command line end to end), `quick` (the unit
-# tests and lints: `ctest --test-dir build/release -L quick`, about a minute) beside the
-# existing `nesc`, `python`, `examples` and `bad_inputs`.
+# Labels: `unit` (GoogleTest cases), `lint`, `e2e` (the command line end to end) beside
+# `nesc`, `python`, `examples` and `bad_inputs`; `make test-quick` is `ctest -L 'unit|lint'`.
 # COST: the long tests start first. ctest -j starts the highest cost first; without it, on a
 # fresh build tree (no Testing/Temporary/CTestCostData.txt yet), the end-to-end tests would
 # start after the 300 unit tests and the longest of them would run alone at the end. Seconds
@@ -252,7 +251,7 @@ while(rocket6_test_costs)
     set_property(TEST ${name} APPEND PROPERTY LABELS e2e)
   endif()
 endwhile()
-set_property(TEST lint_src APPEND PROPERTY LABELS "lint;quick")
+set_property(TEST lint_src APPEND PROPERTY LABELS lint)
 if(ROCKET6_SANITIZE)
   get_property(rocket6_tests DIRECTORY PROPERTY TESTS)
   foreach(name IN LISTS rocket6_tests)
