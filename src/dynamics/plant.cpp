@@ -64,7 +64,7 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   SetRcsMoment(e, u.m_rcs_B_Nm);
   e.f_sp_B = e.loads.f_B_N / e.mass.mass_kg;
   e.g_I = p.gravity_j2_north_reversed ? env::GravitationOriginalNorthSign(r_BI_I, p.earth)
-                                        : env::Gravitation(r_BI_I, p.earth);
+                                      : env::Gravitation(r_BI_I, p.earth);
   return e;
 }
 

@@ -83,8 +83,9 @@ double SlvModel::FuelRemainingKg(const ContinuousState& s, const VehicleCommands
 std::optional<vehicle::AirframeDerivatives> SlvModel::ControlDerivatives(
     const PlantEval& e, const PlantInputs& u, const vehicle::AirframeDerivatives* held) const {
   // rocket6 schedules the gains on the slopes at zero incidence (docs/deviations.md 8).
-  const double alpha_total_deg =
-      params.original.autopilot_derivatives_at_alpha ? e.air_data.alpha_total_rad * core::kRadToDeg : 0.0;
+  const double alpha_total_deg = params.original.autopilot_derivatives_at_alpha
+                                     ? e.air_data.alpha_total_rad * core::kRadToDeg
+                                     : 0.0;
   return vehicle::ComputeAirframeDerivatives(params, params.stages[u.vehicle.stage], e.mass,
                                              e.air_data, std::get<Eval>(e.model).thrust_n,
                                              alpha_total_deg, held);

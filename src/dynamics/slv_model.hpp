@@ -69,8 +69,8 @@ struct SlvModel {
   double FuelRemainingKg(const ContinuousState& s, const VehicleCommands& c) const;
   /// The autopilot's airframe derivatives at the evaluated flight condition
   /// (vehicle::ComputeAirframeDerivatives): at zero total alpha, or with
-  /// params.original.autopilot_derivatives_at_alpha at the current one, keeping `held`'s slopes where the
-  /// original does.
+  /// params.original.autopilot_derivatives_at_alpha at the current one, keeping `held`'s slopes
+  /// where the original does.
   std::optional<vehicle::AirframeDerivatives> ControlDerivatives(
       const PlantEval& e, const PlantInputs& u, const vehicle::AirframeDerivatives* held) const;
   VehicleTelemetry Telemetry(const PlantEval& e, const ContinuousState& s,

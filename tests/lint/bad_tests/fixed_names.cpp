@@ -1,5 +1,6 @@
 // Lint example (tests/lint/check_tests.py must find the three lines below); not compiled.
 #include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 TEST(Bad, FixedNames) {
