@@ -75,12 +75,12 @@ def find_cycle(graph):
 
 def below(order, layer):
     """Every layer `layer` may include: itself and everything it uses, transitively."""
-    seen, todo = {layer}, [layer]
-    while todo:
-        for m in order.get(todo.pop(), []):
+    seen, pending = {layer}, [layer]
+    while pending:
+        for m in order.get(pending.pop(), []):
             if m not in seen:
                 seen.add(m)
-                todo.append(m)
+                pending.append(m)
     return seen
 
 
