@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -107,11 +108,25 @@ void CheckUserFile(const std::string& file, std::string_view what, std::uintmax_
 }
 
 std::optional<std::string> ReadFileBytes(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // O_NONBLOCK: a FIFO put in place of one of rocket6's files must not block the reader.
+  const Descriptor fd(::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
+  if (fd.get() < 0) return std::nullopt;
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) return std::nullopt;
+  if (!S_ISREG(st.st_mode)) {
+    Refuse(file, fmt::format("is {}, expected the regular file rocket6 wrote here",
+                             FileTypeName(st.st_mode)));
+  }
+  std::string text;
+  std::array<char, 1 << 16> buffer{};
+  while (true) {
+    const ssize_t n = ::read(fd.get(), buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) Refuse(file, fmt::format("error reading the file: {}", std::strerror(errno)));
+    if (n == 0) break;
+    text.append(buffer.data(), static_cast<std::size_t>(n));
+  }
+  return text;
 }
 
 std::string ReadWholeFile(const std::string& file) {

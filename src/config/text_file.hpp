@@ -18,7 +18,9 @@ namespace rocket6::config {
 std::string ReadUserFile(const std::string& file, std::string_view what, std::uintmax_t max_bytes);
 
 /// The whole of a file rocket6 wrote itself (campaign.json, runs.csv, summary.json), or nothing
-/// when it cannot be opened: each caller says why in its own terms.
+/// when it cannot be opened: each caller says why in its own terms. Something other than a
+/// regular file in its place (a FIFO, a device, a directory) is refused with core::InputError
+/// naming the file, without blocking: rocket6 never waits on a pipe it did not make.
 std::optional<std::string> ReadFileBytes(const std::string& file);
 
 /// ReadFileBytes, refusing a file it cannot open with std::runtime_error "cannot read <file>".

@@ -42,49 +42,6 @@ namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
 
-// One writer per campaign directory: an advisory lock (flock) on its .rocket6.lock, held for
-// the campaign's life and released by the system however the process ends. The holder writes
-// its process id, host and start time into the file, for the message a second writer gets.
-class CampaignLock {
- public:
-  explicit CampaignLock(const fs::path& dir) {
-    const std::string file = (dir / ".rocket6.lock").string();
-    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) {
-      throw core::InputError({dir.string(), 0, 0, ""},
-                             fmt::format("cannot lock the campaign: {}", std::strerror(errno)));
-    }
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      std::string holder(256, '\0');
-      const ssize_t n = ::pread(fd_, holder.data(), holder.size(), 0);
-      holder.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
-      while (!holder.empty() && (holder.back() == '\n' || holder.back() == '\0')) holder.pop_back();
-      ::close(fd_);
-      throw core::InputError(
-          {dir.string(), 0, 0, ""},
-          fmt::format("the campaign is being written by another rocket6 mc ({}): one writer per "
-                      "campaign; wait for it to end, then --resume",
-                      holder.empty() ? "process unknown" : holder));
-    }
-    char host[256] = "";
-    ::gethostname(host, sizeof host - 1);
-    const std::string me =
-        fmt::format("process {} on {}, started {} s after the epoch\n", ::getpid(), host,
-                    std::chrono::duration_cast<std::chrono::seconds>(
-                        std::chrono::system_clock::now().time_since_epoch())
-                        .count());
-    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
-      // The lock holds regardless; only the holder's description is missing.
-    }
-  }
-  ~CampaignLock() { ::close(fd_); }
-  CampaignLock(const CampaignLock&) = delete;
-  CampaignLock& operator=(const CampaignLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 [[noreturn]] void NotThisCampaign(const fs::path& file, const std::string& why) {
   throw core::InputError({file.string(), 0, 0, ""},
                          why +
@@ -282,7 +239,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
         {dir.string(), 0, 0, ""},
         fmt::format("cannot create the campaign directory: {}", mkdir_ec.message()));
   }
-  const CampaignLock campaign_lock(dir);
+  const output::DirectoryLock campaign_lock(dir.string(), "mc");
   if (!fs::exists(dir / output::kMarkerFile)) {
     config::WriteFileAtomically((dir / output::kMarkerFile).string(),
                                 output::MarkerText(output::ResultKind::kCampaign));

@@ -1,12 +1,19 @@
 #include "output/output_place.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 
+#include "config/text_file.hpp"
 #include "core/error.hpp"
 
 namespace rocket6::output {
@@ -32,28 +39,38 @@ const char* KindOfFile(fs::file_type t) {
   }
 }
 
-const char* KindName(ResultKind k) {
-  return k == ResultKind::kRun ? "a run directory ('rocket6 run')"
-                               : "a Monte Carlo campaign ('rocket6 mc')";
+const char* MarkerLine(ResultKind k) {
+  switch (k) {
+    case ResultKind::kRun:
+      return "rocket6 run";
+    case ResultKind::kCampaign:
+      return "rocket6 mc";
+    case ResultKind::kSweep:
+      return "rocket6 sweep";
+  }
+  return "";
 }
 
-// The kind a directory's marker names, or what its files say when it has none (a result
+constexpr ResultKind kKinds[] = {ResultKind::kRun, ResultKind::kCampaign, ResultKind::kSweep};
+
+// The kinds a directory's marker names, or what its files say when it has none (a result
 // written before markers existed); empty when neither.
 std::vector<ResultKind> KindsOf(const fs::path& dir, const std::vector<std::string>& names) {
   const auto has = [&](const char* n) {
     return std::find(names.begin(), names.end(), n) != names.end();
   };
   if (has(kMarkerFile)) {
-    std::ifstream in(dir / kMarkerFile);
-    std::string line;
-    std::getline(in, line);
-    if (line == "rocket6 run") return {ResultKind::kRun};
-    if (line == "rocket6 mc") return {ResultKind::kCampaign};
+    const std::optional<std::string> text = config::ReadFileBytes((dir / kMarkerFile).string());
+    const std::string line = text ? text->substr(0, text->find('\n')) : std::string();
+    for (const ResultKind k : kKinds) {
+      if (line == MarkerLine(k)) return {k};
+    }
     return {};
   }
   std::vector<ResultKind> kinds;
   if (has("summary.json") && has("trajectory.csv")) kinds.push_back(ResultKind::kRun);
   if (has("campaign.json") || has("runs.csv")) kinds.push_back(ResultKind::kCampaign);
+  if (has("sweep.csv") || has("sweep.json")) kinds.push_back(ResultKind::kSweep);
   return kinds;
 }
 
@@ -105,14 +122,56 @@ const std::vector<std::string>& OwnedNames(ResultKind kind) {
                                                      "traces",
                                                      "insertion_errors.png",
                                                      "traces.png"};
-  return kind == ResultKind::kRun ? kRun : kCampaign;
+  static const std::vector<std::string> kSweep = {kMarkerFile, ".rocket6.lock", "sweep.csv",
+                                                  "sweep.json", "points"};
+  switch (kind) {
+    case ResultKind::kRun:
+      return kRun;
+    case ResultKind::kCampaign:
+      return kCampaign;
+    case ResultKind::kSweep:
+      return kSweep;
+  }
+  return kRun;
+}
+
+bool IsOwnedName(ResultKind kind, const std::string& name) {
+  const std::vector<std::string>& owned = OwnedNames(kind);
+  if (std::find(owned.begin(), owned.end(), name) != owned.end()) return true;
+  if (IsTemporary(name)) return true;
+  const auto ends_with = [&](std::string_view tail) {
+    return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return kind == ResultKind::kSweep && name.rfind("sweep_", 0) == 0 && ends_with(".png");
+}
+
+std::string KindName(ResultKind k) {
+  switch (k) {
+    case ResultKind::kRun:
+      return "a run directory ('rocket6 run')";
+    case ResultKind::kCampaign:
+      return "a Monte Carlo campaign ('rocket6 mc')";
+    case ResultKind::kSweep:
+      return "a sweep ('rocket6 sweep')";
+  }
+  return "";
+}
+
+std::optional<ResultKind> KindOfDirectory(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return std::nullopt;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir, ec)) names.push_back(e.path().filename());
+  const std::vector<ResultKind> kinds = KindsOf(dir, names);
+  if (kinds.size() != 1) return std::nullopt;
+  return kinds[0];
 }
 
 std::string MarkerText(ResultKind kind) {
   return fmt::format(
       "{}\n# This directory holds rocket6's result; rocket6 replaces the files it lists in its "
-      "manual (README, 'Outputs and overwriting') and no others.\n",
-      kind == ResultKind::kRun ? "rocket6 run" : "rocket6 mc");
+      "manual (docs/outputs.md, 'Where results go') and no others.\n",
+      MarkerLine(kind));
 }
 
 bool SamePath(const std::string& a, const std::string& b) {
@@ -153,18 +212,23 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
     }
   }
   const std::vector<ResultKind> kinds = KindsOf(dir, names);
-  const ResultKind other = kind == ResultKind::kRun ? ResultKind::kCampaign : ResultKind::kRun;
-  if (std::find(kinds.begin(), kinds.end(), other) != kinds.end() &&
-      std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
-    refuse(fmt::format("is {}, not {}: refusing to replace it (use another --out)", KindName(other),
-                       KindName(kind)));
-  }
   const bool marked = std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+  if (!marked && !kinds.empty()) {
+    refuse(fmt::format("is {}, not {}: refusing to write into it (use another --out)",
+                       KindName(kinds[0]), KindName(kind)));
+  }
   const std::vector<std::string>& owned = OwnedNames(kind);
   std::vector<std::string> foreign, clash;
   for (const auto& n : names) {
     const bool ours_by_name = std::find(owned.begin(), owned.end(), n) != owned.end();
-    if (marked && (ours_by_name || IsTemporary(n))) continue;
+    if (ours_by_name || IsOwnedName(kind, n)) {
+      if (fs::is_symlink(fs::symlink_status(fs::path(dir) / n, ec))) {
+        refuse(fmt::format("holds {} as a symbolic link: rocket6 never writes through a link "
+                           "(remove it, or use another --out)",
+                           n));
+      }
+    }
+    if (marked && IsOwnedName(kind, n)) continue;
     foreign.push_back(n);
     if (ours_by_name) clash.push_back(n);
   }
@@ -184,6 +248,77 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
   }
   return Place::kShared;
 }
+
+void CheckOutputFile(const std::string& file, const std::vector<std::string>& inputs,
+                     bool overwrite, std::string_view what) {
+  const auto refuse = [&](const std::string& why) {
+    throw core::InputError({file, 0, 0, ""}, why);
+  };
+  for (const auto& input : inputs) {
+    if (SamePath(file, input)) {
+      refuse(fmt::format("is the input {}: an output never replaces an input (use another --out)",
+                         input));
+    }
+  }
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    refuse(fmt::format("is {}, not a place for the {}: refusing to replace it (use another --out)",
+                       KindOfFile(st.type()), what));
+  }
+  const fs::path parent = Absolute(file).parent_path();
+  const fs::file_status pst = fs::status(parent, ec);
+  if (!fs::is_directory(pst)) {
+    refuse(fmt::format("the directory {} {}: make it first, or use another --out", parent.string(),
+                       fs::exists(pst) ? std::string("is ") + KindOfFile(pst.type())
+                                       : std::string("does not exist")));
+  }
+  if (fs::exists(st) && !overwrite) {
+    refuse(fmt::format("exists: refusing to replace it with the {} (pass --overwrite, or another "
+                       "--out)",
+                       what));
+  }
+}
+
+DirectoryLock::DirectoryLock(const std::string& dir, std::string_view command) {
+  const std::string file = (fs::path(dir) / ".rocket6.lock").string();
+  // O_NOFOLLOW: a link in the lock's place is never followed out of the directory.
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  if (fd_ < 0) {
+    throw core::InputError({dir, 0, 0, ""},
+                           fmt::format("cannot lock the directory ({}): {}", file,
+                                       std::strerror(errno)));
+  }
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw core::InputError({file, 0, 0, ""}, "is not a regular file: cannot lock the directory");
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    std::string holder(256, '\0');
+    const ssize_t n = ::pread(fd_, holder.data(), holder.size(), 0);
+    holder.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == '\0')) holder.pop_back();
+    ::close(fd_);
+    throw core::InputError(
+        {dir, 0, 0, ""},
+        fmt::format("is being written by another rocket6 {} ({}): one writer at a time; wait for "
+                    "it to end, then --resume",
+                    command, holder.empty() ? "process unknown" : holder));
+  }
+  char host[256] = "";
+  ::gethostname(host, sizeof host - 1);
+  const std::string me =
+      fmt::format("process {} on {}, started {} s after the epoch\n", ::getpid(), host,
+                  std::chrono::duration_cast<std::chrono::seconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
+    // The lock holds regardless; only the holder's description is missing.
+  }
+}
+
+DirectoryLock::~DirectoryLock() { ::close(fd_); }
 
 void InterruptCleanup::Add(const std::string& path) {
   const std::lock_guard lock(mutex_);

@@ -4,21 +4,36 @@
 
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rocket6::output {
 
-/// The two kinds of result directory: a run's (rocket6 run) and a campaign's (rocket6 mc).
-enum class ResultKind { kRun, kCampaign };
+/// The kinds of result directory: a run's (rocket6 run, replay), a campaign's (rocket6 mc,
+/// mc-merge) and a sweep's (rocket6 sweep). No command writes into a directory of another kind.
+enum class ResultKind { kRun, kCampaign, kSweep };
 
-/// The marker file of a result directory: its first line names the kind ("rocket6 run" or
-/// "rocket6 mc"). A directory without it is not rocket6's to replace.
+/// The marker file of a result directory: its first line names the kind ("rocket6 run",
+/// "rocket6 mc" or "rocket6 sweep"). A directory without it is not rocket6's to replace.
 inline constexpr const char* kMarkerFile = ".rocket6";
 
 /// The names a result of this kind writes into its directory (the marker included): in a
 /// marked directory these are rocket6's, anything else is the user's.
 const std::vector<std::string>& OwnedNames(ResultKind kind);
+
+/// Whether `name` is one rocket6 writes into a directory of this kind: OwnedNames, a sweep's
+/// figures (sweep_<key>.png), and the temporary files of an interrupted writer.
+bool IsOwnedName(ResultKind kind, const std::string& name);
+
+/// The kind of result directory `dir` holds, from its marker (or, written before markers
+/// existed, its files); nothing when it is not a result directory. A marker that is not a
+/// regular file is refused (core::InputError), without blocking on a FIFO.
+std::optional<ResultKind> KindOfDirectory(const std::string& dir);
+
+/// What the user is told a kind is ("a run directory ('rocket6 run')", ...).
+std::string KindName(ResultKind kind);
 
 /// What the checked directory is.
 enum class Place {
@@ -34,12 +49,40 @@ enum class Place {
 /// directory holding files rocket6 did not write, or one of `inputs` (the scenario's own
 /// directory, or one above it), unless `overwrite` (which still never replaces a file
 /// rocket6 did not write, nor an input). A directory written before markers existed is
-/// recognised by its files (summary.json and trajectory.csv; campaign.json and runs.csv).
+/// recognised by its files (summary.json and trajectory.csv; campaign.json and runs.csv;
+/// sweep.csv and sweep.json). Any of rocket6's names that is a symbolic link is refused too:
+/// a result is never written through a link out of its directory.
 Place CheckResultDirectory(const std::string& dir, ResultKind kind,
                            const std::vector<std::string>& inputs, bool overwrite);
 
 /// The marker's text for a kind.
 std::string MarkerText(ResultKind kind);
+
+/// Checks that a single output file (a figure, a translated scenario) may be written at
+/// `file`, refusing with core::InputError naming it (exit status 2): a file that is one of
+/// `inputs`; anything in its place that is not a regular file (a directory, a FIFO, a
+/// device, a symbolic link); a missing or non-directory parent ("the directory ... does not
+/// exist"); and an existing regular file unless `overwrite` ("exists: refusing to replace
+/// it (pass --overwrite, or another --out)"). `what` names the file in the messages.
+void CheckOutputFile(const std::string& file, const std::vector<std::string>& inputs,
+                     bool overwrite, std::string_view what);
+
+/// One writer per resumable result directory (a campaign, a sweep): an advisory lock (flock)
+/// on its .rocket6.lock, held for the object's life and released by the system however the
+/// process ends. The holder writes its process id, host and start time into the file, for the
+/// message a second writer gets: core::InputError naming the directory, "is being written by
+/// another rocket6 <command> (process P on H ...): one writer at a time; wait for it to end,
+/// then --resume".
+class DirectoryLock {
+ public:
+  DirectoryLock(const std::string& dir, std::string_view command);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 /// Whether two paths name the same file (or would: the same absolute, normalised path).
 bool SamePath(const std::string& a, const std::string& b);

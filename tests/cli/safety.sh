@@ -127,7 +127,7 @@ sleep 0.3
   2>"$work/err.txt"
 status=$?
 check "second writer: exit 2 (got $status)" test "$status" -eq 2
-check "second writer: names the holder" grep -qE "^rocket6: error: $work/two: the campaign is being written by another rocket6 mc \(process $first on " "$work/err.txt"
+check "second writer: names the holder" grep -qE "^rocket6: error: $work/two: is being written by another rocket6 mc \(process $first on " "$work/err.txt"
 wait "$first"
 check "first writer: exit 0" test $? -eq 0
 check "first writer: 40 rows, none twice" test "$(tail -n +2 "$work/two/runs.csv" | cut -d, -f1 | sort -u | wc -l)" -eq 40
