@@ -178,6 +178,18 @@ add_test(NAME cli_safety
 set_tests_properties(cli_safety PROPERTIES TIMEOUT 300
                      ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
 
+# Every front end keeps the promise (issue 28): sweep, plot, export, replay, mc-merge, the
+# translators and the Python module, each area its own script (tests/cli/promise_*.sh).
+foreach(area sweep campaign outputs keys)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/promise_${area}.sh)
+    add_test(NAME cli_promise_${area}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/promise_${area}.sh
+                     $<TARGET_FILE:rocket6> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(cli_promise_${area} PROPERTIES TIMEOUT 600 LABELS e2e
+                         ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+  endif()
+endforeach()
+
 # Every output column and field documented in docs/outputs.md, and nothing documented that is
 # not written (issue 21).
 add_test(NAME outputs_documented

@@ -7,7 +7,7 @@
 source "$(dirname "$0")/check_lib.sh"
 shared="${ROCKET6_SHARED_DIR:-$src/../shared}"
 
-user="$work/user"  # the user's files: a scenario directory, notes, a campaign
+source "$(dirname "$0")/promise_lib.sh"
 mkdir -p "$user/scen" "$user/notes"
 scenario="$user/scen/sphere.yaml"
 cp "$src/scenarios/nesc/atmos_06_sphere_drag.yaml" "$scenario"
@@ -15,26 +15,6 @@ echo "my notes" >"$user/notes/notes.txt"
 echo "keep me" >"$user/afile"
 mc_scenario="$src/scenarios/slv_insertion_mc.yaml"
 fast=(--step 0.005 --integrator heun --quiet)
-
-snapshot() {  # every path under $user with its type and, for files, its hash (a campaign's
-  # lock file names its last holder: listed, not hashed)
-  (cd "$user" && find . -printf '%p %y\n' | LC_ALL=C sort &&
-    find . -type f ! -name .rocket6.lock -exec sha256sum {} + | LC_ALL=C sort -k2)
-}
-# refused "description" "message pattern" command...: exit 2, one line, $user unchanged
-refused() {
-  local what="$1" pattern="$2"
-  shift 2
-  local before
-  before="$(snapshot)"
-  "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local status=$?
-  check "$what: exit 2 (got $status)" test "$status" -eq 2
-  check "$what: one line on stderr" test "$(wc -l <"$work/err.txt")" -eq 1
-  check "$what: message '$pattern'" grep -qE "^rocket6: error: $pattern" "$work/err.txt" ||
-    cat "$work/err.txt"
-  check "$what: nothing of the user's changed" test "$before" = "$(snapshot)"
-}
 
 # --- Outputs --------------------------------------------------------------------------------
 refused "run --out /dev/null" "/dev/null: is a character device, not an output directory" \
