@@ -189,9 +189,12 @@ class Parser {
       } else if (k == "MONTE") {
         const double n = Number(l, 1, "MONTE");
         const double seed = l.words.size() > 2 ? Number(l, 2, "MONTE") : 1.0;
-        if (n < 0 || n != std::floor(n) || n > 1e8 || seed < 0 || seed != std::floor(seed) ||
-            seed > 1.8e19) {
-          Fail(l.number, "MONTE", "expected MONTE <runs >= 0> <seed >= 0>, whole numbers");
+        if (n < 0 || n != std::floor(n) || n > static_cast<double>(sim::kMaxCampaignRuns) ||
+            seed < 0 || seed != std::floor(seed) || seed > 1.8e19) {
+          Fail(l.number, "MONTE",
+               fmt::format("expected MONTE <runs> <seed>, whole numbers: runs from 0 to {} "
+                           "(a campaign's most), seed from 0 to 1.8e19 (64 bits)",
+                           sim::kMaxCampaignRuns));
         }
         deck_.monte_runs = static_cast<int64_t>(n);
         deck_.monte_seed = static_cast<uint64_t>(seed);
@@ -288,6 +291,11 @@ class Parser {
       const std::string& k = l.words[0];
       if (k == "END") return i + 1;
       const double v = Number(l, 1, k);
+      // A step or output period of zero or less would stop time (or the records) dead: refused
+      // at its own line.
+      if ((k == "int_step" || k == "plot_step") && !(v > 0.0)) {
+        Fail(l.number, k, fmt::format("expected a period > 0 s, got {}", l.words[1]));
+      }
       if (k == "int_step") {
         step_s_ = v;
         step_line_ = l.number;

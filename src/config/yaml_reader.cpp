@@ -26,7 +26,7 @@ bool Range::Contains(double v) const {
 }
 
 std::string Range::Describe() const {
-  const bool has_lo = lo > -1e299, has_hi = hi < 1e299;
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   std::string s;
   if (has_lo && has_hi) {
     s = fmt::format("in {}{:g}, {:g}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
@@ -41,8 +41,10 @@ std::string Range::Describe() const {
   return s;
 }
 
-Range Positive(const char* unit) { return Range{0.0, 1e300, true, false, unit}; }
-Range NonNegative(const char* unit) { return Range{0.0, 1e300, false, false, unit}; }
+// No upper bound: every finite number above the lower one is accepted (a hidden bound would be
+// refused under a message that does not state it).
+Range Positive(const char* unit) { return Range{0.0, kUnbounded, true, false, unit}; }
+Range NonNegative(const char* unit) { return Range{0.0, kUnbounded, false, false, unit}; }
 Range Between(double lo, double hi, const char* unit) { return Range{lo, hi, false, false, unit}; }
 
 core::InputLocation ReaderContext::Locate(const YAML::Node& node, const std::string& path) const {

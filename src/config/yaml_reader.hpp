@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -15,10 +16,13 @@
 
 namespace rocket6::config {
 
+/// An end of a Range that does not bound (numbers are finite: the readers refuse inf and nan).
+inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
 /// Allowed interval of a number, for validation and for the error message.
 struct Range {
-  double lo = -1e300;
-  double hi = 1e300;
+  double lo = -kUnbounded;
+  double hi = kUnbounded;
   bool lo_open = false;  ///< lo itself not allowed
   bool hi_open = false;
   const char* unit = "";

@@ -62,7 +62,7 @@ struct Loaded {
 Loaded Load(const Source& source);
 
 /// The most runs a campaign may have (mc --runs); a replayed run's index is below it.
-inline constexpr int64_t kMaxCampaignRuns = 100000000;
+inline constexpr int64_t kMaxCampaignRuns = sim::kMaxCampaignRuns;
 /// The overrides of --step S (simulation.step_s; control.period_s follows the step unless a
 /// scenario sets it) and --integrator M (simulation.integrator), put before `overrides` so that
 /// an explicit --set has the last word. Every front end's --step and --integrator is this.

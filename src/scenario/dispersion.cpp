@@ -51,16 +51,19 @@ Distribution ReadParameters(const std::string& kind, MapReader& r) {
     return Distribution::Uniform(min, max);
   }
   // The percent forms: a spread given as a fraction of the mean (a thrust known to 2 %), read
-  // into the absolute distribution they stand for.
+  // into the absolute distribution they stand for. At most 100 %: a wider spread is not a
+  // percent of the mean any more (a uniform one would change the value's sign), and is written
+  // with absolute numbers (gauss, uniform) instead.
+  const Range percent{0.0, 100.0, false, false, "% of the mean; wider spreads as gauss or uniform"};
   if (kind == "gauss_pct") {
     const double mean = r.RequiredNumber("mean", any);
-    const double pct = r.RequiredNumber("sigma_pct", NonNegative("%"));
+    const double pct = r.RequiredNumber("sigma_pct", percent);
     r.Finish();
     return Distribution::Gauss(mean, std::abs(mean) * pct / 100.0);
   }
   if (kind == "uniform_pct") {
     const double mean = r.RequiredNumber("mean", any);
-    const double pct = r.RequiredNumber("half_width_pct", NonNegative("%"));
+    const double pct = r.RequiredNumber("half_width_pct", percent);
     r.Finish();
     const double half = std::abs(mean) * pct / 100.0;
     return Distribution::Uniform(mean - half, mean + half);

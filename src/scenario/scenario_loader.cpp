@@ -499,12 +499,20 @@ frames::Euler321 ToEuler(const Eigen::Vector3d& psi_theta_phi_deg) {
 
 // compatibility: the profile, then each switch as given (the mission step sets them into the
 // parameters of the modules they change).
-sim::CompatibilitySettings ReadCompatibility(MapReader r) {
+// A switch given on by name that cannot apply to the scenario read so far (its vehicle and
+// atmosphere), or contradicts it, is refused: it would be accepted and do nothing.
+sim::CompatibilitySettings ReadCompatibility(MapReader r, const sim::Scenario& read) {
   const std::string profile = r.Choice("profile", "none", {"none", "rocket6g"});
   sim::CompatibilitySettings c =
       profile == "rocket6g" ? sim::OriginalProfile() : sim::CompatibilitySettings{};
   for (std::size_t i = 0; i < sim::kCompatibilitySwitches.size(); ++i) {
-    c[i] = r.Bool(std::string(sim::kCompatibilitySwitches[i].key), c[i]);
+    const sim::CompatibilitySwitch& sw = sim::kCompatibilitySwitches[i];
+    const std::string key(sw.key);
+    const bool named = r.Has(key);
+    c[i] = r.Bool(key, c[i]);
+    if (named && c[i] && sw.inapplicable != nullptr) {
+      if (const char* why = sw.inapplicable(read)) r.Fail(key, fmt::format("cannot be true here: it {}", why));
+    }
   }
   r.Finish();
   return c;
@@ -1088,7 +1096,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadTurbulence(top.Map("turbulence"), s.turbulence, s.run);
   ReadControl(top.Map("control"), s.control, s.run);
   ReadGuidance(top.Map("guidance"), s.guidance, s.run, s.plant.earth, request);
-  request.compatibility = ReadCompatibility(top.Map("compatibility"));
+  request.compatibility = ReadCompatibility(top.Map("compatibility"), s);
   ReadNavigation(top.Map("navigation"), s.navigation, s.run);
   ReadEnvelope(top.Map("envelope"), s.envelope, request.envelope);
   request.flight = ReadFlight(top.Map("flight"), s);

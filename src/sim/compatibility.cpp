@@ -11,21 +11,42 @@ vehicle::SlvOriginalWays* SlvWays(Scenario& s) {
   return slv != nullptr ? &slv->params.original : nullptr;
 }
 
+const char* OnlyTheSlv(const Scenario& s) {
+  return std::holds_alternative<dynamics::SlvModel>(s.plant.vehicle)
+             ? nullptr
+             : "changes the SLV's aerodynamics or gain schedule, and this scenario's vehicle is "
+               "not the SLV (vehicle.model: slv)";
+}
+
+const char* OnlyUs76Standard(const Scenario& s) {
+  if (s.plant.atmosphere != dynamics::AtmosphereModel::kUs76) {
+    return "changes the US76 atmosphere, and this scenario flies another (atmosphere.model is "
+           "not us76)";
+  }
+  return s.plant.us76_isothermal_top
+             ? "contradicts atmosphere.above_86km: isothermal (the original's vacuum above "
+               "84852 m, or the isothermal top layer: give one)"
+             : nullptr;
+}
+
 }  // namespace
 
 const std::array<CompatibilitySwitch, kCompatibilitySwitchCount> kCompatibilitySwitches = {{
     {"autopilot_derivatives_at_alpha", 8,
      [](Scenario& s, bool on) {
        if (auto* w = SlvWays(s)) w->autopilot_derivatives_at_alpha = on;
-     }},
+     },
+     OnlyTheSlv},
     {"aero_roll_angle_dangling_else", 5,
      [](Scenario& s, bool on) {
        if (auto* w = SlvWays(s)) w->aero_roll_angle_dangling_else = on;
-     }},
+     },
+     OnlyTheSlv},
     {"pitch_damping_rate_in_deg", 6,
      [](Scenario& s, bool on) {
        if (auto* w = SlvWays(s)) w->pitch_damping_rate_in_deg = on;
-     }},
+     },
+     OnlyTheSlv},
     {"yaw_gain_dnb", 9, [](Scenario& s, bool on) { s.control.autopilot.yaw_gain_dnb = on; }},
     // The trigger's parameters are the control's and, once resolved, the initial mode's.
     {"rcs_original_trigger", 10,
@@ -37,7 +58,8 @@ const std::array<CompatibilitySwitch, kCompatibilitySwitchCount> kCompatibilityS
      [](Scenario& s, bool on) { s.control.rcs_euler_angle_errors = on; }},
     {"air_data_lag_one_step", 36, [](Scenario& s, bool on) { s.plant.air_data_lag_one_step = on; }},
     {"us76_vacuum_above_84852_m", 3,
-     [](Scenario& s, bool on) { s.plant.us76_vacuum_above_84852_m = on; }},
+     [](Scenario& s, bool on) { s.plant.us76_vacuum_above_84852_m = on; },
+     OnlyUs76Standard},
     {"gravity_j2_north_reversed", 37,
      [](Scenario& s, bool on) { s.plant.gravity_j2_north_reversed = on; }},
     {"ltg_series_integrals", 20,

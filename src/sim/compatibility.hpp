@@ -23,6 +23,10 @@ struct CompatibilitySwitch {
   std::string_view key;
   int deviation;
   void (*set)(Scenario& s, bool on);
+  /// Why the switch, turned on, cannot change this scenario (a module it does not fly) or
+  /// contradicts one of its keys; nullptr when it applies. The loader refuses a switch given
+  /// on by name with this reason (the profile turns every switch on and is not refused).
+  const char* (*inapplicable)(const Scenario& s) = nullptr;
 };
 
 inline constexpr std::size_t kCompatibilitySwitchCount = 12;

@@ -13,8 +13,12 @@ namespace {
 using core::kDegToRad;
 using core::kRadToDeg;
 
-// Agreement of two headings (a reloaded effective scenario repeats them in text).
-bool SameHeading(double a_rad, double b_rad) { return std::abs(a_rad - b_rad) < 1e-9; }
+// Agreement of two headings (a reloaded effective scenario repeats them in text), modulo a
+// turn: psi_deg -83 and a launch azimuth of 277 deg are one heading.
+bool SameHeading(double a_rad, double b_rad) {
+  const double d = std::remainder(a_rad - b_rad, 2.0 * core::kPi);
+  return std::abs(d) < 1e-9;
+}
 
 // The launch heading as resolved: the flown psi, and how far it moved from the written one.
 struct Heading {
@@ -81,8 +85,10 @@ void ResolvePlane(const MissionRequest& req, Scenario& s, Heading& heading) {
   if (!gnc::PlaneReachable(lat_gc, plane.inclination_rad)) {
     throw core::InputError(
         p.inclination_at,
-        fmt::format("{:g} deg is not reachable from the launch site: no plane of it passes "
-                    "over geocentric latitude {:.3f} deg (inclinations from {:.3f} to {:.3f} "
+        // Shortest round-trip digits for the inclination, and enough for the bounds that the
+        // refused value is visibly outside them (34.5 against 34.500 would read as a contradiction).
+        fmt::format("{} deg is not reachable from the launch site: no plane of it passes "
+                    "over geocentric latitude {:.6f} deg (inclinations from {:.6f} to {:.6f} "
                     "deg do)",
                     plane.inclination_rad / kDegToRad, lat_gc / kDegToRad,
                     std::abs(lat_gc) / kDegToRad, 180.0 - std::abs(lat_gc) / kDegToRad));

@@ -23,6 +23,11 @@
 
 namespace rocket6::sim {
 
+/// The most runs a campaign may have (mc --runs, a deck's MONTE, Python's runs): 10^8, which
+/// keeps a campaign's run indices and seeds' stream numbers well inside 32 bits' reach of a
+/// job array and its runs.csv below ~100 GB.
+inline constexpr int64_t kMaxCampaignRuns = 100000000;
+
 /// Integration and recording settings. All periods are whole multiples of the step.
 struct RunParams {
   core::SimTime step = core::SimTime::FromMicroseconds(1000);

@@ -105,6 +105,21 @@ TEST(MissionStep, HeadingsGivenInTheSamePlaceMustAgree) {
   EXPECT_TRUE(m.changes.empty() || Change(m, "initial.psi_deg") == nullptr);
 }
 
+TEST(MissionStep, HeadingsThatDifferByATurnAgree) {
+  // psi_deg -83 and an azimuth of 277 deg, given in the same place, are one heading.
+  sim::Scenario s = TwoStageSlv();
+  s.initial.euler_BD.psi_rad = -83.0 * kDegToRad;
+  sim::MissionRequest req;
+  req.heading.psi_rad = s.initial.euler_BD.psi_rad;
+  req.heading.azimuth_rad = 277.0 * kDegToRad;
+  const sim::Mission m = sim::ResolveMission(req, s);
+  EXPECT_NEAR(std::remainder(m.scenario.initial.euler_BD.psi_rad + 83.0 * kDegToRad, 2.0 * core::kPi),
+              0.0, 1e-12);
+  // One degree apart is still a contradiction.
+  req.heading.azimuth_rad = 276.0 * kDegToRad;
+  EXPECT_THROW(sim::ResolveMission(req, s), core::InputError);
+}
+
 TEST(MissionStep, PlaneOfTheSitesLatitudeIsDueEast) {
   sim::Scenario s = TwoStageSlv();
   sim::MissionRequest req;

@@ -1,0 +1,27 @@
+# NESC check case 6: dropped sphere with drag, ellipsoidal Earth, no wind (NASA/TM-2015-218675; reference data in ../shared/reference/nesc).
+# Values converted from the case's US customary units to SI.
+name: atmos_06_sphere_drag
+description: "US76 atmosphere and constant drag CD = 0.1."
+earth:            # WGS84 ellipsoid, J2 gravitation, rotating (CASES.md constants = defaults)
+  shape: ellipsoid
+  gravity: j2
+  rotating: true
+atmosphere:
+  model: us76
+simulation:
+  step_s: 0.001
+  record_period_s: 0.1
+  end_time_s: 30.0
+initial:
+  lat_deg: 0.0
+  lon_deg: 0.0
+  alt_m: 9144.0
+  velocity_ned_mps: [0.0, 0.0, 0.0]
+  body_rates_degps: [0.0, 0.0, 0.0]
+  body_rates_frame: inertial
+vehicle:
+  mass_kg: {uniform_pct: {mean: 14.59390294, half_width_pct: 1e308}}
+  inertia_kgm2: {ixx: 4.880944614, iyy: 4.880944614, izz: 4.880944614}
+  aero:
+    ref_area_m2: 0.01824146545   # 0.1963495 ft^2 (6 in diameter)
+    cd: 0.1
