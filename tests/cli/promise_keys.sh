@@ -11,12 +11,12 @@ rocket="$src/scenarios/nesc/atmos_17_two_stage_rocket.yaml"
 
 # psi_deg -83 and launch_azimuth_deg 277 (both by --set, so they are compared) are one heading:
 # accepted, and the flight is the one psi_deg 277 flies, byte for byte.
-"$bin" run "$sphere" --quiet --out "$work/both" --set initial.psi_deg=-83 \
+"$bin" run "$sphere" --quiet "${sanitized_fast[@]}" --out "$work/both" --set initial.psi_deg=-83 \
   --set initial.launch_azimuth_deg=277 2>"$work/err.txt"
 status=$?
 check "psi -83 beside azimuth 277: exit 0 (got $status)" test "$status" -eq 0
 promise_row "psi_deg -83 beside launch_azimuth_deg 277" "$status" "$(head -1 "$work/err.txt")"
-"$bin" run "$sphere" --quiet --out "$work/one" --set initial.psi_deg=277
+"$bin" run "$sphere" --quiet "${sanitized_fast[@]}" --out "$work/one" --set initial.psi_deg=277
 check "psi -83 beside azimuth 277 flies psi 277" cmp -s "$work/both/trajectory.csv" \
   "$work/one/trajectory.csv"
 # A heading that differs is still refused.
