@@ -35,8 +35,9 @@ add_executable(rocket6_unit_tests
   unit/test_mission.cpp
   unit/test_front_end.cpp
   unit/test_mission_step.cpp
+  unit/test_sweep_promise.cpp
 )
-target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
+target_link_libraries(rocket6_unit_tests PRIVATE rocket6_sweep GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
   ROCKET6_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   ROCKET6_SHARED_DIR="${ROCKET6_SHARED_DIR}")

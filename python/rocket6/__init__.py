@@ -101,7 +101,9 @@ def load(source, overrides=None, step=None, integrator=None, lenient=False, dire
     """Loads and checks a scenario; returns a Scenario.
 
     source: a scenario file (YAML), an original CADAC input deck (.asc), or the YAML text
-    itself (a string holding a line break, or one with ':' that names no file).
+    itself. A str holding a line break is YAML text; any other str (and any os.PathLike) is
+    a file name, so a missing file is "scenario file not found", never parsed as YAML (give a
+    one-line text with its newline: "{name: x, ...}\n").
     overrides: {"dotted.key": value} or ["dotted.key=value", ...], as --set (validated like
     the file; a value may be a distribution, {"gauss": {"mean": 1, "sigma": 0.1}}).
     step: the integration step and control period (s), as --step; integrator: "rk4" or
@@ -110,11 +112,65 @@ def load(source, overrides=None, step=None, integrator=None, lenient=False, dire
     Raises ScenarioError for a bad scenario, with the command line's message.
     """
     text = os.fspath(source) if isinstance(source, os.PathLike) else source
-    is_text = not isinstance(source, os.PathLike) and (
-        "\n" in text or (":" in text and not os.path.exists(text)))
+    # A line break is the one sign of text: a file name of one line may hold ':' (C:x.yaml,
+    # a:b/c.yaml) and must be refused as a missing file, not read as a YAML scalar.
+    is_text = not isinstance(source, os.PathLike) and "\n" in text
     native = _rocket6.load(text, is_text, directory or os.getcwd(), _overrides(overrides),
                            None if step is None else float(step), integrator, bool(lenient))
     return Scenario(native)
+
+
+_TMP_PREFIXES = ("rocket6_mc_", "rocket6_sweep_")
+
+
+def _remove_stale_temporaries():
+    """Removes the temporary directories of mc and sweep calls (without out=) whose process was
+    killed before it could remove its own: rocket6_mc_PID_* and rocket6_sweep_PID_* in
+    tempfile.gettempdir() whose process PID no longer runs and whose result directory is not
+    locked by a writer (the flock a campaign or sweep holds, which also spans containers
+    sharing the directory)."""
+    import fcntl
+    import shutil
+    base = tempfile.gettempdir()
+    try:
+        names = os.listdir(base)
+    except OSError:
+        return
+    for name in names:
+        prefix = next((p for p in _TMP_PREFIXES if name.startswith(p)), None)
+        if prefix is None:
+            continue
+        pid = name[len(prefix):].split("_", 1)[0]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+            continue  # its process still runs
+        except ProcessLookupError:
+            pass
+        except OSError:
+            continue  # another user's process: not ours to judge
+        path = os.path.join(base, name)
+        inner = os.path.join(path, "campaign" if prefix == "rocket6_mc_" else "sweep")
+        lock = os.path.join(inner, ".rocket6.lock")
+        try:
+            if os.path.exists(lock):
+                fd = os.open(lock, os.O_RDONLY | os.O_NOFOLLOW)
+                try:
+                    fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                finally:
+                    os.close(fd)
+        except OSError:
+            continue  # locked: a writer still runs
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def _temporary(prefix):
+    """The temporary directory of a call without out=: named after this process
+    (rocket6_mc_PID_...), so that one left by a killed process is found and removed by the
+    next call (_remove_stale_temporaries)."""
+    _remove_stale_temporaries()
+    return tempfile.TemporaryDirectory(prefix=f"{prefix}{os.getpid()}_")
 
 
 def _scenario(scenario):
@@ -231,12 +287,14 @@ def mc(scenario, runs, seed=None, threads=0, out=None, resume=False, traces=0, p
     flies with MixSeed(seed, k), so the results are the same on any number of threads.
     threads: 0 for all cores. out: the campaign directory (runs.csv, statistics.json,
     campaign.json, scenario_effective.yaml, traces/ of the first `traces` runs); without it,
-    a temporary directory removed afterwards. resume: continue the campaign in out.
+    a temporary directory rocket6_mc_PID_* in tempfile.gettempdir(), removed afterwards (one
+    left by a killed process is removed by the next mc or sweep call without out=). runs: at
+    most 10^8, as the command line's --runs. resume: continue the campaign in out.
     progress: the progress line on stderr. Releases the GIL; Ctrl-C stops it after the runs
     in flight (the finished ones stay in out's runs.csv: resume=True continues).
     """
     sc = _scenario(scenario)
-    with tempfile.TemporaryDirectory(prefix="rocket6_mc_") as tmp:
+    with _temporary("rocket6_mc_") as tmp:
         d = os.fspath(out) if out is not None else os.path.join(tmp, "campaign")
         r = _rocket6.mc(sc._native, int(runs), seed, int(threads), d, bool(resume), int(traces),
                         bool(progress))
@@ -268,15 +326,38 @@ class SweepTable:
 
 
 def _vary(key, values):
+    """The --vary option of one axis: a str as written; a tuple is (start, stop, count) with a
+    whole count >= 2 (anything else is refused, not read as a list of three values); a list
+    (or range, or NumPy array) is the values, each one value: an element holding a comma, a
+    list or a mapping is refused (the list is split at commas: vary a vector's entries,
+    KEY[0]=...)."""
+    def refuse(why):
+        raise ScenarioError(f"--vary {key}: {why}")
     if isinstance(values, str):
         return f"{key}={values}"
-    if isinstance(values, range):
-        values = list(values)
-    if isinstance(values, tuple) and len(values) == 3 and isinstance(values[2], (int, np.integer)) \
-            and not isinstance(values[2], bool):
+    if isinstance(values, tuple):
+        if len(values) != 3:
+            refuse(f"a tuple is (start, stop, count), got {len(values)} items {values!r} (give a "
+                   "list for a list of values)")
         start, stop, count = values
+        if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 2:
+            refuse(f"a tuple is (start, stop, count) with a whole count >= 2, got count "
+                   f"{count!r} (give a list for a list of values)")
+        for what, v in (("start", start), ("stop", stop)):
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+                refuse(f"a tuple is (start, stop, count) of numbers, got {what} {v!r}")
         return f"{key}={_yaml_value(float(start))}:{_yaml_value(float(stop))}:{int(count)}"
-    return f"{key}=" + ",".join(_yaml_value(v) for v in values)
+    items = []
+    for v in list(values):
+        if isinstance(v, (list, tuple, dict, np.ndarray)):
+            refuse(f"the value {v!r} is a list or mapping: a sweep varies one number or word "
+                   "per value; vary a vector's entries one by one (KEY[0]=...)")
+        text = _yaml_value(v)
+        if "," in text:  # the --vary list splits at every comma
+            refuse(f"the value {text!r} holds a comma: each element of the list is one value, "
+                   "and a value may not hold a comma")
+        items.append(text)
+    return f"{key}=" + ",".join(items)
 
 
 def sweep(scenario, vary, runs=0, seed=None, threads=0, out=None, resume=False, plot=True,
@@ -284,17 +365,21 @@ def sweep(scenario, vary, runs=0, seed=None, threads=0, out=None, resume=False, 
     """A trade study, as `rocket6 sweep`: the scenario at every point of the full factorial
     grid of `vary`; returns a SweepTable.
 
-    vary: {key: (start, stop, count)} (count values evenly spaced, both ends included), {key:
-    [v1, v2, ...]}, or {key: "START:STOP:COUNT" / "V1,V2"}; the last key varies fastest.
+    vary: {key: (start, stop, count)} (count values evenly spaced, both ends included; a whole
+    count >= 2), {key: [v1, v2, ...]} (each element one value: one holding a comma, a list or
+    a mapping is refused; vary a vector by its entries, "initial.velocity_ned_mps[2]"), or
+    {key: "START:STOP:COUNT" / "V1,V2"}; the last key varies fastest. At most 10^6 points.
     runs: 0 flies each point once with its dispersed values at their means; N > 0 flies a
     campaign of N runs per point (master seed `seed`). threads: 0 for all cores. out: the
     sweep directory (sweep.csv, sweep.json, points/ and, with plot, sweep_<key>.png); without
-    it a temporary one, removed. resume: continue the sweep in out. Ctrl-C stops it; the
+    it a temporary one (rocket6_sweep_PID_* in tempfile.gettempdir()), removed. out is
+    checked as the command line's --out (a file, a run or campaign directory, one holding
+    the user's files: ScenarioError). resume: continue the sweep in out. Ctrl-C stops it; the
     finished points stay in out's sweep.csv.
     """
     sc = _scenario(scenario)
     options = [_vary(k, v) for k, v in vary.items()]
-    with tempfile.TemporaryDirectory(prefix="rocket6_sweep_") as tmp:
+    with _temporary("rocket6_sweep_") as tmp:
         d = os.fspath(out) if out is not None else os.path.join(tmp, "sweep")
         r = _rocket6.sweep(sc._native, options, int(runs), seed, int(threads), d, bool(resume),
                            bool(progress))

@@ -6,6 +6,10 @@
 // for signals every 50 ms: Ctrl-C (KeyboardInterrupt, or whatever Python's handler raises)
 // sets the call's cancel flag, the flight or campaign stops at its next look (a campaign keeps
 // its finished rows, so it resumes), and the exception is raised.
+//
+// A Simulation may be used from several Python threads: each call takes its mutex (with the
+// GIL released while it waits, so that the thread holding it can take the GIL back), so the
+// calls run one after the other instead of stepping one VehicleSim at once.
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -15,6 +19,7 @@
 #include <chrono>
 #include <future>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -181,10 +186,19 @@ py::dict Run(const Scenario& s, std::optional<int64_t> mc_run, std::optional<uin
   return r;
 }
 
+// The command line's limit of --runs (CLI::Range of rocket6_main.cpp), with its message.
+void CheckRuns(int64_t runs, int64_t min) {
+  if (runs < min || runs > runner::kMaxCampaignRuns) {
+    throw core::InputError({"--runs", 0, 0, ""},
+                           fmt::format("Value {} not in range [{} - {}]", runs, min,
+                                       runner::kMaxCampaignRuns));
+  }
+}
+
 py::dict Mc(const Scenario& s, int64_t runs, std::optional<uint64_t> seed, int threads,
             const std::string& out, bool resume, int64_t traces, bool progress) {
   VehicleIndex(s, std::nullopt);  // a deck of several vehicles: refused, naming vehicle=
-  if (runs < 1) throw core::InputError({"runs", 0, 0, ""}, "expected a whole number >= 1");
+  CheckRuns(runs, 1);
   mc::CampaignRequest request;
   request.scenario = s.source.file;
   request.overrides = s.source.overrides;
@@ -213,6 +227,7 @@ py::dict Mc(const Scenario& s, int64_t runs, std::optional<uint64_t> seed, int t
 py::dict Sweep(const Scenario& s, const std::vector<std::string>& vary, int64_t runs,
                std::optional<uint64_t> seed, int threads, const std::string& out, bool resume,
                bool progress) {
+  if (runs != 0) CheckRuns(runs, 1);
   sweep::SweepOptions o;
   o.spec.source = s.source;
   for (const auto& v : vary) o.spec.axes.push_back(sweep::ParseAxis(v));
@@ -249,6 +264,7 @@ class Simulation {
 
   /// Steps n times (fewer when the run ends); returns whether it has ended.
   bool Step(int64_t n) {
+    const auto lock = Lock();
     if (n <= 1000) {  // a few milliseconds at most: no thread of its own
       py::gil_scoped_release release;
       return runner::Advance(*sim_, runner::StepLimit::Steps(n));
@@ -259,6 +275,7 @@ class Simulation {
   }
   /// Steps until the simulation time reaches t_s or the run ends.
   bool RunUntil(double t_s) {
+    const auto lock = Lock();
     const auto until = core::SimTime::FromSeconds(t_s);
     return Interruptible([&](const std::atomic<bool>* cancel) {
       return runner::Advance(*sim_, runner::StepLimit::Until(until), cancel);
@@ -266,20 +283,34 @@ class Simulation {
   }
   /// Steps to the run's end, then records its final state as Fly does.
   void Finish() {
+    const auto lock = Lock();
     Interruptible(
         [&](const std::atomic<bool>* cancel) { return runner::Advance(*sim_, {}, cancel); });
     if (!finished_) sim_->RunToEnd();
     finished_ = true;
   }
-  const sim::VehicleSim& sim() const { return *sim_; }
-  const std::vector<sim::Observation>& samples() const { return memory_.samples(); }
+  /// f(sim, samples) with the simulation held: what the read-only properties return.
+  template <class F>
+  auto Look(F f) {
+    const auto lock = Lock();
+    return f(*sim_, memory_.samples());
+  }
 
  private:
+  /// The simulation's mutex, waited for with the GIL released: the thread that holds it may
+  /// need the GIL (Interruptible looks for signals), and a thread waiting with the GIL would
+  /// deadlock with it. Returned with the GIL held again.
+  std::unique_lock<std::mutex> Lock() {
+    py::gil_scoped_release release;
+    return std::unique_lock(mutex_);
+  }
+
   Scenario scenario_;  // keeps the templates alive
   std::unique_ptr<const scenario::LoadedScenario> run_;
   runner::MemoryRecorder memory_;
   std::unique_ptr<sim::VehicleSim> sim_;
   bool finished_ = false;
+  std::mutex mutex_;
 };
 
 const char* StatusName(sim::RunStatus s) {
@@ -402,16 +433,58 @@ PYBIND11_MODULE(_rocket6, m) {
       .def("step", &Simulation::Step, py::arg("n"))
       .def("run_until", &Simulation::RunUntil, py::arg("time_s"))
       .def("finish", &Simulation::Finish)
-      .def_property_readonly("time_s", [](const Simulation& s) { return s.sim().time().Seconds(); })
-      .def_property_readonly("steps", [](const Simulation& s) { return s.sim().steps(); })
-      .def_property_readonly("done", [](const Simulation& s) { return s.sim().Done(); })
+      .def_property_readonly("time_s",
+                             [](Simulation& s) {
+                               return s.Look([](const sim::VehicleSim& v, const auto&) {
+                                 return v.time().Seconds();
+                               });
+                             })
+      .def_property_readonly(
+          "steps",
+          [](Simulation& s) {
+            return s.Look([](const sim::VehicleSim& v, const auto&) { return v.steps(); });
+          })
+      .def_property_readonly(
+          "done",
+          [](Simulation& s) {
+            return s.Look([](const sim::VehicleSim& v, const auto&) { return v.Done(); });
+          })
       .def_property_readonly("status",
-                             [](const Simulation& s) { return StatusName(s.sim().status()); })
+                             [](Simulation& s) {
+                               return s.Look([](const sim::VehicleSim& v, const auto&) {
+                                 return StatusName(v.status());
+                               });
+                             })
       .def_property_readonly("failure_reason",
-                             [](const Simulation& s) { return s.sim().failure_reason(); })
-      .def_property_readonly("state", [](const Simulation& s) { return Vector(s.sim().state().x); })
-      .def_property_readonly("events", [](const Simulation& s) { return Events(s.sim()); })
-      .def("observe", [](const Simulation& s) { return ObservationDict(s.sim().Observe()); })
-      .def("plant", [](const Simulation& s) { return PlantDict(s.sim().EvaluatePlant()); })
-      .def("trajectory", [](const Simulation& s) { return Trajectory(s.samples()); });
+                             [](Simulation& s) {
+                               return s.Look([](const sim::VehicleSim& v, const auto&) {
+                                 return v.failure_reason();
+                               });
+                             })
+      .def_property_readonly("state",
+                             [](Simulation& s) {
+                               return s.Look([](const sim::VehicleSim& v, const auto&) {
+                                 return Vector(v.state().x);
+                               });
+                             })
+      .def_property_readonly(
+          "events",
+          [](Simulation& s) {
+            return s.Look([](const sim::VehicleSim& v, const auto&) { return Events(v); });
+          })
+      .def("observe",
+           [](Simulation& s) {
+             return s.Look([](const sim::VehicleSim& v, const auto&) {
+               return ObservationDict(v.Observe());
+             });
+           })
+      .def("plant",
+           [](Simulation& s) {
+             return s.Look([](const sim::VehicleSim& v, const auto&) {
+               return PlantDict(v.EvaluatePlant());
+             });
+           })
+      .def("trajectory", [](Simulation& s) {
+        return s.Look([](const sim::VehicleSim&, const auto& samples) { return Trajectory(samples); });
+      });
 }

@@ -134,7 +134,10 @@ def test_sweep_of_small_campaigns(tmp_path):
 
 @pytest.mark.parametrize("vary, message", [
     ("nokey", "--vary nokey: expected KEY=START:STOP:COUNT or KEY=V1,V2,..."),
-    (f"{SPEED}=1:2:0", f"--vary {SPEED}=1:2:0: COUNT '0' is not a whole number in [1, 100000]"),
+    (f"{SPEED}=1:2:0", f"--vary {SPEED}=1:2:0: COUNT '0' is not a whole number in [2, 100000] "
+     "(a range holds both START and STOP; one value is KEY=V)"),
+    (f"{SPEED}=1:2:1", f"--vary {SPEED}=1:2:1: COUNT '1' is not a whole number in [2, 100000] "
+     "(a range holds both START and STOP; one value is KEY=V)"),
     (f"{SPEED}=a:2:3", f"--vary {SPEED}=a:2:3: START 'a' is not a finite number"),
     (f"{SPEED}=1,,2", f"--vary {SPEED}=1,,2: an empty value in the list V1,V2,..."),
 ])

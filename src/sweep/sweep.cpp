@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <fstream>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -27,6 +28,7 @@
 #include "mc/run_table.hpp"
 #include "mc/statistics.hpp"
 #include "output/fields.hpp"
+#include "output/output_place.hpp"
 #include "output/plot.hpp"
 #include "runner/commands.hpp"
 
@@ -35,7 +37,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int64_t kMaxCount = 100000;  ///< values of one axis
-constexpr int64_t kMaxPoints = 1000000;
+constexpr int64_t kMaxPoints = 1000000;  ///< 10^6: the grid's points
 
 [[noreturn]] void BadVary(const std::string& option, const std::string& why) {
   throw core::InputError({"--vary " + option, 0, 0, ""}, why);
@@ -148,60 +150,137 @@ std::string Fingerprint(const runner::Loaded& base, const SweepSpec& spec, uint6
   return fmt::format("{:016x}", core::Fnv1a64(text));
 }
 
-[[noreturn]] void NotThisSweep(const fs::path& file, const std::string& why) {
-  throw core::InputError({file.string(), 0, 0, ""},
+[[noreturn]] void NotThisSweep(const fs::path& file, int64_t line, const std::string& why) {
+  throw core::InputError({file.string(), static_cast<int>(line), 0, ""},
                          why +
-                             "; it belongs to another sweep (use another --out, or remove it "
-                             "to start over)");
+                             ": it is another sweep's, or damaged, and is left as it is (use "
+                             "another --out, or remove it to start over)");
 }
 
-// Checks the rows of an existing sweep.csv and drops a last line cut short by a kill.
-// Returns how many points it holds.
-int64_t AdoptExistingRows(const fs::path& file, const std::string& header, const SweepSpec& spec,
-                          const std::vector<std::vector<std::size_t>>& points) {
-  const std::string text = config::ReadWholeFile(file.string());
-  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  if (complete < text.size()) fs::resize_file(file, complete);
-  if (complete == 0) return 0;
-  const mc::RunTable table = mc::ParseRunTable(text.substr(0, complete));
-  const std::string found = fmt::format("{}", fmt::join(table.columns, ","));
-  if (found != header) {
-    NotThisSweep(file, fmt::format("its header differs from this sweep's: found '{}', expected "
-                                   "'{}'",
-                                   found, header));
+// Whether `text` could be the start of `expected` cut short by a kill (a prefix of it), or
+// the whole of it and more (`expected` is a row's first cells).
+bool IsPrefixOf(const std::string& text, const std::string& expected) {
+  return expected.compare(0, text.size(), text) == 0 && text.size() <= expected.size();
+}
+
+struct ExistingRows {
+  int64_t rows = 0;                 ///< complete rows of this sweep's points, 0, 1, ...
+  std::uintmax_t complete_bytes = 0;  ///< where a last line cut short by a kill starts
+};
+
+// Checks every line of an existing sweep.csv, reading it a line at a time (a 10^6-point table
+// is not loaded whole), and changes nothing: the header, each row the point of its line with
+// the point's values and the header's number of cells, no more rows than points. A last line
+// without its newline (a kill while it was written) is accepted only when it is the start of
+// the line that belongs there; the caller cuts it off once every check has passed.
+ExistingRows CheckExistingRows(const fs::path& file, const std::string& header,
+                               const SweepSpec& spec, int64_t total) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (!fs::is_regular_file(st)) {
+    throw core::InputError({file.string(), 0, 0, ""},
+                           "is not a regular file: refusing to read or replace it (use another "
+                           "--out)");
   }
-  const auto rows = static_cast<int64_t>(table.rows.size());
-  if (rows > static_cast<int64_t>(points.size())) {
-    NotThisSweep(file,
-                 fmt::format("it holds {} points, more than this sweep's {}", rows, points.size()));
-  }
-  for (int64_t k = 0; k < rows; ++k) {
-    const auto& row = table.rows[static_cast<std::size_t>(k)];
-    const std::string expected = PointCells(spec, k, points[static_cast<std::size_t>(k)]);
-    const std::size_t n = spec.axes.size() + 1;
-    std::vector<std::string> first(
-        row.begin(), row.begin() + static_cast<std::ptrdiff_t>(std::min(n, row.size())));
-    if (row.size() != table.columns.size() ||
-        fmt::format("{}", fmt::join(first, ",")) != expected) {
-      NotThisSweep(file, fmt::format("line {} is not point {} ({})", k + 2, k, expected));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw core::InputError({file.string(), 0, 0, ""}, "cannot be read");
+  const std::size_t columns = mc::SplitCsvLine(header).size();
+  ExistingRows r;
+  std::string line;
+  for (int64_t n = 1; std::getline(in, line); ++n) {
+    const bool complete = !in.eof();
+    if (n == 1) {
+      if (complete ? line != header : !IsPrefixOf(line, header)) {
+        NotThisSweep(file, n,
+                     fmt::format("its header differs from this sweep's: found '{}', expected "
+                                 "'{}'",
+                                 line.substr(0, 200), header));
+      }
+    } else {
+      const int64_t k = n - 2;
+      if (k >= total) {
+        NotThisSweep(file, n, fmt::format("more rows than this sweep's {} points", total));
+      }
+      const std::string first = PointCells(spec, k, PointAt(spec.axes, k)) + ",";
+      const bool is_point = complete ? line.rfind(first, 0) == 0
+                                     : IsPrefixOf(line, first) || line.rfind(first, 0) == 0;
+      if (!is_point) {
+        NotThisSweep(file, n,
+                     fmt::format("expected point {} ('{}...'), found '{}'", k, first,
+                                 line.substr(0, std::min<std::size_t>(line.size(), 80))));
+      }
+      if (complete && mc::SplitCsvLine(line).size() != columns) {
+        NotThisSweep(file, n,
+                     fmt::format("point {} has {} cells, the header {}", k,
+                                 mc::SplitCsvLine(line).size(), columns));
+      }
     }
+    if (!complete) break;  // the cut-off last line: neither a row nor part of the kept bytes
+    r.complete_bytes += line.size() + 1;
+    if (n >= 2) ++r.rows;
   }
-  return rows;
+  return r;
 }
 
+// sweep.json is rocket6's when it is a JSON object with this sweep's fingerprint. In a
+// directory without the marker (written before markers existed) it is the only sign that the
+// file is not the user's, so anything else is refused; in a marked directory too, as the file
+// is written whole (WriteFileAtomically) and so is never damaged by a kill.
 void CheckSweepJson(const fs::path& file, const std::string& fingerprint) {
-  if (!fs::exists(file)) return;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) return;
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(config::ReadWholeFile(file.string()));
   } catch (const nlohmann::json::exception&) {
-    return;  // unreadable: the checks of sweep.csv itself still apply
+    j = nullptr;
   }
-  if (j.value("fingerprint", fingerprint) != fingerprint) {
-    NotThisSweep(file,
-                 "its scenario, --set, --vary, --runs or --seed options differ from this "
-                 "one's");
+  if (!j.is_object() || !j.contains("fingerprint") || !j["fingerprint"].is_string()) {
+    throw core::InputError({file.string(), 0, 0, ""},
+                           "is not a sweep's sweep.json (no fingerprint): rocket6 did not write "
+                           "it; refusing to replace it (use another --out)");
   }
+  if (j["fingerprint"].get<std::string>() != fingerprint) {
+    NotThisSweep(file, 0,
+                 "its scenario, --set, --vary, --runs or --seed options differ from this one's");
+  }
+}
+
+// The first point, then each value of each axis once (the other axes at their first values),
+// loaded before anything is written: a value the scenario refuses is an error naming its key
+// at the cost of one load per value, not one per point (1000 x 1000 points: 2000 loads). The
+// loads share `threads`; the error reported is the first value's in axis order, whatever order
+// the threads meet them in. A combination of values that only fails together is found when
+// its point flies (its row's status is error, with the reason).
+void CheckValues(const SweepSpec& spec, int threads) {
+  std::vector<std::vector<std::size_t>> checks = {std::vector<std::size_t>(spec.axes.size(), 0)};
+  for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+    for (std::size_t i = 1; i < spec.axes[a].values.size(); ++i) {
+      checks.push_back(checks.front());
+      checks.back()[a] = i;
+    }
+  }
+  const auto n = static_cast<int64_t>(checks.size());
+  std::atomic<int64_t> next{0};
+  std::atomic<int64_t> first_bad{n};
+  std::mutex mu;
+  std::map<int64_t, std::exception_ptr> errors;
+  const auto worker = [&] {
+    for (int64_t k = next.fetch_add(1); k < n && k < first_bad; k = next.fetch_add(1)) {
+      try {
+        runner::Load(PointSource(spec, checks[static_cast<std::size_t>(k)]));
+      } catch (...) {
+        const std::lock_guard lock(mu);
+        errors.emplace(k, std::current_exception());
+        if (k < first_bad) first_bad = k;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int64_t t = 1; t < std::min<int64_t>(threads, n); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (!errors.empty()) std::rethrow_exception(errors.begin()->second);
 }
 
 }  // namespace
@@ -221,9 +300,12 @@ Axis ParseAxis(const std::string& option) {
     int64_t count = 0;
     const char* end = range[2].data() + range[2].size();
     const auto [ptr, ec] = std::from_chars(range[2].data(), end, count);
-    if (range[2].empty() || ec != std::errc() || ptr != end || count < 1 || count > kMaxCount) {
-      BadVary(option,
-              fmt::format("COUNT '{}' is not a whole number in [1, {}]", range[2], kMaxCount));
+    // COUNT 1 would be START or STOP alone, silently dropping the other end: a range holds
+    // both (one value is written as KEY=V).
+    if (range[2].empty() || ec != std::errc() || ptr != end || count < 2 || count > kMaxCount) {
+      BadVary(option, fmt::format("COUNT '{}' is not a whole number in [2, {}] (a range holds "
+                                  "both START and STOP; one value is KEY=V)",
+                                  range[2], kMaxCount));
     }
     for (int64_t i = 0; i < count; ++i) {
       // Both ends exactly as written; the values between evenly spaced.
@@ -239,23 +321,48 @@ Axis ParseAxis(const std::string& option) {
     if (v.find_first_of("\"\n\r") != std::string::npos) {
       BadVary(option, fmt::format("the value '{}' holds a quote or a line break", v));
     }
+    // A list is split at every comma, so a vector or mapping value would arrive in pieces
+    // ("[0", "1", "2]") and each fail as YAML: said here, with the way that works.
+    if (v.find_first_of("[]{}") != std::string::npos) {
+      BadVary(option, fmt::format("the value '{}' holds a bracket: a list V1,V2,... is split at "
+                                  "every comma, so a vector or mapping cannot be one of its "
+                                  "values; vary its entries one by one (KEY[0]=..., KEY.name=...)",
+                                  v));
+    }
     a.values.push_back(v);
   }
   return a;
 }
 
-std::vector<std::vector<std::size_t>> GridPoints(const std::vector<Axis>& axes) {
-  std::vector<std::vector<std::size_t>> points = {{}};
-  for (const Axis& a : axes) {
-    std::vector<std::vector<std::size_t>> next;
-    for (const auto& p : points) {
-      for (std::size_t i = 0; i < a.values.size(); ++i) {
-        next.push_back(p);
-        next.back().push_back(i);
-      }
-    }
-    points = std::move(next);
+std::vector<std::size_t> PointAt(const std::vector<Axis>& axes, int64_t k) {
+  std::vector<std::size_t> point(axes.size(), 0);
+  auto rest = static_cast<std::size_t>(k);
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    const std::size_t n = axes[a].values.size();
+    point[a] = rest % n;
+    rest /= n;
   }
+  return point;
+}
+
+int64_t PointCount(const std::vector<Axis>& axes) {
+  double grid = 1.0;
+  for (const Axis& a : axes) grid *= static_cast<double>(a.values.size());
+  if (axes.empty() || grid > static_cast<double>(kMaxPoints)) {
+    throw core::InputError(
+        {"--vary", 0, 0, ""},
+        axes.empty() ? std::string("a sweep needs at least one --vary")
+                     : fmt::format("the grid has {} points, more than the {} (10^6) a sweep "
+                                   "flies: split it into several sweeps (--set the other keys)",
+                                   grid, kMaxPoints));
+  }
+  return static_cast<int64_t>(grid);
+}
+
+std::vector<std::vector<std::size_t>> GridPoints(const std::vector<Axis>& axes) {
+  std::vector<std::vector<std::size_t>> points;
+  const int64_t n = PointCount(axes);
+  for (int64_t k = 0; k < n; ++k) points.push_back(PointAt(axes, k));
   return points;
 }
 
@@ -288,20 +395,12 @@ std::vector<std::string> SweepColumns(const SweepSpec& spec) {
 SweepResult RunSweep(const SweepOptions& opt) {
   const SweepSpec& spec = opt.spec;
   const auto t0 = std::chrono::steady_clock::now();
-  if (spec.axes.empty()) {
-    throw core::InputError({spec.source.file, 0, 0, ""}, "a sweep needs at least one --vary");
-  }
+  const int64_t total = PointCount(spec.axes);
   std::set<std::string> keys;
-  double grid = 1.0;
   for (const Axis& a : spec.axes) {
     if (!keys.insert(a.key).second) {
       throw core::InputError({"--vary " + a.key, 0, 0, ""}, "the key is varied twice");
     }
-    grid *= static_cast<double>(a.values.size());
-  }
-  if (grid > static_cast<double>(kMaxPoints)) {
-    throw core::InputError({spec.source.file, 0, 0, ""},
-                           fmt::format("the grid has {} points, more than {}", grid, kMaxPoints));
   }
   const runner::Loaded base = runner::Load(spec.source);
   if (base.is_deck) {
@@ -310,32 +409,63 @@ SweepResult RunSweep(const SweepOptions& opt) {
                            "import-cadac')");
   }
   const uint64_t master_seed = spec.master_seed.value_or(base.master_seed);
-  const std::vector<std::vector<std::size_t>> points = GridPoints(spec.axes);
-  // Every point is loaded (and so checked) before anything flies or is written.
-  for (const auto& p : points) runner::Load(PointSource(spec, p));
+  const fs::path dir(opt.out_dir);
+  const fs::path table = dir / "sweep.csv";
+  // Only a new directory or a sweep's own: never a run's or a campaign's, nor one holding the
+  // user's files or the scenario, nor one whose files are links out of it.
+  output::CheckResultDirectory(dir.string(), output::ResultKind::kSweep, base.inputs, false);
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
+  CheckValues(spec, threads);
 
   const std::string header = fmt::format("{}", fmt::join(SweepColumns(spec), ","));
   const std::string fingerprint = Fingerprint(base, spec, master_seed);
-  const fs::path dir(opt.out_dir);
-  const fs::path table = dir / "sweep.csv";
-  fs::create_directories(dir);
-  int64_t done = 0;
-  if (fs::exists(table)) {
-    if (!opt.resume) {
-      throw core::InputError({table.string(), 0, 0, ""},
-                             "a sweep is already here: pass --resume to continue it, or use "
-                             "another --out");
+  std::error_code ec;
+  const bool marked = fs::is_regular_file(fs::symlink_status(dir / output::kMarkerFile, ec));
+  // What is there is checked before the lock is taken, so that a refused directory of the
+  // user's is left without even a lock file; and again under the lock, as another sweep may
+  // have written rows in between. Nothing is changed until both have passed.
+  const auto check_existing = [&]() -> std::optional<ExistingRows> {
+    if (fs::exists(fs::symlink_status(table, ec))) {
+      if (!opt.resume) {
+        throw core::InputError({table.string(), 0, 0, ""},
+                               "a sweep is already here: pass --resume to continue it, or use "
+                               "another --out");
+      }
+      CheckSweepJson(dir / "sweep.json", fingerprint);
+      return CheckExistingRows(table, header, spec, total);
     }
-    CheckSweepJson(dir / "sweep.json", fingerprint);
-    done = AdoptExistingRows(table, header, spec, points);
+    if (!marked && fs::exists(fs::symlink_status(dir / "sweep.json", ec))) {
+      // A sweep writes sweep.csv before sweep.json: this one is not a sweep's.
+      throw core::InputError({(dir / "sweep.json").string(), 0, 0, ""},
+                             "rocket6 did not write it (no sweep.csv beside it, no .rocket6 "
+                             "marker): refusing to replace it (use another --out)");
+    }
+    return std::nullopt;
+  };
+  check_existing();
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw core::InputError({dir.string(), 0, 0, ""},
+                           fmt::format("cannot create the sweep directory: {}", ec.message()));
+  }
+  const output::DirectoryLock lock(dir.string(), "sweep");
+  const std::optional<ExistingRows> existing = check_existing();
+  int64_t done = 0;
+  if (existing) {
+    done = existing->rows;
+    if (existing->complete_bytes < fs::file_size(table)) {
+      fs::resize_file(table, existing->complete_bytes);  // the line cut short by a kill
+    }
+  }
+  if (!marked) {
+    config::WriteFileAtomically((dir / output::kMarkerFile).string(),
+                                output::MarkerText(output::ResultKind::kSweep));
   }
   config::RowAppender writer(table.string());
   if (fs::file_size(table) == 0) writer.Append(header);
 
-  const auto total = static_cast<int64_t>(points.size());
   const int64_t pending = total - done;
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
   nlohmann::json j;
   j["scenario"] = spec.source.file;
   j["overrides"] = spec.source.overrides;
@@ -354,7 +484,7 @@ SweepResult RunSweep(const SweepOptions& opt) {
   if (spec.runs > 0) {
     // A campaign per point, one after the other; each flies its runs on the threads.
     for (; written < total; ++written) {
-      const auto& p = points[static_cast<std::size_t>(written)];
+      const std::vector<std::size_t> p = PointAt(spec.axes, written);
       const runner::Loaded loaded = runner::Load(PointSource(spec, p));
       const fs::path point_dir = dir / "points" / fmt::format("point_{}", written);
       mc::CampaignRequest request;
@@ -390,7 +520,7 @@ SweepResult RunSweep(const SweepOptions& opt) {
         if (k >= total) return;
         std::string row;
         try {
-          row = FlyPoint(spec, k, points[static_cast<std::size_t>(k)], opt.cancel);
+          row = FlyPoint(spec, k, PointAt(spec.axes, k), opt.cancel);
         } catch (...) {
           std::lock_guard lock(mu);
           if (!failure) failure = std::current_exception();

@@ -22,12 +22,22 @@ struct Axis {
 };
 
 /// Parses one --vary option: KEY=START:STOP:COUNT (COUNT values evenly spaced from START to
-/// STOP, both included; COUNT = 1 is START alone) or KEY=V1,V2,... (the values as written).
-/// Throws core::InputError naming the option for anything else.
+/// STOP, both included, COUNT a whole number in [2, 100000]) or KEY=V1,V2,... (the values as
+/// written, split at every comma: a value may not hold a bracket or a brace, so a vector or a
+/// mapping is varied by its entries, KEY[0]=...). Throws core::InputError naming the option
+/// for anything else.
 Axis ParseAxis(const std::string& option);
 
-/// The points of the full factorial grid of `axes`: for each point the index of each axis's
-/// value, in row-major order (the last axis varies fastest).
+/// How many points the full factorial grid of `axes` has; core::InputError when there are no
+/// axes or more than 10^6 points (the limit is in the message).
+int64_t PointCount(const std::vector<Axis>& axes);
+
+/// Point k of the grid (0 <= k < PointCount): the index of each axis's value, in row-major
+/// order (the last axis varies fastest). Computed, not stored: a sweep of 10^6 points holds
+/// one point at a time.
+std::vector<std::size_t> PointAt(const std::vector<Axis>& axes, int64_t k);
+
+/// Every point of the grid, PointAt(axes, 0) .. (for tests and small grids).
 std::vector<std::vector<std::size_t>> GridPoints(const std::vector<Axis>& axes);
 
 /// The --set overrides of point `point` (the source's own come first).
@@ -72,17 +82,31 @@ struct SweepResult {
   std::string table;  ///< sweep.csv's path
 };
 
-/// Loads every point (each one checked before anything is flown: a bad value throws
-/// core::InputError naming its key), then flies the points into out_dir:
+/// Flies the points into out_dir, each loaded as it is flown (a sweep of 10^6 points starts
+/// at once, with progress on stderr when show_progress). Before anything is written:
+///  - out_dir is checked (output::CheckResultDirectory, kind kSweep): a regular file, a run or
+///    campaign directory, a directory holding the user's files or the scenario, or one of the
+///    sweep's names as a symbolic link is refused (core::InputError naming it);
+///  - the first point, then each value of each axis once, are loaded, so that a value the
+///    scenario refuses is an error naming its key (a combination of values that fails only
+///    together is found when its point flies: its row's status is error, its reason why);
+///  - an existing sweep.csv is an error unless resume; with resume every line of it is checked
+///    (header, each row the point of its line with the point's values and the header's
+///    number of cells, no more rows than points; a last line without its newline only when it
+///    is the start of its point's row) and sweep.json must hold this sweep's fingerprint: a
+///    table that is another sweep's or damaged is refused with file:line and left unchanged;
+///  - a sweep.json in a directory with neither sweep.csv nor the marker is the user's: refused.
+/// Then the directory is locked for the whole sweep (output::DirectoryLock: a second sweep of
+/// it is refused), marked (.rocket6, "rocket6 sweep"), the cut-off last line of a resumed
+/// table dropped, and written:
 ///  - sweep.csv: header, then one row per point in point order, each on disk (fsync) as soon
 ///    as it and every earlier point are known;
 ///  - sweep.json: the scenario, its overrides, the axes, runs and master seed, and the
 ///    fingerprint --resume checks;
 ///  - with runs > 0, points/point_<k>/: each point's campaign (runs.csv, statistics.json, ...),
 ///    itself resumed when a sweep is.
-/// An existing sweep.csv is an error unless resume; with resume it must be this sweep's
-/// (header, points in order with these values, fingerprint) and only the missing points fly.
-/// Single-run points fly in parallel on `threads`; a campaign point's runs do.
+/// Only the missing points fly. Single-run points fly in parallel on `threads`; a campaign
+/// point's runs do.
 SweepResult RunSweep(const SweepOptions& options);
 
 /// rocket6 sweep as a front end asks for it.
