@@ -189,9 +189,8 @@ py::dict Run(const Scenario& s, std::optional<int64_t> mc_run, std::optional<uin
 // The command line's limit of --runs (CLI::Range of rocket6_main.cpp), with its message.
 void CheckRuns(int64_t runs, int64_t min) {
   if (runs < min || runs > runner::kMaxCampaignRuns) {
-    throw core::InputError({"--runs", 0, 0, ""},
-                           fmt::format("Value {} not in range [{} - {}]", runs, min,
-                                       runner::kMaxCampaignRuns));
+    throw core::InputError({"--runs", 0, 0, ""}, fmt::format("Value {} not in range {} to {}", runs,
+                                                             min, runner::kMaxCampaignRuns));
   }
 }
 
@@ -433,12 +432,11 @@ PYBIND11_MODULE(_rocket6, m) {
       .def("step", &Simulation::Step, py::arg("n"))
       .def("run_until", &Simulation::RunUntil, py::arg("time_s"))
       .def("finish", &Simulation::Finish)
-      .def_property_readonly("time_s",
-                             [](Simulation& s) {
-                               return s.Look([](const sim::VehicleSim& v, const auto&) {
-                                 return v.time().Seconds();
-                               });
-                             })
+      .def_property_readonly(
+          "time_s",
+          [](Simulation& s) {
+            return s.Look([](const sim::VehicleSim& v, const auto&) { return v.time().Seconds(); });
+          })
       .def_property_readonly(
           "steps",
           [](Simulation& s) {
@@ -455,12 +453,11 @@ PYBIND11_MODULE(_rocket6, m) {
                                  return StatusName(v.status());
                                });
                              })
-      .def_property_readonly("failure_reason",
-                             [](Simulation& s) {
-                               return s.Look([](const sim::VehicleSim& v, const auto&) {
-                                 return v.failure_reason();
-                               });
-                             })
+      .def_property_readonly(
+          "failure_reason",
+          [](Simulation& s) {
+            return s.Look([](const sim::VehicleSim& v, const auto&) { return v.failure_reason(); });
+          })
       .def_property_readonly("state",
                              [](Simulation& s) {
                                return s.Look([](const sim::VehicleSim& v, const auto&) {
@@ -485,6 +482,7 @@ PYBIND11_MODULE(_rocket6, m) {
              });
            })
       .def("trajectory", [](Simulation& s) {
-        return s.Look([](const sim::VehicleSim&, const auto& samples) { return Trajectory(samples); });
+        return s.Look(
+            [](const sim::VehicleSim&, const auto& samples) { return Trajectory(samples); });
       });
 }

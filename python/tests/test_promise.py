@@ -91,8 +91,10 @@ def test_sweep_refuses_a_campaign(ideal, tmp_path):
 def test_a_range_tuple_has_a_whole_count_of_two_or_more(ideal, tmp_path):
     with pytest.raises(rocket6.ScenarioError, match=r"whole count >= 2, got count 2.5"):
         rocket6.sweep(ideal, {PAYLOAD: (0, 100, 2.5)})
-    with pytest.raises(rocket6.ScenarioError, match=r"COUNT '1' is not a whole number in \[2,"):
+    with pytest.raises(rocket6.ScenarioError, match=r"whole count >= 2, got count 1 "):
         rocket6.sweep(ideal, {PAYLOAD: (0, 100, 1)})
+    with pytest.raises(rocket6.ScenarioError, match=r"COUNT '1' is not a whole number in \[2,"):
+        rocket6.sweep(ideal, {PAYLOAD: "0:100:1"})
     with pytest.raises(rocket6.ScenarioError, match=r"a tuple is \(start, stop, count\)"):
         rocket6.sweep(ideal, {PAYLOAD: (0, 100)})
     s = rocket6.sweep(ideal, {PAYLOAD: (0, 100, 2)}, threads=2)
@@ -115,8 +117,9 @@ def test_mc_runs_capped_as_the_cli(ideal):
     message = cli_message("mc", MC, "--runs", "1000000000", "--out", "/nonexistent/x")
     with pytest.raises(rocket6.ScenarioError) as e:
         rocket6.mc(MC, runs=10**9)
-    assert f"--runs: {e.value}".endswith(message) or str(e.value) == message
-    assert "100000000" in str(e.value)
+    assert str(e.value) == message == "--runs: Value 1000000000 not in range 1 to 100000000"
+    with pytest.raises(rocket6.ScenarioError, match="^--runs: Value 1000000000 not in range 1 to"):
+        rocket6.sweep(ideal, {PAYLOAD: [0, 1]}, runs=10**9)
 
 
 def test_a_killed_calls_temporary_directory_is_removed_by_the_next(tmp_path, monkeypatch):

@@ -5,12 +5,12 @@
 #include <unistd.h>
 
 #include <charconv>
-#include <fstream>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -36,7 +36,7 @@ namespace rocket6::sweep {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int64_t kMaxCount = 100000;  ///< values of one axis
+constexpr int64_t kMaxCount = 100000;    ///< values of one axis
 constexpr int64_t kMaxPoints = 1000000;  ///< 10^6: the grid's points
 
 [[noreturn]] void BadVary(const std::string& option, const std::string& why) {
@@ -164,7 +164,7 @@ bool IsPrefixOf(const std::string& text, const std::string& expected) {
 }
 
 struct ExistingRows {
-  int64_t rows = 0;                 ///< complete rows of this sweep's points, 0, 1, ...
+  int64_t rows = 0;                   ///< complete rows of this sweep's points, 0, 1, ...
   std::uintmax_t complete_bytes = 0;  ///< where a last line cut short by a kill starts
 };
 

@@ -94,8 +94,8 @@ TEST(SweepGrid, TheLimitIsInTheMessage) {
 // A sweep of the ideal scenario's payload at 0 and 100 kg into `out`, resumed.
 sweep::SweepOptions Payload(const std::string& out) {
   sweep::SweepOptions o;
-  o.spec.source = runner::SourceOf(kIdeal, runner::WithStep({}, 0.005, "heun"), false,
-                                   "original", kSource + "/data");
+  o.spec.source = runner::SourceOf(kIdeal, runner::WithStep({}, 0.005, "heun"), false, "original",
+                                   kSource + "/data");
   o.spec.axes = {sweep::ParseAxis("vehicle.payload_mass_kg=0:100:2")};
   o.out_dir = out;
   o.threads = 1;
@@ -108,7 +108,7 @@ sweep::SweepOptions Payload(const std::string& out) {
 TEST(SweepResume, ADamagedTableIsRefusedBeforeAnyByteChanges) {
   const testing_support::ScratchDir dir;
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"point,mydata", ":1: its header differs"},           // one line, no newline
+      {"point,mydata", ":1: its header differs"},            // one line, no newline
       {"point,mydata\n0,1\n1,2", ":1: its header differs"},  // the probe of issue 28
   };
   int n = 0;
@@ -119,8 +119,7 @@ TEST(SweepResume, ADamagedTableIsRefusedBeforeAnyByteChanges) {
       sweep::RunSweep(Payload(file.parent_path().string()));
       ADD_FAILURE() << text << ": accepted";
     } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(file.string() + message), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find(file.string() + message), std::string::npos) << e.what();
     }
     EXPECT_EQ(Read(file), text);
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(file.parent_path()),
