@@ -43,7 +43,8 @@ def cli_message(*args):
 
 @pytest.fixture(scope="module")
 def ideal():
-    return rocket6.load(IDEAL, step=0.005, integrator="heun")
+    # Module-scoped, so made before the autouse chdir into the source tree: the full path.
+    return rocket6.load(os.path.join(SRC, IDEAL), step=0.005, integrator="heun")
 
 
 def refused_like_cli(ideal, out, **kwargs):
@@ -113,13 +114,16 @@ def test_a_list_element_is_one_value(ideal):
     assert list(s.table["initial.velocity_ned_mps[2]"]) == [-1.0, -2.0]
 
 
-def test_mc_runs_capped_as_the_cli(ideal):
+def test_mc_runs_capped_as_the_cli(ideal, tmp_path):
     message = cli_message("mc", MC, "--runs", "1000000000", "--out", "/nonexistent/x")
+    # out= a regular file: were the cap lost, the call would be refused for the file at once
+    # (another message) instead of flying 10^9 runs.
+    (tmp_path / "afile").write_text("x\n")
     with pytest.raises(rocket6.ScenarioError) as e:
-        rocket6.mc(MC, runs=10**9)
+        rocket6.mc(MC, runs=10**9, out=tmp_path / "afile")
     assert str(e.value) == message == "--runs: Value 1000000000 not in range 1 to 100000000"
     with pytest.raises(rocket6.ScenarioError, match="^--runs: Value 1000000000 not in range 1 to"):
-        rocket6.sweep(ideal, {PAYLOAD: [0, 1]}, runs=10**9)
+        rocket6.sweep(ideal, {PAYLOAD: [0, 1]}, runs=10**9, out=tmp_path / "afile")
 
 
 def test_a_killed_calls_temporary_directory_is_removed_by_the_next(tmp_path, monkeypatch):
