@@ -163,6 +163,21 @@ bool IsPrefixOf(const std::string& text, const std::string& expected) {
   return expected.compare(0, text.size(), text) == 0 && text.size() <= expected.size();
 }
 
+// Where a header read back differs from this sweep's, in a few words: the first column that
+// differs (the whole header of a sweep runs to hundreds of characters).
+std::string HeaderDifference(const std::string& line, const std::string& header, bool complete) {
+  const std::vector<std::string> found = mc::SplitCsvLine(line);
+  const std::vector<std::string> expected = mc::SplitCsvLine(header);
+  std::size_t c = 0;
+  while (c < found.size() && c < expected.size() && found[c] == expected[c]) ++c;
+  const auto cell = [](const std::vector<std::string>& v, std::size_t i) {
+    return i < v.size() ? "'" + v[i].substr(0, 80) + "'" : std::string("nothing");
+  };
+  return fmt::format("its header differs from this sweep's at column {}: found {}, expected {}{}",
+                     c + 1, cell(found, c), cell(expected, c),
+                     complete ? "" : " (and the line has no newline)");
+}
+
 struct ExistingRows {
   int64_t rows = 0;                   ///< complete rows of this sweep's points, 0, 1, ...
   std::uintmax_t complete_bytes = 0;  ///< where a last line cut short by a kill starts
@@ -191,10 +206,7 @@ ExistingRows CheckExistingRows(const fs::path& file, const std::string& header,
     const bool complete = !in.eof();
     if (n == 1) {
       if (complete ? line != header : !IsPrefixOf(line, header)) {
-        NotThisSweep(file, n,
-                     fmt::format("its header differs from this sweep's: found '{}', expected "
-                                 "'{}'",
-                                 line.substr(0, 200), header));
+        NotThisSweep(file, n, HeaderDifference(line, header, complete));
       }
     } else {
       const int64_t k = n - 2;
