@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const char* set_help = "Override a scenario value: KEY=VALUE (YAML, validated as the file)";
   r6::runner::RunRequest run;
   std::vector<std::string> run_sets, sweep_sets, merge_dirs;
-  bool lenient = false, replay_quiet = false;
+  bool lenient = false, replay_quiet = false, import_overwrite = false, deck_overwrite = false;
   std::string physics = "original", import_deck, import_out, replay_run, sweep_scenario;
   std::string merge_out, deck, deck_out;
   r6::apps::StepOptions run_step, sweep_step;
@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   import_cmd->add_option("deck", import_deck, "CADAC input deck (.asc)")->required();
   import_cmd->add_option("--out,-o", import_out, "Scenario file to write (YAML)")->required();
   import_cmd->add_flag("--lenient", lenient, "Unknown deck variables are warnings, not errors");
+  import_cmd->add_flag("--overwrite", import_overwrite, "Replace an existing --out file");
   r6::apps::AddPhysics(import_cmd, physics);
 
   r6::apps::McOptions mc;
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
   for (CLI::App* cmd : {aero_cmd, weather_cmd}) {
     cmd->add_option("deck", deck, "CADAC deck (.asc)")->required();
     cmd->add_option("--out,-o", deck_out, "Table file to write (YAML)")->required();
+    cmd->add_flag("--overwrite", deck_overwrite, "Replace an existing --out file");
   }
 
   r6::sweep::SweepRequest sweep;
@@ -125,6 +127,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "rocket6: error: {}\n", r6::runner::OneLine(e.what()));
     return r6::output::kExitInputError;
   }
+  r6::runner::IgnoreFileSizeSignal();
   r6::output::InterruptCleanup interrupts;  // the signal thread may use it at any time
   const auto source = [](const std::string& file, const std::vector<std::string>& sets,
                          bool lenient, const std::string& physics) {
@@ -164,12 +167,14 @@ int main(int argc, char** argv) {
       return r6::sweep::SweepCommand(sweep);
     }
     if (*import_cmd) {
-      return r6::runner::ImportCadac(source(import_deck, {}, lenient, physics), import_out);
+      return r6::runner::ImportCadac(source(import_deck, {}, lenient, physics), import_out,
+                                     import_overwrite);
     }
     using r6::cadac::DeckKind;
-    if (*aero_cmd) return r6::cadac::ConvertDeckCommand(DeckKind::kSlvAero, deck, deck_out);
+    if (*aero_cmd)
+      return r6::runner::ConvertDeck(DeckKind::kSlvAero, deck, deck_out, deck_overwrite);
     if (*weather_cmd)
-      return r6::cadac::ConvertDeckCommand(DeckKind::kWallopsWeather, deck, deck_out);
+      return r6::runner::ConvertDeck(DeckKind::kWallopsWeather, deck, deck_out, deck_overwrite);
     if (*plot_cmd) return r6::output::PlotCommand(plot);
     if (*replay_cmd) {
       replay.base = source("", {}, false, "original");

@@ -74,6 +74,19 @@ std::vector<ResultKind> KindsOf(const fs::path& dir, const std::vector<std::stri
   return kinds;
 }
 
+// The names a run directory held before markers existed (git history up to 1943e1f, which added
+// the marker): in an unmarked directory recognised by its files only these are rocket6's, so a
+// user's trajectory.kml or columns.png beside them (written only since) is kept. Campaigns and
+// sweeps keep their OwnedNames.
+bool IsLegacyName(ResultKind kind, const std::string& name) {
+  if (kind != ResultKind::kRun) return IsOwnedName(kind, name);
+  static const std::vector<std::string> kRunBeforeMarkers = {
+      "trajectory.csv", "summary.json", "scenario_effective.yaml", "imported_scenario.yaml",
+      "trajectory.png"};
+  return std::find(kRunBeforeMarkers.begin(), kRunBeforeMarkers.end(), name) !=
+         kRunBeforeMarkers.end();
+}
+
 // A temporary file of config::WriteFileAtomically (".NAME.tmp-PID") left by a killed writer.
 bool IsTemporary(const std::string& name) {
   return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos;
@@ -140,7 +153,8 @@ bool IsOwnedName(ResultKind kind, const std::string& name) {
   if (std::find(owned.begin(), owned.end(), name) != owned.end()) return true;
   if (IsTemporary(name)) return true;
   const auto ends_with = [&](std::string_view tail) {
-    return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    return name.size() >= tail.size() &&
+           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
   };
   return kind == ResultKind::kSweep && name.rfind("sweep_", 0) == 0 && ends_with(".png");
 }
@@ -165,6 +179,13 @@ std::optional<ResultKind> KindOfDirectory(const std::string& dir) {
   const std::vector<ResultKind> kinds = KindsOf(dir, names);
   if (kinds.size() != 1) return std::nullopt;
   return kinds[0];
+}
+
+bool OwnsFile(const std::string& dir, ResultKind kind, const std::string& name) {
+  std::error_code ec;
+  if (KindOfDirectory(dir) != kind) return false;
+  const bool has_marker = fs::exists(fs::symlink_status(fs::path(dir) / kMarkerFile, ec));
+  return has_marker ? IsOwnedName(kind, name) : IsLegacyName(kind, name);
 }
 
 std::string MarkerText(ResultKind kind) {
@@ -210,9 +231,29 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
       refuse(fmt::format("{} the input {}: refusing to replace it (use another --out)",
                          in.parent_path() == here ? "is the directory of" : "holds", input));
     }
+    // --overwrite writes rocket6's names beside the user's files: one of them that is an input
+    // (a run's scenario_effective.yaml flown again into its own directory) is never replaced.
+    for (const auto& n : names) {
+      if (IsOwnedName(kind, n) && SamePath((fs::path(dir) / n).string(), input)) {
+        refuse(
+            fmt::format("holds the input {}, which the {} would write over ({}): an input "
+                        "is never replaced, even with --overwrite (use another --out)",
+                        input, kind == ResultKind::kRun ? "run" : "result", n));
+      }
+    }
+  }
+  // A run's directory is replaced whole by a rename, which the current directory (or one
+  // above it) cannot be: refused here, before anything flies, not at the end of the flight.
+  std::error_code cwd_ec;
+  const fs::path cwd = fs::current_path(cwd_ec);
+  if (kind == ResultKind::kRun && !cwd_ec && Within(Absolute(cwd.string()), here)) {
+    refuse(
+        "is the current directory (or holds it): a run's directory is replaced whole, which the "
+        "current directory cannot be (use --out NEW_DIR)");
   }
   const std::vector<ResultKind> kinds = KindsOf(dir, names);
   const bool marked = std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+  const bool has_marker = std::find(names.begin(), names.end(), kMarkerFile) != names.end();
   if (!marked && !kinds.empty()) {
     refuse(fmt::format("is {}, not {}: refusing to write into it (use another --out)",
                        KindName(kinds[0]), KindName(kind)));
@@ -223,12 +264,13 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
     const bool ours_by_name = std::find(owned.begin(), owned.end(), n) != owned.end();
     if (ours_by_name || IsOwnedName(kind, n)) {
       if (fs::is_symlink(fs::symlink_status(fs::path(dir) / n, ec))) {
-        refuse(fmt::format("holds {} as a symbolic link: rocket6 never writes through a link "
-                           "(remove it, or use another --out)",
-                           n));
+        refuse(
+            fmt::format("holds {} as a symbolic link: rocket6 never writes through a link "
+                        "(remove it, or use another --out)",
+                        n));
       }
     }
-    if (marked && IsOwnedName(kind, n)) continue;
+    if (marked && (has_marker ? IsOwnedName(kind, n) : IsLegacyName(kind, n))) continue;
     foreign.push_back(n);
     if (ours_by_name) clash.push_back(n);
   }
@@ -263,8 +305,10 @@ void CheckOutputFile(const std::string& file, const std::vector<std::string>& in
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(file, ec);
   if (fs::exists(st) && !fs::is_regular_file(st)) {
-    refuse(fmt::format("is {}, not a place for the {}: refusing to replace it (use another --out)",
-                       KindOfFile(st.type()), what));
+    refuse(
+        fmt::format("is {}, not a regular file: refusing to replace it with the {} (use "
+                    "another --out)",
+                    KindOfFile(st.type()), what));
   }
   const fs::path parent = Absolute(file).parent_path();
   const fs::file_status pst = fs::status(parent, ec);
@@ -274,9 +318,10 @@ void CheckOutputFile(const std::string& file, const std::vector<std::string>& in
                                        : std::string("does not exist")));
   }
   if (fs::exists(st) && !overwrite) {
-    refuse(fmt::format("exists: refusing to replace it with the {} (pass --overwrite, or another "
-                       "--out)",
-                       what));
+    refuse(
+        fmt::format("exists: refusing to replace it with the {} (pass --overwrite, or another "
+                    "--out)",
+                    what));
   }
 }
 
@@ -285,9 +330,8 @@ DirectoryLock::DirectoryLock(const std::string& dir, std::string_view command) {
   // O_NOFOLLOW: a link in the lock's place is never followed out of the directory.
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd_ < 0) {
-    throw core::InputError({dir, 0, 0, ""},
-                           fmt::format("cannot lock the directory ({}): {}", file,
-                                       std::strerror(errno)));
+    throw core::InputError({dir, 0, 0, ""}, fmt::format("cannot lock the directory ({}): {}", file,
+                                                        std::strerror(errno)));
   }
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {

@@ -32,6 +32,12 @@ bool IsOwnedName(ResultKind kind, const std::string& name);
 /// regular file is refused (core::InputError), without blocking on a FIFO.
 std::optional<ResultKind> KindOfDirectory(const std::string& dir);
 
+/// Whether `dir/name` is rocket6's to replace: `dir` is a result of this kind and `name` one
+/// it writes (IsOwnedName when marked; when recognised by its files, written before markers
+/// existed, only the names rocket6 wrote then: a run's trajectory.csv, summary.json,
+/// scenario_effective.yaml, imported_scenario.yaml and trajectory.png).
+bool OwnsFile(const std::string& dir, ResultKind kind, const std::string& name);
+
 /// What the user is told a kind is ("a run directory ('rocket6 run')", ...).
 std::string KindName(ResultKind kind);
 
@@ -50,7 +56,10 @@ enum class Place {
 /// directory, or one above it), unless `overwrite` (which still never replaces a file
 /// rocket6 did not write, nor an input). A directory written before markers existed is
 /// recognised by its files (summary.json and trajectory.csv; campaign.json and runs.csv;
-/// sweep.csv and sweep.json). Any of rocket6's names that is a symbolic link is refused too:
+/// sweep.csv and sweep.json); in such a directory only the names of OwnsFile are rocket6's.
+/// Even with `overwrite`, an input that is one of the names it would write is refused, and
+/// a run is refused the current directory (or one holding it), which cannot be replaced
+/// whole. Any of rocket6's names that is a symbolic link is refused too:
 /// a result is never written through a link out of its directory.
 Place CheckResultDirectory(const std::string& dir, ResultKind kind,
                            const std::vector<std::string>& inputs, bool overwrite);

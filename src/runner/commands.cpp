@@ -11,6 +11,7 @@
 
 #include "config/text_file.hpp"
 #include "core/error.hpp"
+#include "output/output_place.hpp"
 #include "output/run_record.hpp"
 #include "runner/report.hpp"
 
@@ -81,7 +82,7 @@ int FlyVehicles(const RunRequest& request, const Loaded& loaded) {
   return output::ExitStatusOfRuns(outcomes);
 }
 
-int ImportCadac(const Source& deck, const std::string& out) {
+int ImportCadac(const Source& deck, const std::string& out, bool overwrite) {
   config::CheckNotAnInput(out, {deck.file});  // before the deck is even read
   const Loaded loaded = Load(deck);
   if (!loaded.is_deck) {
@@ -89,7 +90,7 @@ int ImportCadac(const Source& deck, const std::string& out) {
                            "not a CADAC input deck (expected a .asc file or one whose "
                            "first word is TITLE)");
   }
-  const std::vector<std::string> files = WriteTranslations(loaded, out);
+  const std::vector<std::string> files = WriteTranslations(loaded, out, overwrite);
   for (std::size_t k = 0; k < files.size(); ++k) {
     fmt::print("rocket6: wrote {} (vehicle {} of {})\n", files[k], k + 1, deck.file);
   }
@@ -100,10 +101,19 @@ int ImportCadac(const Source& deck, const std::string& out) {
   return 0;
 }
 
+int ConvertDeck(cadac::DeckKind kind, const std::string& deck, const std::string& out,
+                bool overwrite) {
+  config::CheckNotAnInput(out, {deck});
+  output::CheckOutputFile(out, {deck}, overwrite, "converted table file");
+  return cadac::ConvertDeckCommand(kind, deck, out);
+}
+
 int ReportError(const std::exception& e) {
   fmt::print(stderr, "rocket6: error: {}\n", OneLine(e.what()));
   return output::ExitStatusOfError(e);
 }
+
+void IgnoreFileSizeSignal() { std::signal(SIGXFSZ, SIG_IGN); }
 
 void HandleInterrupts(output::InterruptCleanup* cleanup) {
   sigset_t set;

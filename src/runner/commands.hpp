@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cadac/deck_convert.hpp"
 #include "output/output_place.hpp"
 #include "runner/runner.hpp"
 
@@ -45,8 +46,15 @@ int FlyVehicles(const RunRequest& request, const Loaded& loaded);
 
 /// rocket6 import-cadac: the deck's scenario text of each vehicle written to `out`
 /// (WriteTranslations), checked by loading the deck; prints what was written and a MONTE
-/// campaign's command. A source that is not a deck is an InputError.
-int ImportCadac(const Source& deck, const std::string& out);
+/// campaign's command. A source that is not a deck is an InputError; an existing file is
+/// replaced only with `overwrite`.
+int ImportCadac(const Source& deck, const std::string& out, bool overwrite);
+
+/// convert-aero-deck, convert-weather-deck: the deck's tables into `out`
+/// (cadac::ConvertDeckCommand), after output::CheckOutputFile: an input, a missing directory,
+/// anything but a regular file, and an existing file without `overwrite` are refused.
+int ConvertDeck(cadac::DeckKind kind, const std::string& deck, const std::string& out,
+                bool overwrite);
 
 /// Prints `e` as one line ("rocket6: error: ...") on stderr; returns its exit status
 /// (output::ExitStatusOfError).
@@ -57,5 +65,11 @@ int ReportError(const std::exception& e);
 /// a thread of their own takes them, removes what is unfinished, says so on stderr and exits
 /// with 128 + the signal's number.
 void HandleInterrupts(output::InterruptCleanup* cleanup);
+
+/// SIGXFSZ ignored (every command, and the plot script it starts, inherits it): a write beyond
+/// the file size limit (ulimit -f) then fails with EFBIG, which the writer reports as an
+/// OutputError, and the unfinished result is removed as after any failed write, instead of the
+/// process being killed without a word and leaving its staging directory behind.
+void IgnoreFileSizeSignal();
 
 }  // namespace rocket6::runner

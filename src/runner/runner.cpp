@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "output/fields.hpp"
+#include "output/output_place.hpp"
 #include "output/run_output.hpp"
 #include "runner/report.hpp"
 
@@ -144,22 +145,28 @@ std::string VehicleDirectory(const Loaded& loaded, std::size_t k, const std::str
   return (fs::path(dir) / loaded.vehicles.at(k).name).string();
 }
 
-std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file) {
+std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file,
+                                           bool overwrite) {
   const fs::path out(file);
   const std::size_t n = loaded.vehicles.size();
-  std::vector<std::string> written;
+  std::vector<std::string> files;
   for (std::size_t k = 0; k < n; ++k) {
     fs::path f = out;
     if (n > 1) {
       f = out.parent_path() /
           fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
     }
-    config::CheckNotAnInput(f.string(), loaded.inputs);
-    if (f.has_parent_path()) fs::create_directories(f.parent_path());
-    config::WriteFileAtomically(f.string(), loaded.vehicles[k].translation);
-    written.push_back(f.string());
+    files.push_back(f.string());
   }
-  return written;
+  // Every file is checked before the first is written: a refusal leaves nothing behind.
+  for (const auto& f : files) {
+    config::CheckNotAnInput(f, loaded.inputs);
+    output::CheckOutputFile(f, loaded.inputs, overwrite, "translated scenario");
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    config::WriteFileAtomically(files[k], loaded.vehicles[k].translation);
+  }
+  return files;
 }
 
 bool Advance(sim::VehicleSim& sim, const StepLimit& limit, const std::atomic<bool>* cancel,

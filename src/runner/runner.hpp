@@ -99,9 +99,12 @@ std::optional<uint64_t> ReplaySeed(const Loaded& loaded, std::optional<int64_t> 
 std::string VehicleDirectory(const Loaded& loaded, std::size_t k, const std::string& dir);
 
 /// Writes the scenario text of each vehicle of a translated deck: to `file` for one vehicle,
-/// to FILE_1.yaml, FILE_2.yaml, ... beside it for several (directories created). Returns the
-/// files written, in vehicle order. A file that is one of the inputs is refused.
-std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file);
+/// to FILE_1.yaml, FILE_2.yaml, ... beside it for several. Returns the files written, in
+/// vehicle order. Each is checked before any is written (output::CheckOutputFile): one of the
+/// inputs, a missing directory, or anything but a regular file is refused, and an existing
+/// file unless `overwrite`.
+std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file,
+                                           bool overwrite);
 
 /// One run flown to its end: the run as sampled, its simulation, and its wall time.
 struct Flight {
