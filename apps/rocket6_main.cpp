@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("run_dir", plot.dirs, "Directory of 'rocket6 run' or 'mc'")->required();
   plot_cmd->add_option("--columns,-c", plot.columns, "trajectory.csv columns, comma-separated");
   plot_cmd->add_option("--out,-o", plot.out, "The --columns figure (FIRST_RUN_DIR/columns.png)");
-  plot_cmd->add_flag("--overwrite", plot.overwrite, "Replace an existing --out file");
+  plot_cmd->add_flag("--overwrite", plot.overwrite,
+                     "Replace an existing figure rocket6 did not draw (--out, unmarked folders)");
 
   r6::mc::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand(

@@ -33,6 +33,8 @@ import os
 import re
 import sys
 
+import numpy
+
 plt = None  # matplotlib.pyplot, imported once the inputs are read (it takes a second)
 
 
@@ -89,46 +91,79 @@ def fail(message):
 
 
 def save(fig, out, title, panels):
-    """The figure as PNG, its title and panel titles also as the PNG's text (for tests and
-    indexing tools: PIL's Image.open(out).text)."""
-    fig.savefig(out, dpi=110, metadata={"Title": title, "Description": " | ".join(panels)})
-    plt.close(fig)
+    """The figure, its title and panel titles also as the file's text (for tests and indexing
+    tools: PIL's Image.open(out).text). Drawn into a temporary file beside `out` and renamed
+    over it, so that an interrupted or failed save (a full disk, the file size limit) leaves
+    the old figure or none, never half a figure; the format is `out`'s extension (rocket6 plot
+    gives one of .png, .pdf, .svg)."""
+    fmt = os.path.splitext(out)[1][1:].lower() or "png"
+    if fmt == "pdf":
+        metadata = {"Title": title, "Subject": " | ".join(panels)}
+    else:
+        metadata = {"Title": title, "Description": " | ".join(panels)}
+    directory, name = os.path.split(out)
+    tmp = os.path.join(directory, f".{name}.tmp-{os.getpid()}")
+    try:
+        fig.savefig(tmp, dpi=110, format=fmt, metadata=metadata)
+        os.replace(tmp, out)
+    finally:
+        plt.close(fig)
+        if os.path.lexists(tmp):
+            os.remove(tmp)
     if not QUIET:
         print(out)
 
 
-def read_csv(path):
+def read_csv(path, wanted=None):
+    """The columns of a trajectory CSV as numpy arrays: all of them, or only those named in
+    `wanted` (and time_s) that the file has, so that a figure of a few columns of a large
+    trajectory reads only those (pandas usecols: a 80 MB file's two columns take a few MB, not
+    the whole file as text)."""
     if not os.path.isfile(path):
         raise PlotError(f"{path}: not found (expected a run directory of 'rocket6 run')")
+    import pandas
     with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) < 2:
+        header = next(csv.reader(f), None)
+    if not header:
+        raise PlotError(f"{path}: empty (no header line)")
+    keep = header if wanted is None else [c for c in header if c in set(wanted) | {"time_s"}]
+    try:
+        frame = pandas.read_csv(path, usecols=keep, dtype=float, engine="c")
+    except (ValueError, pandas.errors.ParserError) as e:
+        raise PlotError(f"{path}: {' '.join(str(e).split())}") from None
+    if len(frame) < 1:
         raise PlotError(f"{path}: no data rows")
-    header = rows[0]
-    cols = {name: [] for name in header}
-    for line_no, row in enumerate(rows[1:], start=2):
-        if len(row) != len(header):
-            raise PlotError(f"{path}:{line_no}: expected {len(header)} fields, got {len(row)}")
-        for name, value in zip(header, row):
-            try:
-                cols[name].append(float(value))
-            except ValueError:
-                raise PlotError(f"{path}:{line_no}: {name} '{value}' is not a number") from None
+    cols = {name: frame[name].to_numpy() for name in keep}
     if "time_s" not in cols:
         raise PlotError(f"{path}: no column time_s, which every figure is drawn against")
-    return cols
+    return cols, header
+
+
+# The columns the run figure draws: read_csv reads these only.
+RUN_FIGURE_COLUMNS = ({c for p in PANELS for c, _ in p[1]} |
+                      {c for p in NAV_PANELS for e, s, _ in p[1] for c in (e, s) if c} |
+                      {"gps_updates", "nav_pos_err_m", "nav_vel_err_mps", "nav_tilt_err_mrad"})
+RUNS_COLUMNS = ("status", "radius_error_m", "speed_error_mps", "flight_path_angle_error_deg")
 
 
 def read_runs(path):
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        reader = csv.DictReader(f)
+        missing = [c for c in RUNS_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise PlotError(f"{path}: no column {', '.join(missing)} (a campaign's runs.csv of "
+                            "'rocket6 mc' has them)")
+        return list(reader)
 
 
 def read_json(path):
     if not os.path.isfile(path):
         return {}
     with open(path) as f:
-        return json.load(f)
+        try:
+            return json.load(f)
+        except ValueError as e:
+            raise PlotError(f"{path}: not valid JSON ({e})") from None
 
 
 def read_events(run_dir):
@@ -162,13 +197,13 @@ def draw_events(ax, events, labelled):
 
 def navigation_on(cols):
     for c in ("nav_pos_err_m", "nav_vel_err_mps", "nav_tilt_err_mrad"):
-        if any(v != 0.0 for v in cols.get(c, [])):
+        if c in cols and bool((cols[c] != 0.0).any()):
             return True
     return False
 
 
 def plot_run(run_dir):
-    cols = read_csv(os.path.join(run_dir, "trajectory.csv"))
+    cols, _ = read_csv(os.path.join(run_dir, "trajectory.csv"), RUN_FIGURE_COLUMNS)
     scenario, events = read_events(run_dir)
     title = scenario or os.path.basename(os.path.normpath(run_dir))
     t = cols["time_s"]
@@ -201,28 +236,27 @@ def plot_run(run_dir):
             for col, label in series:
                 if col not in cols:
                     continue
-                ys = [v * scale for v in cols[col]]
+                ys = cols[col] * scale
                 if col in ("psi_deg", "phi_deg") and theta is not None:
-                    ys = [NAN if abs(th) > NEAR_VERTICAL_DEG else y for y, th in zip(ys, theta)]
+                    ys = numpy.where(numpy.abs(theta) > NEAR_VERTICAL_DEG, NAN, ys)
                 if col == "heading_deg" and "fpa_deg" in cols:
                     # The heading of a vertical (or standing) velocity is no direction.
-                    ys = [NAN if abs(g) > NEAR_VERTICAL_DEG else y
-                          for y, g in zip(ys, cols["fpa_deg"])]
+                    ys = numpy.where(numpy.abs(cols["fpa_deg"]) > NEAR_VERTICAL_DEG, NAN, ys)
                 ax.plot(t, ys, label=label, linewidth=1.0)
             if len(series) > 1:
                 ax.legend(fontsize=7, loc="best")
         else:
             name, series, unit = panel
-            updated = cols.get("gps_updates", [0.0] * len(t))
+            updated = cols.get("gps_updates", numpy.zeros(len(t)))
             for k, (err, sig, label) in enumerate(series):
                 if err not in cols:
                     continue
                 ax.plot(t, cols[err], color=f"C{k}", linewidth=1.0, label=f"error {label}")
                 if sig is not None and sig in cols:
-                    s = [v if u > 0 else NAN for v, u in zip(cols[sig], updated)]
+                    s = numpy.where(updated > 0, cols[sig], NAN)
                     ax.plot(t, s, color=f"C{k}", linewidth=0.7, linestyle="--",
                             label=f"±1σ {label}")
-                    ax.plot(t, [-v for v in s], color=f"C{k}", linewidth=0.7, linestyle="--")
+                    ax.plot(t, -s, color=f"C{k}", linewidth=0.7, linestyle="--")
             ax.legend(fontsize=6, loc="best", ncol=2)
         draw_events(ax, events, labelled=i == 0)
         ax.set_title(name, fontsize=10)
@@ -243,11 +277,11 @@ def plot_run(run_dir):
 def plot_columns(dirs, columns, out):
     runs = []
     for d in dirs:
-        cols = read_csv(os.path.join(d, "trajectory.csv"))
+        cols, header = read_csv(os.path.join(d, "trajectory.csv"), columns)
         absent = [c for c in columns if c not in cols]
         if absent:
             raise PlotError(f"{d}/trajectory.csv: no column {', '.join(absent)} (it has: "
-                            f"{', '.join(cols)})")
+                            f"{', '.join(header)})")
         scenario, events = read_events(d)
         runs.append((d, cols, events))
     load_pyplot()
@@ -386,13 +420,13 @@ def plot_campaign(run_dir):
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.5), sharex=True)
         for path in traces:
             try:
-                cols = read_csv(path)
+                cols, _ = read_csv(path, ("alt_m", "dvbi_mps"))
             except PlotError as err:
                 print(f"rocket6 plot: {err}", file=sys.stderr)
                 continue
             run = re.search(r"run_(\d+)\.csv$", path).group(1)
             if "alt_m" in cols:
-                ax1.plot(cols["time_s"], [v * 1e-3 for v in cols["alt_m"]], linewidth=1.0,
+                ax1.plot(cols["time_s"], cols["alt_m"] * 1e-3, linewidth=1.0,
                          label=f"run {run}")
             if "dvbi_mps" in cols:
                 ax2.plot(cols["time_s"], cols["dvbi_mps"], linewidth=1.0, label=f"run {run}")
@@ -450,6 +484,10 @@ def main(argv):
         return plot_run(run_dir)
     except PlotError as e:
         return fail(e)
+    except OSError as e:
+        # A file that cannot be read or written (a permission, a full disk, the file size
+        # limit): one line naming it, as rocket6's own errors.
+        return fail(f"{e.filename or 'plot'}: {e.strerror or e}")
 
 
 if __name__ == "__main__":

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
 #include "core/error.hpp"
+#include "output/output_place.hpp"
 
 namespace rocket6::output {
 
@@ -48,23 +50,120 @@ std::string PlotScript(const char* env, const std::string& built_in) {
   return set != nullptr ? set : built_in;
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// What the plot script reads of a directory: no figure replaces one of them, and each must be
+// a regular file where it exists (the script would block on a FIFO).
+std::vector<std::string> PlotInputs(const std::string& dir) {
+  std::vector<std::string> inputs;
+  for (const char* name : {"trajectory.csv", "summary.json", "runs.csv", "statistics.json",
+                           "campaign.json", "sweep.csv", "sweep.json"}) {
+    const fs::path f = fs::path(dir) / name;
+    std::error_code ec;
+    const fs::file_status st = fs::status(f, ec);
+    if (!fs::exists(st)) continue;
+    if (!fs::is_regular_file(st)) {
+      throw core::InputError({f.string(), 0, 0, ""},
+                             "is not a regular file: rocket6 plot reads only regular files");
+    }
+    inputs.push_back(f.string());
+  }
+  return inputs;
+}
+
+void CheckPlotDirectory(const std::string& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) {
+    throw core::InputError({dir, 0, 0, ""},
+                           "not found (expected a directory of 'rocket6 run', 'mc' or 'sweep')");
+  }
+  if (!fs::is_directory(st)) {
+    throw core::InputError({dir, 0, 0, ""},
+                           "not a directory (expected a directory of 'rocket6 run', 'mc' or "
+                           "'sweep')");
+  }
+}
+
+// A figure the script draws into a result directory: rocket6's own name there is replaced
+// (still never through a link or over a FIFO); in a folder rocket6 did not mark, an existing
+// file is the user's and is replaced only with --overwrite.
+void CheckFigure(const std::string& dir, ResultKind kind, const std::string& name,
+                 const std::vector<std::string>& inputs, bool overwrite) {
+  const bool ours = OwnsFile(dir, kind, name);
+  CheckOutputFile((fs::path(dir) / name).string(), inputs, ours || overwrite, "figure");
+}
+
+}  // namespace
+
+std::string FigureFile(const std::string& out) {
+  const fs::path p(out);
+  if (p.filename().empty() || p.filename() == "." || p.filename() == "..") {
+    throw core::InputError({out, 0, 0, ""},
+                           "names a directory, not a figure file (e.g. --out DIR/figure.png)");
+  }
+  std::string ext = p.extension().string();
+  // matplotlib appends .png to a name without an extension: that is the file checked.
+  if (ext.empty()) return out + ".png";
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png" && ext != ".pdf" && ext != ".svg") {
+    throw core::InputError({out, 0, 0, ""},
+                           fmt::format("'{}' is no figure format rocket6 plot draws: expected "
+                                       ".png, .pdf or .svg (or no extension, for .png)",
+                                       p.extension().string()));
+  }
+  return out;
+}
+
 int PlotCommand(const PlotRequest& opt) {
+  for (const auto& d : opt.dirs) CheckPlotDirectory(d);
+  std::vector<std::string> inputs;
+  for (const auto& d : opt.dirs) {
+    for (auto& f : PlotInputs(d)) inputs.push_back(std::move(f));
+  }
   if (opt.columns.empty()) {
     if (opt.dirs.size() != 1 || !opt.out.empty()) {
       throw core::InputError({"plot", 0, 0, ""}, "several directories and --out go with --columns");
     }
-    return Plot(opt.dirs[0], opt.script);
+    const std::string& dir = opt.dirs[0];
+    // The figures the script draws, by what the directory holds (as the script decides).
+    const std::optional<ResultKind> kind = KindOfDirectory(dir);
+    const auto holds = [&](const char* name) { return fs::exists(fs::path(dir) / name); };
+    if (holds("sweep.csv")) {
+      // rocket6_sweep_plot.py names its figures by the sweep's keys: only a sweep's own
+      // directory (its marker) receives them.
+      if (kind != ResultKind::kSweep && !opt.overwrite) {
+        throw core::InputError({dir, 0, 0, ""},
+                               "holds sweep.csv but is not a sweep directory of 'rocket6 sweep' "
+                               "(no marker .rocket6): its figures would replace files rocket6 "
+                               "did not write (pass --overwrite to draw them anyway)");
+      }
+    } else if (holds("runs.csv")) {
+      for (const char* f : {"insertion_errors.png", "traces.png"}) {
+        CheckFigure(dir, ResultKind::kCampaign, f, inputs, opt.overwrite);
+      }
+    } else {
+      CheckFigure(dir, ResultKind::kRun, "trajectory.png", inputs, opt.overwrite);
+    }
+    return Plot(dir, opt.script);
+  }
+  std::string out;
+  if (opt.out.empty()) {
+    out = (fs::path(opt.dirs[0]) / "columns.png").string();
+    CheckOutputFile(out, inputs,
+                    OwnsFile(opt.dirs[0], ResultKind::kRun, "columns.png") || opt.overwrite,
+                    "figure");
+  } else {
+    // The figure goes where it was asked for, never over a file it did not draw, nor an input.
+    CheckOutputFile(opt.out, inputs, true, "figure");  // an input, a FIFO, a missing directory
+    out = FigureFile(opt.out);
+    CheckOutputFile(out, inputs, opt.overwrite, "figure");
   }
   std::vector<std::string> args = opt.dirs;
-  args.insert(args.end(), {"--columns", opt.columns});
-  if (!opt.out.empty()) {
-    // The figure goes where it was asked for, never over a file it did not draw.
-    if (std::filesystem::exists(opt.out) && !opt.overwrite) {
-      throw core::InputError({opt.out, 0, 0, ""},
-                             "exists: refusing to replace it (another --out, or --overwrite)");
-    }
-    args.insert(args.end(), {"--out", opt.out});
-  }
+  args.insert(args.end(), {"--columns", opt.columns, "--out", out});
   return PlotWith(args, opt.script);
 }
 

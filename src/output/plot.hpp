@@ -21,8 +21,12 @@ std::string PlotScript(const char* env, const std::string& built_in);
 
 /// rocket6 plot: the figures of one run or campaign directory (Plot) or, with `columns`
 /// ("a,b,c"), those trajectory columns of every directory overlaid, into `out` (default
-/// FIRST_DIR/columns.png; an existing file only with `overwrite`). Returns the script's exit
-/// status; throws core::InputError for several directories or `out` without `columns`.
+/// FIRST_DIR/columns.png). Everything is checked before the script runs (output_place.hpp's
+/// CheckOutputFile): a figure replaces only a figure of rocket6's in a result directory it
+/// marked (OwnsFile), any other existing file only with `overwrite`, and never an input
+/// (trajectory.csv, summary.json, ...), a link or a FIFO; a missing directory of `out` is
+/// refused. Returns the script's exit status; throws core::InputError for all of these, for
+/// several directories or `out` without `columns`, and for inputs that are not regular files.
 struct PlotRequest {
   std::vector<std::string> dirs;
   std::string columns;
@@ -31,6 +35,11 @@ struct PlotRequest {
   std::string script;
 };
 int PlotCommand(const PlotRequest& request);
+
+/// The file matplotlib writes for `--out`: `out` with .png appended when it has no extension
+/// (matplotlib's default), else `out` if it ends in .png, .pdf or .svg; any other extension
+/// (which matplotlib would refuse with a traceback) is a core::InputError.
+std::string FigureFile(const std::string& out);
 
 /// `s` as one word of the POSIX shell: as it is when it needs no quotes, else in single quotes.
 std::string ShellQuote(const std::string& s);

@@ -64,6 +64,12 @@ int FlyVehicles(const RunRequest& request, const Loaded& loaded) {
     out.show_progress = !request.quiet;
     CheckRunDirectory(out);
   }
+  // Said before the flight, not found out from a full disk hours later.
+  for (const auto& r : runs) {
+    if (const auto w = TrajectorySizeWarning(r.scenario)) {
+      fmt::print(stderr, "rocket6: warning: {}\n", *w);
+    }
+  }
   std::vector<output::RunOutcome> outcomes;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const RunDirectory& out = dirs[k];

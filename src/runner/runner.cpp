@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <future>
 #include <nlohmann/json.hpp>
@@ -272,6 +273,20 @@ class TeeRecorder : public sim::Recorder {
 };
 
 }  // namespace
+
+std::optional<std::string> TrajectorySizeWarning(const sim::Scenario& scenario) {
+  const double period_s = scenario.run.record_period.Seconds();
+  const double rows = std::floor(scenario.run.end_time.Seconds() / period_s) + 1.0;
+  const auto columns = static_cast<double>(output::SelectColumns(scenario.record).size());
+  const double bytes = rows * columns * kTrajectoryBytesPerValue;
+  if (bytes <= kTrajectoryWarningBytes) return std::nullopt;
+  return fmt::format(
+      "trajectory.csv may grow to about {:.3g} GB ({:.0f} rows of {:.0f} columns at ~{:.0f} "
+      "bytes a value: end_time_s {:g} s / record_period_s {:g} s, fewer if the run ends sooner); "
+      "raise simulation.record_period_s or record fewer record.columns to make it smaller",
+      bytes * 1e-9, rows, columns, kTrajectoryBytesPerValue, scenario.run.end_time.Seconds(),
+      period_s);
+}
 
 void CheckRunDirectory(const RunDirectory& out) {
   output::CheckResultDirectory(out.dir, output::ResultKind::kRun, out.inputs, out.overwrite);

@@ -171,6 +171,20 @@ struct RunDirectory {
   bool show_progress = false;
 };
 
+/// The bytes a value of trajectory.csv takes, measured: 12.7 for the SLV's ascent
+/// (slv_insertion.yaml, 83 columns at 12 significant digits and a comma), 6.4 for a sphere
+/// dropped in still air where many values are 0.
+inline constexpr double kTrajectoryBytesPerValue = 13.0;
+/// Above this estimate a run warns before it flies (docs/outputs.md): 1 GB is 500 times the
+/// largest trajectory a shipped scenario writes (2 MB), and about what plot and export read
+/// into memory in a few seconds; a 10^7 s orbit recorded every 0.1 s would write ~110 GB.
+inline constexpr double kTrajectoryWarningBytes = 1e9;
+
+/// The warning for a run whose trajectory.csv may exceed kTrajectoryWarningBytes: rows =
+/// end_time_s / record_period_s + 1, each of the recorded columns at kTrajectoryBytesPerValue;
+/// nothing below it.
+std::optional<std::string> TrajectorySizeWarning(const sim::Scenario& scenario);
+
 /// Checks that `out.dir` may receive the run (output::CheckResultDirectory), before anything
 /// is flown; FlyToDirectory checks again when it writes.
 void CheckRunDirectory(const RunDirectory& out);

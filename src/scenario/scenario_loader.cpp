@@ -244,18 +244,15 @@ void ReadRun(MapReader r, sim::RunParams& run) {
 // initial.epoch_utc: "YYYY-MM-DDTHH:MM:SS[.s]Z", as days from J2000 (UTC taken for UT1).
 double ReadEpoch(MapReader& r) {
   const std::string text = r.String("epoch_utc", "");
-  int y = 0, mo = 0, d = 0, h = 0, mi = 0, consumed = 0;
-  double sec = 0.0;
-  const bool parsed = std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%lfZ%n", &y, &mo, &d, &h, &mi,
-                                  &sec, &consumed) == 6 &&
-                      consumed == static_cast<int>(text.size());
-  if (!parsed || y < 1900 || y > 2100 || mo < 1 || mo > 12 || d < 1 || d > 31 || h > 23 ||
-      mi > 59 || sec < 0.0 || sec >= 61.0) {
+  std::string why;
+  const std::optional<UtcTime> t = ParseUtc(text, &why);
+  if (!t && !why.empty()) r.Fail("epoch_utc", fmt::format("'{}' is no UTC time: {}", text, why));
+  if (!t) {
     r.Fail("epoch_utc", fmt::format("'{}' is no UTC time: expected YYYY-MM-DDTHH:MM:SSZ, years "
                                     "1900-2100 (for example 2026-12-17T20:00:00Z)",
                                     text));
   }
-  return gnc::DaysFromJ2000(y, mo, d, h, mi, sec);
+  return gnc::DaysFromJ2000(t->year, t->month, t->day, t->hour, t->minute, t->second);
 }
 
 // The launch heading is read as written (psi_deg, launch_azimuth_deg, epoch_utc): the mission
@@ -1182,6 +1179,58 @@ std::vector<std::string> DefaultDataPath() {
   }
   dirs.emplace_back(ROCKET6_DATA_DIR);
   return dirs;
+}
+
+std::optional<UtcTime> ParseUtc(std::string_view text, std::string* why) {
+  // Digits where digits belong, read by hand: sscanf would take "-1" for an hour, "1e1" for
+  // seconds and "2023-02-29" for March 1 once converted.
+  const auto digits = [&](std::size_t at, std::size_t n, int& v) {
+    if (at + n > text.size()) return false;
+    v = 0;
+    for (std::size_t i = at; i < at + n; ++i) {
+      if (text[i] < '0' || text[i] > '9') return false;
+      v = 10 * v + (text[i] - '0');
+    }
+    return true;
+  };
+  const auto is = [&](std::size_t at, char c) { return at < text.size() && text[at] == c; };
+  UtcTime t;
+  int sec = 0;
+  if (!digits(0, 4, t.year) || !is(4, '-') || !digits(5, 2, t.month) || !is(7, '-') ||
+      !digits(8, 2, t.day) || !is(10, 'T') || !digits(11, 2, t.hour) || !is(13, ':') ||
+      !digits(14, 2, t.minute) || !is(16, ':') || !digits(17, 2, sec)) {
+    return std::nullopt;
+  }
+  std::size_t at = 19;
+  double fraction = 0.0, scale = 0.1;
+  if (is(at, '.')) {
+    ++at;
+    const std::size_t first = at;
+    for (; at < text.size() && text[at] >= '0' && text[at] <= '9'; ++at, scale *= 0.1) {
+      fraction += scale * (text[at] - '0');
+    }
+    if (at == first) return std::nullopt;
+  }
+  if (!is(at, 'Z') || at + 1 != text.size()) return std::nullopt;
+  const auto out_of_range = [&](std::string reason) -> std::optional<UtcTime> {
+    if (why != nullptr) *why = std::move(reason);
+    return std::nullopt;
+  };
+  if (t.year < 1900 || t.year > 2100 || t.month < 1 || t.month > 12) return std::nullopt;
+  const bool leap = (t.year % 4 == 0 && t.year % 100 != 0) || t.year % 400 == 0;
+  constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  constexpr const char* kMonths[] = {"January",   "February", "March",    "April",
+                                     "May",       "June",     "July",     "August",
+                                     "September", "October",  "November", "December"};
+  const int days = kDays[t.month - 1] + (t.month == 2 && leap ? 1 : 0);
+  if (t.day < 1 || t.day > days) {
+    return out_of_range(fmt::format("{} {} has days 1 to {}", kMonths[t.month - 1], t.year, days));
+  }
+  if (t.hour > 23) return out_of_range("expected hours 00 to 23");
+  if (t.minute > 59) return out_of_range("expected minutes 00 to 59");
+  if (sec > 60) return out_of_range("expected seconds below 61 (60 for a leap second)");
+  t.second = sec + fraction;
+  return t;
 }
 
 std::string EmitYaml(const YAML::Node& node) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scenario/data_files.hpp"
@@ -96,5 +97,20 @@ std::vector<std::string> DefaultDataPath();
 
 /// The effective configuration as YAML text (full double precision).
 std::string EmitYaml(const YAML::Node& node);
+
+/// A UTC time of initial.epoch_utc's form, "YYYY-MM-DDTHH:MM:SS[.s...]Z".
+struct UtcTime {
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0;
+  double second = 0.0;  ///< [0, 61): a leap second's 60.x is a time
+};
+
+/// `text` as a UTC time, or nothing when it is not one: exactly four, two, two, two, two and
+/// two digits (with an optional fraction of digits) in the form above, a year of 1900-2100
+/// (the range the sidereal angle's series is used in), a month of 1-12, a day that month has
+/// (February 29 only in a leap year of the Gregorian calendar), hours 0-23, minutes 0-59 and
+/// seconds below 61. Nothing is normalised: 2023-02-29 is no date, not March 1. When the
+/// form is right but a field is out of its range, `why` (if given) says which, e.g.
+/// "February 2023 has days 1 to 28".
+std::optional<UtcTime> ParseUtc(std::string_view text, std::string* why = nullptr);
 
 }  // namespace rocket6::scenario
