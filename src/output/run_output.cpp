@@ -194,10 +194,9 @@ void CsvTrajectoryWriter::Close() {
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
   if (write_failed_ || !closed) {
-    const int e = write_errno_ != 0 ? write_errno_ : errno;
+    if (write_errno_ == 0) write_errno_ = errno;
     throw core::OutputError(
-        fmt::format("error writing {}: {}{}", file_, std::strerror(e),
-                    e == EFBIG ? " (the file size limit, ulimit -f, was reached)" : ""));
+        fmt::format("error writing {}: {}", file_, std::strerror(write_errno_)));
   }
 }
 

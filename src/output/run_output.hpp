@@ -56,6 +56,9 @@ class CsvTrajectoryWriter : public sim::Recorder {
   void Record(const sim::Observation& o) override;
   /// Writes what is queued and closes the file; throws when anything could not be written.
   void Close();
+  /// The errno of the first failed write or close (0 if none), read after Close: EFBIG is the
+  /// file size limit (ulimit -f).
+  int write_errno() const { return write_errno_; }
 
  private:
   void WriteRows();  // the writer thread

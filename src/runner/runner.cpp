@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -322,7 +323,14 @@ Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
   Flight f =
       Fly(std::move(run), tee ? static_cast<sim::Recorder*>(&*tee) : &writer, cancel, progress);
   if (shown) shown->Finish();
-  writer.Close();
+  try {
+    writer.Close();
+  } catch (const core::OutputError& e) {
+    // The staging directory is removed as this unwinds (OutputDirectory): nothing is kept.
+    if (writer.write_errno() != EFBIG) throw;
+    throw core::OutputError(fmt::format(
+        "{} (the file size limit, ulimit -f, was reached; nothing was kept)", e.what()));
+  }
   config::WriteTextFile(dir.File("summary.json"), RunSummary(f, out).dump(2) + "\n");
   config::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
   dir.Commit();

@@ -188,7 +188,7 @@ mkdir -p "$work/fsz"
   2>"$work/err.txt"
 status=$?
 check "ulimit -f 400: exit 2, not killed by SIGXFSZ (got $status)" test "$status" -eq 2
-check "... one line naming the limit" grep -q "^rocket6: error: .*File too large (the file size limit, ulimit -f, was reached)" "$work/err.txt"
+check "... one line naming the limit" grep -q "^rocket6: error: .*File too large (the file size limit, ulimit -f, was reached; nothing was kept)$" "$work/err.txt"
 check "... one line only" test "$(wc -l <"$work/err.txt")" -eq 1
 check "... no staging directory left" test -z "$(ls -A "$work/fsz")"
 # A FIFO in the marker's place is refused without blocking.
