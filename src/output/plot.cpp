@@ -133,13 +133,14 @@ int PlotCommand(const PlotRequest& opt) {
     const std::optional<ResultKind> kind = KindOfDirectory(dir);
     const auto holds = [&](const char* name) { return fs::exists(fs::path(dir) / name); };
     if (holds("sweep.csv")) {
-      // rocket6_sweep_plot.py names its figures by the sweep's keys: only a sweep's own
-      // directory (its marker) receives them.
+      // rocket6_sweep_plot.py names its figures by the sweep's keys (sweep_<key>.png, the
+      // sweep's own names): only a directory that is a sweep's receives them.
       if (kind != ResultKind::kSweep && !opt.overwrite) {
         throw core::InputError({dir, 0, 0, ""},
                                "holds sweep.csv but is not a sweep directory of 'rocket6 sweep' "
-                               "(no marker .rocket6): its figures would replace files rocket6 "
-                               "did not write (pass --overwrite to draw them anyway)");
+                               "(it holds another result's files too): its figures could "
+                               "replace files rocket6 did not write (pass --overwrite to draw "
+                               "them anyway)");
       }
     } else if (holds("runs.csv")) {
       for (const char* f : {"insertion_errors.png", "traces.png"}) {
