@@ -124,8 +124,15 @@ def read_csv(path, wanted=None):
     import pandas
     with open(path, newline="") as f:
         header = next(csv.reader(f), None)
-    if not header:
-        raise PlotError(f"{path}: empty (no header line)")
+        if not header:
+            raise PlotError(f"{path}: empty (no header line)")
+        # pandas with usecols drops a row's extra fields and fills missing ones with NaN without
+        # a word: every row's width is checked first, streamed (a line at a time in memory).
+        commas = len(header) - 1
+        for line_no, line in enumerate(f, start=2):
+            if line.count(",") != commas and line.strip():
+                raise PlotError(f"{path}:{line_no}: expected {len(header)} fields, got "
+                                f"{line.count(',') + 1}")
     keep = header if wanted is None else [c for c in header if c in set(wanted) | {"time_s"}]
     try:
         frame = pandas.read_csv(path, usecols=keep, dtype=float, engine="c")

@@ -44,6 +44,15 @@ mkdir -p "$work/camp"
 printf 'run,status\n0,completed\n' >"$work/camp/runs.csv"
 refused "plot of a runs.csv without error columns" \
   "$work/camp/runs.csv: no column radius_error_m" "$bin" plot "$work/camp"
+# usecols alone would drop a row's extra field or fill a missing one with NaN: refused.
+mkdir -p "$user/short"
+printf 'time_s,alt_m\n0,1\n1\n2,3\n' >"$user/short/trajectory.csv"
+refused "plot --columns of a row with a field missing" \
+  "$user/short/trajectory.csv:3: expected 2 fields, got 1" \
+  "$bin" plot "$user/short" --columns alt_m --out "$work/short.png"
+printf 'time_s,alt_m\n0,1\n1,2,3\n' >"$user/short/trajectory.csv"
+refused "plot of a row with a field too many" \
+  "$user/short/trajectory.csv:3: expected 2 fields, got 3" "$bin" plot "$user/short"
 mkdir -p "$work/fifo_plot" && mkfifo "$work/fifo_plot/trajectory.csv"
 refused "plot of a FIFO trajectory.csv (no hang)" \
   "$work/fifo_plot/trajectory.csv: is not a regular file" timeout 20 "$bin" plot "$work/fifo_plot"
