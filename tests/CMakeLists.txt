@@ -36,6 +36,7 @@ add_executable(rocket6_unit_tests
   unit/test_front_end.cpp
   unit/test_mission_step.cpp
   unit/test_sweep_promise.cpp
+  unit/test_output_promise.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_sweep GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE

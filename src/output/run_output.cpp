@@ -194,8 +194,9 @@ void CsvTrajectoryWriter::Close() {
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
   if (write_failed_ || !closed) {
-    throw core::OutputError(fmt::format("error writing {}: {}", file_,
-                                        std::strerror(write_errno_ != 0 ? write_errno_ : errno)));
+    if (write_errno_ == 0) write_errno_ = errno;
+    throw core::OutputError(
+        fmt::format("error writing {}: {}", file_, std::strerror(write_errno_)));
   }
 }
 

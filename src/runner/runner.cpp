@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <future>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "output/fields.hpp"
+#include "output/output_place.hpp"
 #include "output/run_output.hpp"
 #include "runner/report.hpp"
 
@@ -144,22 +147,28 @@ std::string VehicleDirectory(const Loaded& loaded, std::size_t k, const std::str
   return (fs::path(dir) / loaded.vehicles.at(k).name).string();
 }
 
-std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file) {
+std::vector<std::string> WriteTranslations(const Loaded& loaded, const std::string& file,
+                                           bool overwrite) {
   const fs::path out(file);
   const std::size_t n = loaded.vehicles.size();
-  std::vector<std::string> written;
+  std::vector<std::string> files;
   for (std::size_t k = 0; k < n; ++k) {
     fs::path f = out;
     if (n > 1) {
       f = out.parent_path() /
           fmt::format("{}_{}{}", out.stem().string(), k + 1, out.extension().string());
     }
-    config::CheckNotAnInput(f.string(), loaded.inputs);
-    if (f.has_parent_path()) fs::create_directories(f.parent_path());
-    config::WriteFileAtomically(f.string(), loaded.vehicles[k].translation);
-    written.push_back(f.string());
+    files.push_back(f.string());
   }
-  return written;
+  // Every file is checked before the first is written: a refusal leaves nothing behind.
+  for (const auto& f : files) {
+    config::CheckNotAnInput(f, loaded.inputs);
+    output::CheckOutputFile(f, loaded.inputs, overwrite, "translated scenario");
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    config::WriteFileAtomically(files[k], loaded.vehicles[k].translation);
+  }
+  return files;
 }
 
 bool Advance(sim::VehicleSim& sim, const StepLimit& limit, const std::atomic<bool>* cancel,
@@ -266,6 +275,20 @@ class TeeRecorder : public sim::Recorder {
 
 }  // namespace
 
+std::optional<std::string> TrajectorySizeWarning(const sim::Scenario& scenario) {
+  const double period_s = scenario.run.record_period.Seconds();
+  const double rows = std::floor(scenario.run.end_time.Seconds() / period_s) + 1.0;
+  const auto columns = static_cast<double>(output::SelectColumns(scenario.record).size());
+  const double bytes = rows * columns * kTrajectoryBytesPerValue;
+  if (bytes <= kTrajectoryWarningBytes) return std::nullopt;
+  return fmt::format(
+      "trajectory.csv may grow to about {:.3g} GB ({:.0f} rows of {:.0f} columns at ~{:.0f} "
+      "bytes a value: end_time_s {:g} s / record_period_s {:g} s, fewer if the run ends sooner); "
+      "raise simulation.record_period_s or record fewer record.columns to make it smaller",
+      bytes * 1e-9, rows, columns, kTrajectoryBytesPerValue, scenario.run.end_time.Seconds(),
+      period_s);
+}
+
 void CheckRunDirectory(const RunDirectory& out) {
   output::CheckResultDirectory(out.dir, output::ResultKind::kRun, out.inputs, out.overwrite);
 }
@@ -300,7 +323,14 @@ Flight FlyToDirectory(scenario::LoadedScenario run, const RunDirectory& out,
   Flight f =
       Fly(std::move(run), tee ? static_cast<sim::Recorder*>(&*tee) : &writer, cancel, progress);
   if (shown) shown->Finish();
-  writer.Close();
+  try {
+    writer.Close();
+  } catch (const core::OutputError& e) {
+    // The staging directory is removed as this unwinds (OutputDirectory): nothing is kept.
+    if (writer.write_errno() != EFBIG) throw;
+    throw core::OutputError(fmt::format(
+        "{} (the file size limit, ulimit -f, was reached; nothing was kept)", e.what()));
+  }
   config::WriteTextFile(dir.File("summary.json"), RunSummary(f, out).dump(2) + "\n");
   config::WriteTextFile(dir.File("scenario_effective.yaml"), effective.get());
   dir.Commit();
