@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   try {
     using r6::runner::WholeNumber;
     constexpr uint64_t kMaxSeed = std::numeric_limits<uint64_t>::max();
-    if (*run_cmd || *mc_cmd || *replay_cmd) r6::runner::HandleInterrupts(&interrupts);
+    if (*run_cmd || *mc_cmd || *replay_cmd || *sweep_cmd) r6::runner::HandleInterrupts(&interrupts);
     if (*run_cmd) {
       if (run_seed) run.seed = WholeNumber("--seed", *run_seed, kMaxSeed);
       const uint64_t max_run = r6::runner::kMaxCampaignRuns - 1;  // a deck's: ReplaySeed
