@@ -18,6 +18,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -73,6 +74,13 @@ std::pair<int64_t, int64_t> AdoptExistingRows(const fs::path& file, const std::s
   std::vector<std::string> row;
   int64_t rows = 0, not_completed = 0;
   while (reader.Next(row)) {
+    // A blank line is no run (an editor's trailing newlines): said so, at its line, rather
+    // than read as one run too many.
+    if (reader.line().empty() || reader.line() == "\r") {
+      throw core::InputError({file.string(), static_cast<int>(rows) + 2, 0, ""},
+                             "a blank line; runs.csv holds only its header and one row per run "
+                             "(remove the blank lines, then --resume)");
+    }
     if (rows == range.size()) {
       NotThisCampaign(file, fmt::format("it holds more than the {} runs of this campaign{}",
                                         range.size(), spec.shard ? "'s shard" : ""));
@@ -132,41 +140,43 @@ nlohmann::json ShardJson(const CampaignSpec& spec) {
           {"end_run", r.end}};
 }
 
+constexpr const char* kResumeWhy =
+    "--resume cannot tell whether runs.csv belongs to this campaign (remove the directory to "
+    "start over)";
+
 // campaign.json says which campaign runs.csv belongs to: without it (missing, damaged,
 // without its seed or fingerprint) --resume cannot tell, and refuses.
 void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
                        const std::string& fingerprint) {
-  const auto unusable = [&](const std::string& why) {
-    throw core::InputError({file.string(), 0, 0, ""},
-                           why +
-                               ": --resume cannot tell whether runs.csv belongs to this "
-                               "campaign (remove the directory to start over)");
-  };
-  if (!fs::exists(file)) unusable("missing");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(config::ReadWholeFile(file.string()));
-  } catch (const nlohmann::json::exception& e) {
-    unusable(fmt::format("not valid JSON ({})", e.what()));
+  const CampaignFile c = ReadCampaignFile(file.string(), kResumeWhy);
+  if (c.master_seed != spec.master_seed) {
+    NotThisCampaign(file,
+                    fmt::format("its master seed is {}, not {}", c.master_seed, spec.master_seed));
   }
-  if (!j.is_object() || !j.contains("master_seed") || !j["master_seed"].is_number_unsigned() ||
-      !j.contains("scenario_fingerprint") || !j["scenario_fingerprint"].is_string()) {
-    unusable("no master_seed or scenario_fingerprint");
-  }
-  if (j["master_seed"].get<uint64_t>() != spec.master_seed) {
-    NotThisCampaign(file, fmt::format("its master seed is {}, not {}",
-                                      j["master_seed"].get<uint64_t>(), spec.master_seed));
-  }
-  if (j["scenario_fingerprint"].get<std::string>() != fingerprint) {
+  if (c.fingerprint != fingerprint) {
     NotThisCampaign(file, "its scenario (or --set or --step options) differ from this one's");
   }
-  if (j.value("shard", nlohmann::json()) != ShardJson(spec)) {
+  if (c.json.value("shard", nlohmann::json()) != ShardJson(spec)) {
     NotThisCampaign(file, "it was flown as another --shard");
+  }
+  // A campaign written before campaign.json kept the data files' digests resumes on the
+  // fingerprint alone (docs/outputs.md says so).
+  if (c.data_files) {
+    CheckDataFiles(*c.data_files, DataFileDigests(*spec.scenario), file.string(),
+                   "--resume would mix runs flown with both (use another --out, or remove the "
+                   "directory to start over)");
   }
 }
 
+nlohmann::json DigestsJson(const std::vector<DataFileDigest>& digests) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& d : digests) a.push_back({{"file", d.file}, {"fnv1a64", d.fnv1a64}});
+  return a;
+}
+
 nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& fingerprint,
-                            const std::string& scenario_name, int threads) {
+                            const std::string& scenario_name, int threads,
+                            const std::vector<DataFileDigest>& digests) {
   nlohmann::json j;
   j["scenario"] = opt.spec.scenario_file;
   j["scenario_name"] = scenario_name;
@@ -175,6 +185,7 @@ nlohmann::json CampaignJson(const CampaignOptions& opt, const std::string& finge
   if (!opt.spec.physics.empty()) j["physics"] = opt.spec.physics;
   j["resume_command"] = ResumeCommand(opt);
   j["scenario_fingerprint"] = fingerprint;
+  j["data_files"] = DigestsJson(digests);
   j["master_seed"] = opt.spec.master_seed;
   j["runs"] = opt.spec.runs;
   j["threads"] = threads;
@@ -202,6 +213,172 @@ std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal,
   std::string text = scenario::EmitYaml(nominal.effective);
   for (const auto& o : overrides) text += "\n--set " + o;
   return fmt::format("{:016x}", core::Fnv1a64(text));
+}
+
+std::vector<DataFileDigest> DataFileDigests(const scenario::ScenarioTemplate& scenario) {
+  std::vector<DataFileDigest> out;
+  for (const auto& f : scenario.data_files()) {
+    const std::optional<std::string> bytes = config::ReadFileBytes(f);
+    if (!bytes) {
+      throw core::InputError({f, 0, 0, ""},
+                             "cannot read this data file of the scenario any more (removed?)");
+    }
+    out.push_back({f, fmt::format("{:016x}", core::Fnv1a64(*bytes))});
+  }
+  return out;
+}
+
+void CheckDataFiles(const std::vector<DataFileDigest>& recorded,
+                    const std::vector<DataFileDigest>& now, const std::string& campaign_json,
+                    const std::string& why) {
+  std::vector<std::string> before;
+  for (const auto& d : recorded) before.push_back(d.fnv1a64);
+  std::sort(before.begin(), before.end());
+  for (const auto& d : now) {
+    const auto it = std::lower_bound(before.begin(), before.end(), d.fnv1a64);
+    if (it == before.end() || *it != d.fnv1a64) {
+      throw core::InputError(
+          {d.file, 0, 0, ""},
+          fmt::format("this data file of the scenario changed since the campaign flew (its "
+                      "contents are not those {} records): {}",
+                      campaign_json, why));
+    }
+    before.erase(it);
+  }
+  if (!before.empty()) {
+    throw core::InputError(
+        {campaign_json, 0, 0, ""},
+        fmt::format("the scenario or its data files changed (it reads {} data files, the "
+                    "campaign read {}): {}",
+                    now.size(), recorded.size(), why));
+  }
+}
+
+namespace {
+
+// A JSON value as the user would see it in the file, cut short.
+std::string Shown(const nlohmann::json& v) {
+  std::string s = v.dump();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  return s;
+}
+
+}  // namespace
+
+CampaignFile ReadCampaignFile(const std::string& file, const std::string& why) {
+  const auto bad = [&](const std::string& key, const std::string& what) {
+    throw core::InputError({file, 0, 0, key}, what + ": " + why);
+  };
+  const std::optional<std::string> text = config::ReadFileBytes(file);
+  if (!text) bad("", "missing");
+  CampaignFile c;
+  try {
+    c.json = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception& e) {
+    bad("", fmt::format("not valid JSON ({})", e.what()));
+  }
+  const nlohmann::json& j = c.json;
+  if (!j.is_object()) bad("", fmt::format("is {}, expected a JSON object", Shown(j)));
+  // field(key, where): the member, refused when missing.
+  const auto field = [&](const nlohmann::json& in, const char* key,
+                         const std::string& path) -> const nlohmann::json& {
+    if (!in.contains(key)) bad(path, "missing");
+    return in[key];
+  };
+  const auto whole = [&](const nlohmann::json& in, const char* key, const std::string& path,
+                         int64_t lo, int64_t hi) {
+    const nlohmann::json& v = field(in, key, path);
+    const bool in_range = (v.is_number_unsigned() && v.get<uint64_t>() <= uint64_t(hi) &&
+                           int64_t(v.get<uint64_t>()) >= lo) ||
+                          (v.is_number_integer() && !v.is_number_unsigned() &&
+                           v.get<int64_t>() >= lo && v.get<int64_t>() <= hi);
+    if (!in_range) {
+      bad(path, fmt::format("is {}, expected a whole number from {} to {}", Shown(v), lo, hi));
+    }
+    return v.get<int64_t>();
+  };
+  const auto text_of = [&](const nlohmann::json& in, const char* key, const std::string& path) {
+    const nlohmann::json& v = field(in, key, path);
+    if (!v.is_string()) bad(path, fmt::format("is {}, expected text", Shown(v)));
+    return v.get<std::string>();
+  };
+  c.scenario = text_of(j, "scenario", "scenario");
+  const nlohmann::json& overrides = field(j, "overrides", "overrides");
+  if (!overrides.is_array()) {
+    bad("overrides", fmt::format("is {}, expected a list of --set options", Shown(overrides)));
+  }
+  for (const auto& o : overrides) {
+    if (!o.is_string()) bad("overrides", fmt::format("holds {}, expected text", Shown(o)));
+    c.overrides.push_back(o.get<std::string>());
+  }
+  if (j.contains("physics")) {
+    c.physics = j["physics"].is_string() ? j["physics"].get<std::string>() : std::string("?");
+    if (c.physics != "original" && c.physics != "rocket6") {
+      bad("physics",
+          fmt::format("is {}, expected \"original\" or \"rocket6\"", Shown(j["physics"])));
+    }
+  }
+  const nlohmann::json& seed = field(j, "master_seed", "master_seed");
+  if (!seed.is_number_unsigned()) {
+    bad("master_seed", fmt::format("is {}, expected a whole number from 0 to {}", Shown(seed),
+                                   std::numeric_limits<uint64_t>::max()));
+  }
+  c.master_seed = seed.get<uint64_t>();
+  c.runs = whole(j, "runs", "runs", 1, runner::kMaxCampaignRuns);
+  c.fingerprint = text_of(j, "scenario_fingerprint", "scenario_fingerprint");
+  c.range = {0, c.runs};
+  if (j.contains("shard") && !j["shard"].is_null()) {
+    const nlohmann::json& sh = j["shard"];
+    if (!sh.is_object()) {
+      bad("shard", fmt::format("is {}, expected null or the shard's index, count, first_run and "
+                               "end_run",
+                               Shown(sh)));
+    }
+    Shard shard;
+    shard.count = whole(sh, "count", "shard.count", 1, c.runs);
+    shard.index = whole(sh, "index", "shard.index", 0, shard.count - 1);
+    c.shard = shard;
+    c.range = ShardRuns(c.runs, c.shard);
+    // first_run and end_run follow from the others: a value that does not is damage.
+    const int64_t first = whole(sh, "first_run", "shard.first_run", 0, c.runs);
+    const int64_t end = whole(sh, "end_run", "shard.end_run", 0, c.runs);
+    if (first != c.range.begin) {
+      bad("shard.first_run", fmt::format("is {}, expected {} (shard {} of {} of {} runs)", first,
+                                         c.range.begin, shard.index, shard.count, c.runs));
+    }
+    if (end != c.range.end) {
+      bad("shard.end_run", fmt::format("is {}, expected {} (shard {} of {} of {} runs)", end,
+                                       c.range.end, shard.index, shard.count, c.runs));
+    }
+  }
+  if (j.contains("data_files")) {
+    const nlohmann::json& d = j["data_files"];
+    if (!d.is_array()) bad("data_files", fmt::format("is {}, expected a list", Shown(d)));
+    c.data_files.emplace();
+    for (const auto& e : d) {
+      if (!e.is_object() || !e.contains("file") || !e["file"].is_string() ||
+          !e.contains("fnv1a64") || !e["fnv1a64"].is_string()) {
+        bad("data_files",
+            fmt::format("holds {}, expected {{\"file\": ..., \"fnv1a64\": ...}}", Shown(e)));
+      }
+      c.data_files->push_back({e["file"].get<std::string>(), e["fnv1a64"].get<std::string>()});
+    }
+  }
+  return c;
+}
+
+bool PathWithin(const std::string& inner, const std::string& outer) {
+  const auto resolved = [](const std::string& p) {
+    std::error_code ec;
+    fs::path a = fs::weakly_canonical(fs::absolute(p), ec);
+    if (ec) a = fs::absolute(p).lexically_normal();
+    // "dir/" resolves to "dir/" (an empty last element): drop it, so that it is "dir".
+    if (!a.empty() && a.filename().empty()) a = a.parent_path();
+    return a;
+  };
+  const fs::path in = resolved(inner), out = resolved(outer);
+  const auto [o, i] = std::mismatch(out.begin(), out.end(), in.begin(), in.end());
+  return o == out.end();
 }
 
 std::string ResumeCommand(const CampaignOptions& opt) {
@@ -239,14 +416,25 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
         {dir.string(), 0, 0, ""},
         fmt::format("cannot create the campaign directory: {}", mkdir_ec.message()));
   }
-  const output::DirectoryLock campaign_lock(dir.string(), "mc");
+  // The marker before the lock: a campaign killed between the two leaves a directory that is
+  // recognisably a campaign's (a lock file alone would read as a file of the user's).
   if (!fs::exists(dir / output::kMarkerFile)) {
     config::WriteFileAtomically((dir / output::kMarkerFile).string(),
                                 output::MarkerText(output::ResultKind::kCampaign));
   }
+  const output::DirectoryLock campaign_lock(dir.string(), "mc");
   const RunRange range = ShardRuns(spec.runs, spec.shard);
   int64_t done = 0;
   int64_t failed = 0;  // runs not completed, of those in runs.csv
+  // A campaign killed before it recorded any run, by an older rocket6 that wrote runs.csv's
+  // header before campaign.json, left runs.csv without rows and no campaign.json: nothing of
+  // it is a result, and it starts afresh (this one writes campaign.json first).
+  if (opt.resume && fs::exists(runs_csv) && !fs::exists(dir / "campaign.json") &&
+      fs::is_regular_file(runs_csv)) {
+    RunTableReader reader(runs_csv.string());
+    std::vector<std::string> row;
+    if (!reader.Next(row)) fs::remove(runs_csv);
+  }
   if (fs::exists(runs_csv)) {
     if (!opt.resume) {
       throw core::InputError({runs_csv.string(), 0, 0, ""},
@@ -256,9 +444,6 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
     CheckCampaignJson(dir / "campaign.json", spec, fingerprint);
     std::tie(done, failed) = AdoptExistingRows(runs_csv, header, spec, range);
   }
-  config::RowAppender writer(runs_csv.string());
-  if (fs::file_size(runs_csv) == 0) writer.Append(header);
-  if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
   if (opt.interrupt != nullptr) {
     // Interrupted, the campaign leaves its complete rows (each on disk) and no partial trace.
     opt.interrupt->SetReport([dir, runs_csv, runs = range.size(), resume = ResumeCommand(opt)] {
@@ -279,8 +464,14 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   const int64_t pending = range.size() - done;
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
-  nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads);
+  nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads,
+                                   DataFileDigests(*spec.scenario));
+  // campaign.json before runs.csv: whatever instant the campaign is killed at, a runs.csv with
+  // rows has the campaign.json that --resume checks them against.
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");
+  config::RowAppender writer(runs_csv.string());
+  if (fs::file_size(runs_csv) == 0) writer.Append(header);
+  if (opt.trace_runs > 0) fs::create_directories(dir / "traces");
   if (!spec.translation.empty()) {
     config::WriteFileAtomically((dir / "imported_scenario.yaml").string(), spec.translation);
   }
@@ -397,6 +588,16 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   result.threads = static_cast<int>(slots);
   result.statistics = CampaignStatisticsOfFile(runs_csv.string());
   config::WriteFileAtomically((dir / "statistics.json").string(), result.statistics.dump(2) + "\n");
+  // A figure drawn before or during this invocation (rocket6 plot of a campaign still flying)
+  // shows fewer runs than runs.csv now holds: removed, for the front end to redraw.
+  if (pending > 0) {
+    for (const char* figure : {"insertion_errors.png", "traces.png"}) {
+      std::error_code ec;
+      if (fs::is_regular_file(fs::symlink_status(dir / figure, ec))) {
+        result.removed_figures = fs::remove(dir / figure, ec) || result.removed_figures;
+      }
+    }
+  }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cj["wall_time_s"] = result.wall_time_s;
   cj["peak_rss_kib"] = output::PeakResidentKib();

@@ -62,12 +62,60 @@ std::string ResumeCommand(const CampaignOptions& options);
 std::string ScenarioFingerprint(const scenario::LoadedScenario& nominal,
                                 const std::vector<std::string>& overrides);
 
+/// One data file a scenario read (a table, a weather or wind table, a DAVE-ML model) and the
+/// FNV-1a 64 hash of its bytes, as hex: the fingerprint above sees the file names the scenario
+/// gives, not what the files hold, so campaign.json keeps these too ("data_files").
+struct DataFileDigest {
+  std::string file;
+  std::string fnv1a64;
+};
+
+/// The digests of every data file `scenario` read, in the order of its data_files(). A file
+/// that cannot be read any more is refused (core::InputError naming it).
+std::vector<DataFileDigest> DataFileDigests(const scenario::ScenarioTemplate& scenario);
+
+/// Refuses (core::InputError naming the data file) data files whose contents are not those a
+/// campaign recorded: the first of `now` whose digest is not among `recorded`, or, when the
+/// scenario reads fewer files, the campaign's file `campaign_json` ("the scenario's data files
+/// changed"). The comparison is by contents, not by name: a campaign resumed from another
+/// directory names the same files by other paths. `why` ends the message.
+void CheckDataFiles(const std::vector<DataFileDigest>& recorded,
+                    const std::vector<DataFileDigest>& now, const std::string& campaign_json,
+                    const std::string& why);
+
+/// A campaign.json read back, every field it is used for checked: a missing file, one that
+/// is not a regular file (a FIFO is refused without blocking), text that is not JSON, and a
+/// field of the wrong type or outside its range are core::InputError naming the file and the
+/// field, with what was expected and `why` (what cannot be done without it).
+struct CampaignFile {
+  nlohmann::json json;  ///< the whole file
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string physics;  ///< "original", "rocket6", or empty (a YAML scenario)
+  uint64_t master_seed = 0;
+  int64_t runs = 0;  ///< 1 .. runner::kMaxCampaignRuns
+  std::string fingerprint;
+  std::optional<Shard> shard;  ///< its first_run and end_run checked against ShardRuns
+  RunRange range;              ///< the runs it holds: the shard's, or all
+  /// The data files' digests; none in a campaign written before rocket6 kept them.
+  std::optional<std::vector<DataFileDigest>> data_files;
+};
+CampaignFile ReadCampaignFile(const std::string& file, const std::string& why);
+
+/// Whether `inner` is `outer` or lies below it, each resolved through symbolic links, ".",
+/// ".." and trailing slashes (as far as it exists): where a command must not write.
+bool PathWithin(const std::string& inner, const std::string& outer);
+
 struct CampaignResult {
   int64_t runs = 0;  ///< of this shard, with --shard
   int64_t ran = 0;   ///< flown by this invocation (the others were in runs.csv)
   int threads = 0;   ///< in all processes
   double wall_time_s = 0.0;
   nlohmann::json statistics;
+  /// The campaign's figures (insertion_errors.png, traces.png) found at its end, drawn from
+  /// results this invocation changed: removed, so that none shows fewer runs than runs.csv
+  /// holds; a front end that draws figures redraws them.
+  bool removed_figures = false;
 };
 
 /// Flies the campaign into out_dir:

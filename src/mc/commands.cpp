@@ -56,8 +56,10 @@ int CampaignCommand(const CampaignRequest& request, const runner::Loaded& loaded
   const CampaignOptions c = CampaignOptionsOf(request, loaded);
   const CampaignResult r = RunCampaign(c);
   if (!request.quiet) PrintCampaignSummary(stdout, c.spec, r, c.out_dir);
-  // Plots drawn earlier (of an interrupted campaign, or before --resume) are redrawn.
-  if (std::filesystem::exists(std::filesystem::path(c.out_dir) / "insertion_errors.png")) {
+  // Plots drawn earlier (of an interrupted campaign, before --resume, or while it flew) were
+  // removed by RunCampaign as stale: they are redrawn from the whole runs.csv.
+  if (r.removed_figures ||
+      std::filesystem::exists(std::filesystem::path(c.out_dir) / "insertion_errors.png")) {
     std::fflush(stdout);
     output::PlotWith(request.quiet ? std::vector<std::string>{c.out_dir, "--quiet"}
                                    : std::vector<std::string>{c.out_dir},

@@ -19,31 +19,6 @@ namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
 
-nlohmann::json ReadCampaignJson(const fs::path& file) {
-  const auto bad = [&](const std::string& why) {
-    throw core::InputError({file.string(), 0, 0, ""},
-                           why + ": cannot replay a run without the campaign's settings");
-  };
-  const std::optional<std::string> text = config::ReadFileBytes(file.string());
-  if (!text) bad("missing (expected a campaign directory of 'rocket6 mc')");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::exception& e) {
-    bad(fmt::format("not valid JSON ({})", e.what()));
-  }
-  const bool ok = j.is_object() && j.contains("scenario") && j["scenario"].is_string() &&
-                  j.contains("overrides") && j["overrides"].is_array() &&
-                  j.contains("master_seed") && j["master_seed"].is_number_unsigned() &&
-                  j.contains("runs") && j["runs"].is_number_integer() &&
-                  j.contains("scenario_fingerprint") && j["scenario_fingerprint"].is_string();
-  if (!ok) bad("no scenario, overrides, master_seed, runs or scenario_fingerprint");
-  for (const auto& o : j["overrides"]) {
-    if (!o.is_string()) bad("an override that is not text");
-  }
-  return j;
-}
-
 // The scenario as the campaign named it: its absolute path when recorded and present (a replay
 // from another directory), else the name as given (relative to where mc was started).
 std::string ScenarioOf(const nlohmann::json& j, const fs::path& campaign_json) {
@@ -84,13 +59,11 @@ std::optional<std::string> CampaignRow(const fs::path& runs_csv, int64_t k,
 ReplayResult ReplayCampaignRun(const ReplayOptions& opt) {
   const fs::path dir(opt.campaign_dir);
   const fs::path campaign_json = dir / "campaign.json";
-  const nlohmann::json j = ReadCampaignJson(campaign_json);
-  const auto master_seed = j["master_seed"].get<uint64_t>();
-  const auto runs = j["runs"].get<int64_t>();
-  RunRange range{0, runs};
-  if (j.contains("shard") && j["shard"].is_object()) {
-    range = {j["shard"].value("first_run", int64_t{0}), j["shard"].value("end_run", runs)};
-  }
+  const CampaignFile c = ReadCampaignFile(campaign_json.string(),
+                                          "cannot replay a run without the campaign's settings");
+  const nlohmann::json& j = c.json;
+  const uint64_t master_seed = c.master_seed;
+  const RunRange range = c.range;
   if (opt.run < range.begin || opt.run >= range.end) {
     throw core::InputError(
         {fmt::format("replay {} {}", opt.campaign_dir, opt.run), 0, 0, ""},
@@ -98,41 +71,50 @@ ReplayResult ReplayCampaignRun(const ReplayOptions& opt) {
   }
   runner::Source source = opt.base;
   source.file = ScenarioOf(j, campaign_json);
-  source.overrides = j["overrides"].get<std::vector<std::string>>();
-  source.rocket6_physics = j.value("physics", std::string()) == "rocket6";
+  source.overrides = c.overrides;
+  source.rocket6_physics = c.physics == "rocket6";
   const runner::Loaded loaded = runner::Load(source);
   if (loaded.vehicles.size() != 1) {
     throw core::InputError({source.file, 0, 0, ""}, "not a campaign's scenario (several vehicles)");
   }
   const scenario::ScenarioTemplate& tmpl = loaded.vehicles[0].scenario;
-  if (ScenarioFingerprint(tmpl.nominal(), source.overrides) !=
-      j["scenario_fingerprint"].get<std::string>()) {
+  if (ScenarioFingerprint(tmpl.nominal(), source.overrides) != c.fingerprint) {
     throw core::InputError({source.file, 0, 0, ""},
                            fmt::format("differs from the scenario campaign {} flew (changed "
                                        "since?): its run {} cannot be replayed from it",
                                        opt.campaign_dir, opt.run));
+  }
+  if (c.data_files) {
+    CheckDataFiles(*c.data_files, DataFileDigests(tmpl), campaign_json.string(),
+                   fmt::format("run {} cannot be replayed with it", opt.run));
   }
   std::vector<std::string> keys;
   for (const auto& d : tmpl.nominal().dispersed) keys.push_back(d.key);
 
   ReplayResult r;
   r.scenario_file = source.file;
-  r.out_dir = !opt.out_dir.empty()
-                  ? opt.out_dir
-                  : (fs::path("out") /
-                     fmt::format("{}_run{}",
-                                 fs::absolute(dir).lexically_normal().filename().string(), opt.run))
-                        .string();
+  // The campaign's own name, even when it is given as "c10/" or "." (its resolved path's).
+  std::error_code ec;
+  fs::path dir_real = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) dir_real = fs::absolute(dir).lexically_normal();
+  if (dir_real.filename().empty()) dir_real = dir_real.parent_path();
+  const std::string run_name = fmt::format("{}_run{}", dir_real.filename().string(), opt.run);
+  r.out_dir = opt.out_dir;
+  if (r.out_dir.empty()) {
+    // out/<campaign>_run<K> where the command runs; from inside the campaign, beside it.
+    r.out_dir = (fs::path("out") / run_name).string();
+    if (PathWithin(r.out_dir, dir.string()))
+      r.out_dir = (dir_real.parent_path() / run_name).string();
+  }
   r.campaign_row = CampaignRow(dir / "runs.csv", opt.run, RunTableHeader(keys));
 
-  // Inside the campaign's directory a run's files would make it hold files no campaign writes.
-  const fs::path out_abs = fs::absolute(r.out_dir).lexically_normal();
-  const fs::path dir_abs = fs::absolute(dir).lexically_normal();
-  const auto inside = std::mismatch(dir_abs.begin(), dir_abs.end(), out_abs.begin(), out_abs.end());
-  if (inside.first == dir_abs.end()) {
+  // Inside the campaign's directory (through a link, ".", "..") a run's files would make it
+  // hold files no campaign writes.
+  if (PathWithin(r.out_dir, dir.string())) {
     throw core::InputError({r.out_dir, 0, 0, ""},
-                           "is inside the campaign's directory: refusing to write a run there "
-                           "(use another --out)");
+                           fmt::format("is inside the campaign's directory {}: refusing to write "
+                                       "a run there (use another --out)",
+                                       dir_real.string()));
   }
   runner::RunDirectory out;
   out.dir = r.out_dir;

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "output/fields.hpp"
 
 namespace rocket6::mc {
@@ -107,7 +109,19 @@ RunTable ParseRunTable(const std::string& text) {
   return t;
 }
 
-RunTableReader::RunTableReader(const std::string& file) : in_(file, std::ios::binary) {
+RunTableReader::RunTableReader(const std::string& file) {
+  // Opening a FIFO would block until something writes into it: refused unopened (a FIFO put
+  // in its place between this check and the open is not a user's mistake rocket6 guards).
+  std::error_code ec;
+  const auto st = std::filesystem::status(file, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw core::InputError({file, 0, 0, ""},
+                           std::filesystem::is_directory(st)
+                               ? "is a directory, not a run table"
+                               : "is not a regular file (a FIFO or a device): refusing to read "
+                                 "it as a run table");
+  }
+  in_.open(file, std::ios::binary);
   if (!in_) throw std::runtime_error(fmt::format("cannot read {}", file));
   if (ReadLine()) columns_ = SplitCsvLine(line_);
 }

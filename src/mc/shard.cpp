@@ -5,6 +5,7 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "config/text_file.hpp"
 #include "core/error.hpp"
+#include "mc/campaign.hpp"
 #include "mc/campaign_statistics.hpp"
 #include "mc/run_table.hpp"
 #include "output/output_place.hpp"
@@ -34,25 +36,10 @@ std::optional<int64_t> WholeNumber(const std::string& s) {
   return v;
 }
 
-nlohmann::json ReadJson(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) Refuse(file, "cannot read it: not a campaign shard's directory?");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return nlohmann::json::parse(ss.str());
-  } catch (const nlohmann::json::exception&) {
-    Refuse(file, "not valid JSON");
-  }
-}
-
 // What every shard of one campaign shares, from its campaign.json.
 struct ShardInfo {
   fs::path dir;
-  nlohmann::json campaign;
-  std::string fingerprint;
-  uint64_t master_seed = 0;
-  int64_t runs = 0;
+  CampaignFile file;
   Shard shard;
 };
 
@@ -60,18 +47,9 @@ ShardInfo ReadShard(const fs::path& dir) {
   ShardInfo s;
   s.dir = dir;
   const fs::path file = dir / "campaign.json";
-  s.campaign = ReadJson(file);
-  const auto& j = s.campaign;
-  try {
-    s.fingerprint = j.at("scenario_fingerprint").get<std::string>();
-    s.master_seed = j.at("master_seed").get<uint64_t>();
-    s.runs = j.at("runs").get<int64_t>();
-    if (j.at("shard").is_null()) Refuse(file, "not a shard: flown without --shard");
-    s.shard.index = j.at("shard").at("index").get<int64_t>();
-    s.shard.count = j.at("shard").at("count").get<int64_t>();
-  } catch (const nlohmann::json::exception& e) {
-    Refuse(file, fmt::format("not a campaign shard's campaign.json ({})", e.what()));
-  }
+  s.file = ReadCampaignFile(file.string(), "not a campaign shard's campaign.json");
+  if (!s.file.shard) Refuse(file, "not a shard: flown without --shard");
+  s.shard = *s.file.shard;
   return s;
 }
 
@@ -84,15 +62,20 @@ void CopyShardRows(const ShardInfo& s, const std::string& header, std::ofstream&
   if (fmt::format("{}", fmt::join(reader.columns(), ",")) != header) {
     Refuse(file, "its header differs from the first shard's: not the same campaign");
   }
-  const RunRange range = ShardRuns(s.runs, s.shard);
+  const RunRange range = s.file.range;
   std::vector<std::string> row;
   int64_t k = range.begin;
   while (reader.Next(row)) {
-    const std::string seed = fmt::format("{}", runner::RunSeed(s.master_seed, k));
+    if (reader.line().empty() || reader.line() == "\r") {
+      throw core::InputError({file.string(), static_cast<int>(reader.rows()) + 1, 0, ""},
+                             "a blank line; runs.csv holds only its header and one row per run "
+                             "(remove the blank lines)");
+    }
+    const std::string seed = fmt::format("{}", runner::RunSeed(s.file.master_seed, k));
     if (k >= range.end || row.size() != reader.columns().size() || WholeNumber(row[0]) != k ||
         row[1] != seed) {
       Refuse(file, fmt::format("line {} is not run {} of master seed {} (seed {})",
-                               reader.rows() + 1, k, s.master_seed, seed));
+                               reader.rows() + 1, k, s.file.master_seed, seed));
     }
     out << reader.line() << '\n';
     ++k;
@@ -128,8 +111,58 @@ RunRange ShardRuns(int64_t runs, const std::optional<Shard>& shard) {
   return {shard->index * runs / shard->count, (shard->index + 1) * runs / shard->count};
 }
 
+namespace {
+
+// What a merge made, undone when it is refused or fails: the temporary runs.csv, and the
+// directory when the merge created it (else the marker and lock it added), so that a refused
+// merge leaves the place as it found it.
+class MergeLeftovers {
+ public:
+  explicit MergeLeftovers(fs::path out) : out_(std::move(out)) {}
+  MergeLeftovers(const MergeLeftovers&) = delete;
+  MergeLeftovers& operator=(const MergeLeftovers&) = delete;
+  ~MergeLeftovers() {
+    if (done_) return;
+    std::error_code ec;
+    for (const auto& f : files_) fs::remove(f, ec);
+    if (created_dir_) fs::remove(out_, ec);  // only when empty: never a file of another's
+  }
+  void CreatedDirectory() { created_dir_ = true; }
+  void Made(const fs::path& file) { files_.push_back(file); }
+  void Keep(const fs::path& file) {
+    files_.erase(std::remove(files_.begin(), files_.end(), file), files_.end());
+  }
+  void Done() { done_ = true; }
+
+ private:
+  fs::path out_;
+  std::vector<fs::path> files_;
+  bool created_dir_ = false;
+  bool done_ = false;
+};
+
+// A trace of a finished run (run_<k>.csv); a killed shard's run_<k>.csv.partial and anything
+// else in traces/ are not the campaign's.
+bool IsRunTrace(const fs::path& p) {
+  const std::string n = p.filename().string();
+  if (n.rfind("run_", 0) != 0 || p.extension() != ".csv") return false;
+  const std::string k = n.substr(4, n.size() - 8);
+  return !k.empty() && std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
 MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
   if (shard_dirs.empty()) Refuse(out_dir, "no shard directories to merge");
+  // The merged campaign is a campaign of its own: never inside a shard (whose --resume would
+  // then find files no shard writes), nor a shard itself.
+  for (const auto& d : shard_dirs) {
+    if (PathWithin(out_dir, d)) {
+      Refuse(out_dir, fmt::format("is {} {}: the merged campaign goes into a directory of its "
+                                  "own (use another --out)",
+                                  PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
+    }
+  }
   std::vector<ShardInfo> shards;
   for (const auto& d : shard_dirs) shards.push_back(ReadShard(d));
   // One campaign: the first shard's scenario, seed, runs and shard count for all.
@@ -137,15 +170,20 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
   std::map<int64_t, const ShardInfo*> by_index;
   for (const auto& s : shards) {
     const fs::path file = s.dir / "campaign.json";
-    if (s.fingerprint != first.fingerprint) {
+    if (s.file.fingerprint != first.file.fingerprint) {
       Refuse(file, fmt::format("its scenario (or --set options) differ from those of {}",
                                first.dir.string()));
     }
-    if (s.master_seed != first.master_seed || s.runs != first.runs ||
+    if (s.file.data_files && first.file.data_files) {
+      CheckDataFiles(*first.file.data_files, *s.file.data_files, file.string(),
+                     fmt::format("shard {} flew other data files than {}", s.dir.string(),
+                                 first.dir.string()));
+    }
+    if (s.file.master_seed != first.file.master_seed || s.file.runs != first.file.runs ||
         s.shard.count != first.shard.count) {
       Refuse(file, fmt::format("master seed {}, {} runs in {} shards: {} has {}, {} in {}",
-                               s.master_seed, s.runs, s.shard.count, first.dir.string(),
-                               first.master_seed, first.runs, first.shard.count));
+                               s.file.master_seed, s.file.runs, s.shard.count, first.dir.string(),
+                               first.file.master_seed, first.file.runs, first.shard.count));
     }
     const auto [it, fresh] = by_index.emplace(s.shard.index, &s);
     if (!fresh) {
@@ -161,19 +199,40 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
 
   const fs::path out(out_dir);
   const fs::path runs_csv = out / "runs.csv";
-  if (fs::exists(runs_csv)) {
-    Refuse(runs_csv, "a campaign is already here: use another --out, or remove it");
+  const auto already = [&] {
+    if (fs::exists(fs::symlink_status(runs_csv))) {
+      Refuse(runs_csv, "a campaign is already here: use another --out, or remove it");
+    }
+  };
+  already();
+  // As a campaign's: a new directory or a campaign's own, never one of the user's; the shards'
+  // files are inputs it may not hold.
+  std::vector<std::string> inputs;
+  for (const auto& s : shards) {
+    inputs.push_back((s.dir / "campaign.json").string());
+    inputs.push_back((s.dir / "runs.csv").string());
   }
-  // As a campaign's: a new directory or a campaign's own, never one of the user's.
-  output::CheckResultDirectory(out_dir, output::ResultKind::kCampaign, {}, false);
-  fs::create_directories(out);
+  output::CheckResultDirectory(out_dir, output::ResultKind::kCampaign, inputs, false);
+  MergeLeftovers leftovers(out);
+  std::error_code mkdir_ec;
+  if (fs::create_directories(out, mkdir_ec)) leftovers.CreatedDirectory();
+  if (mkdir_ec) {
+    Refuse(out, fmt::format("cannot create the campaign directory: {}", mkdir_ec.message()));
+  }
+  const bool had_lock = fs::exists(fs::symlink_status(out / ".rocket6.lock"));
+  // One merge at a time: a second one into the same --out is refused, naming the first.
+  const output::DirectoryLock lock(out_dir, "mc-merge");
+  if (!had_lock) leftovers.Made(out / ".rocket6.lock");
+  already();  // a merge that ended while this one waited for nothing: it won
   if (!fs::exists(out / output::kMarkerFile)) {
+    leftovers.Made(out / output::kMarkerFile);
     config::WriteFileAtomically((out / output::kMarkerFile).string(),
                                 output::MarkerText(output::ResultKind::kCampaign));
   }
-  // runs.csv appears whole: written beside it (under a temporary name, .*.tmp-*), then
-  // renamed.
-  const fs::path partial = out / ".runs.csv.tmp-merging";
+  // runs.csv appears whole: written beside it (under a temporary name of this process,
+  // .*.tmp-*), then renamed.
+  const fs::path partial = out / fmt::format(".runs.csv.tmp-{}", ::getpid());
+  leftovers.Made(partial);
   {
     std::ofstream csv(partial, std::ios::binary | std::ios::trunc);
     if (!csv) throw std::runtime_error(fmt::format("cannot write {}", partial.string()));
@@ -192,9 +251,13 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     ::close(fd);
   }
   fs::rename(partial, runs_csv);
+  leftovers.Keep(partial);
+  leftovers.Keep(out / output::kMarkerFile);
+  leftovers.Keep(out / ".rocket6.lock");
+  leftovers.Done();
 
   MergeResult result;
-  result.runs = first.runs;
+  result.runs = first.file.runs;
   result.shards = first.shard.count;
   result.statistics = CampaignStatisticsOfFile(runs_csv.string());
   config::WriteFileAtomically((out / "statistics.json").string(), result.statistics.dump(2) + "\n");
@@ -208,11 +271,12 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     if (!fs::is_directory(s->dir / "traces")) continue;
     fs::create_directories(out / "traces");
     for (const auto& e : fs::directory_iterator(s->dir / "traces")) {
+      if (!IsRunTrace(e.path()) || !e.is_regular_file()) continue;
       fs::copy_file(e.path(), out / "traces" / e.path().filename(),
                     fs::copy_options::overwrite_existing);
     }
   }
-  nlohmann::json cj = first.campaign;
+  nlohmann::json cj = first.file.json;
   cj["shard"] = nullptr;
   cj["merged_from"] = nlohmann::json::array();
   for (const auto& [index, s] : by_index)
