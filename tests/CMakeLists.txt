@@ -35,6 +35,7 @@ add_executable(rocket6_unit_tests
   unit/test_mission.cpp
   unit/test_front_end.cpp
   unit/test_mission_step.cpp
+  unit/test_campaign_promise.cpp
 )
 target_link_libraries(rocket6_unit_tests PRIVATE rocket6_mc GTest::gtest_main)
 target_compile_definitions(rocket6_unit_tests PRIVATE
