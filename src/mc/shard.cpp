@@ -175,9 +175,28 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
                                first.dir.string()));
     }
     if (s.file.data_files && first.file.data_files) {
-      CheckDataFiles(*first.file.data_files, *s.file.data_files, file.string(),
-                     fmt::format("shard {} flew other data files than {}", s.dir.string(),
-                                 first.dir.string()));
+      // By contents, as --resume compares them: the shards may name the files by other paths.
+      std::vector<std::string> theirs;
+      for (const auto& d : *first.file.data_files) theirs.push_back(d.fnv1a64);
+      std::sort(theirs.begin(), theirs.end());
+      for (const auto& d : *s.file.data_files) {
+        const auto it = std::lower_bound(theirs.begin(), theirs.end(), d.fnv1a64);
+        if (it == theirs.end() || *it != d.fnv1a64) {
+          throw core::InputError(
+              {file.string(), 0, 0, "data_files"},
+              fmt::format("the shard flew {} with other contents than {} did: not the same "
+                          "campaign",
+                          d.file, first.dir.string()));
+        }
+        theirs.erase(it);
+      }
+      if (!theirs.empty()) {
+        throw core::InputError({file.string(), 0, 0, "data_files"},
+                               fmt::format("the shard read {} data files, {} read {}: not the "
+                                           "same campaign",
+                                           s.file.data_files->size(), first.dir.string(),
+                                           first.file.data_files->size()));
+      }
     }
     if (s.file.master_seed != first.file.master_seed || s.file.runs != first.file.runs ||
         s.shard.count != first.shard.count) {
