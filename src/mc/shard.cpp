@@ -47,6 +47,10 @@ ShardInfo ReadShard(const fs::path& dir) {
   ShardInfo s;
   s.dir = dir;
   const fs::path file = dir / "campaign.json";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) {
+    Refuse(file, "cannot read it: not a campaign shard's directory?");
+  }
   s.file = ReadCampaignFile(file.string(), "not a campaign shard's campaign.json");
   if (!s.file.shard) Refuse(file, "not a shard: flown without --shard");
   s.shard = *s.file.shard;
