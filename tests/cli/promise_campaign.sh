@@ -168,6 +168,16 @@ refused "replay after the weather table changed" \
   "$bin" replay "$user/dc" 1 --out "$work/r_dc" --quiet
 rm -rf "$user/dc" "$user/ds"
 
+# A campaign written before campaign.json kept the data files' digests still resumes (on its
+# fingerprint alone), and records them from then on.
+"$bin" mc "$mc_scenario" "${fast[@]}" --seed 7 --runs 3 --traces 0 --out "$work/dc_old2" 2>/dev/null
+json_edit "$work/dc_old2/campaign.json" 'del j["data_files"]'
+sed -i '$d' "$work/dc_old2/runs.csv"
+"$bin" mc "$mc_scenario" "${fast[@]}" --seed 7 --runs 3 --traces 0 --out "$work/dc_old2" --resume \
+  2>"$work/err.txt"
+check "campaign.json without data_files: --resume exit 0" test $? -eq 0
+check "campaign.json without data_files: records them now" grep -q '"data_files"' "$work/dc_old2/campaign.json"
+
 # --- Resumable from any kill point -----------------------------------------------------------
 kmc=("${mc_any[@]}" --runs 12 --seed 11 --traces 2)
 "${kmc[@]}" --out "$work/k_straight" 2>/dev/null
