@@ -147,7 +147,7 @@ constexpr const char* kResumeWhy =
 // campaign.json says which campaign runs.csv belongs to: without it (missing, damaged,
 // without its seed or fingerprint) --resume cannot tell, and refuses.
 void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
-                       const std::string& fingerprint) {
+                       const std::string& fingerprint, const std::vector<DataFileDigest>& digests) {
   const CampaignFile c = ReadCampaignFile(file.string(), kResumeWhy);
   if (c.master_seed != spec.master_seed) {
     NotThisCampaign(file,
@@ -162,10 +162,39 @@ void CheckCampaignJson(const fs::path& file, const CampaignSpec& spec,
   // A campaign written before campaign.json kept the data files' digests resumes on the
   // fingerprint alone (docs/outputs.md says so).
   if (c.data_files) {
-    CheckDataFiles(*c.data_files, DataFileDigests(*spec.scenario), file.string(),
+    CheckDataFiles(*c.data_files, digests, file.string(),
                    "--resume would mix runs flown with both (use another --out, or remove the "
                    "directory to start over)");
   }
+}
+
+// A campaign killed while it made its directory (between mkdir and its marker's rename)
+// leaves only the marker's temporary file (..rocket6.tmp-PID) or its lock, or both: names
+// rocket6 alone writes, but in a directory not yet marked, which the output-place check would
+// read as the user's. Such a directory is the campaign's: its marker is written, the temporary
+// removed, and --resume starts it afresh.
+void MarkInterruptedStart(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return;
+  std::vector<fs::path> temporaries;
+  bool only_ours = true, lock = false;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    const std::string tmp = "..rocket6.tmp-";
+    const bool marker_tmp = n.rfind(tmp, 0) == 0 && n.size() > tmp.size() &&
+                            n.find_first_not_of("0123456789", tmp.size()) == std::string::npos;
+    if (marker_tmp && e.is_regular_file(ec)) {
+      temporaries.push_back(e.path());
+    } else if (n == ".rocket6.lock" && e.is_regular_file(ec)) {
+      lock = true;
+    } else {
+      only_ours = false;
+    }
+  }
+  if (ec || !only_ours || (temporaries.empty() && !lock)) return;
+  config::WriteFileAtomically((dir / output::kMarkerFile).string(),
+                              output::MarkerText(output::ResultKind::kCampaign));
+  for (const auto& t : temporaries) fs::remove(t, ec);
 }
 
 nlohmann::json DigestsJson(const std::vector<DataFileDigest>& digests) {
@@ -404,9 +433,11 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   for (const auto& d : nominal.dispersed) keys.push_back(d.key);
   const std::string header = RunTableHeader(keys);
   const std::string fingerprint = ScenarioFingerprint(nominal, spec.overrides);
+  const std::vector<DataFileDigest> digests = DataFileDigests(*spec.scenario);
 
   const fs::path dir(opt.out_dir);
   const fs::path runs_csv = dir / "runs.csv";
+  if (opt.resume) MarkInterruptedStart(dir);
   // Only a new directory or this kind's own: never a run's, nor one of the user's files.
   output::CheckResultDirectory(dir.string(), output::ResultKind::kCampaign, opt.inputs, false);
   std::error_code mkdir_ec;
@@ -441,7 +472,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
                              "a campaign is already here: pass --resume to continue it, or use "
                              "another --out");
     }
-    CheckCampaignJson(dir / "campaign.json", spec, fingerprint);
+    CheckCampaignJson(dir / "campaign.json", spec, fingerprint, digests);
     std::tie(done, failed) = AdoptExistingRows(runs_csv, header, spec, range);
   }
   if (opt.interrupt != nullptr) {
@@ -464,8 +495,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
   const int64_t pending = range.size() - done;
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
   threads = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(threads, pending)));
-  nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads,
-                                   DataFileDigests(*spec.scenario));
+  nlohmann::json cj = CampaignJson(opt, fingerprint, nominal.scenario.name, threads, digests);
   // campaign.json before runs.csv: whatever instant the campaign is killed at, a runs.csv with
   // rows has the campaign.json that --resume checks them against.
   config::WriteFileAtomically((dir / "campaign.json").string(), cj.dump(2) + "\n");

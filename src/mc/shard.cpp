@@ -235,7 +235,18 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     inputs.push_back((s.dir / "campaign.json").string());
     inputs.push_back((s.dir / "runs.csv").string());
   }
-  output::CheckResultDirectory(out_dir, output::ResultKind::kCampaign, inputs, false);
+  try {
+    output::CheckResultDirectory(out_dir, output::ResultKind::kCampaign, inputs, false);
+  } catch (const core::InputError&) {
+    // Another merge that has just made the directory (its lock taken, its marker not yet
+    // written) is the reason, not a file of the user's: said so. The probe throws the lock's
+    // message while that merge holds it.
+    std::error_code ec;
+    if (fs::is_regular_file(fs::symlink_status(out / ".rocket6.lock", ec))) {
+      const output::DirectoryLock probe(out_dir, "mc-merge");
+    }
+    throw;
+  }
   MergeLeftovers leftovers(out);
   std::error_code mkdir_ec;
   if (fs::create_directories(out, mkdir_ec)) leftovers.CreatedDirectory();
@@ -243,7 +254,9 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     Refuse(out, fmt::format("cannot create the campaign directory: {}", mkdir_ec.message()));
   }
   const bool had_lock = fs::exists(fs::symlink_status(out / ".rocket6.lock"));
-  // One merge at a time: a second one into the same --out is refused, naming the first.
+  // One merge at a time: a second one into the same --out is refused, naming the first. The
+  // lock is taken before the marker is written, so that a second merge that finds the
+  // directory half made finds it locked too (above).
   const output::DirectoryLock lock(out_dir, "mc-merge");
   if (!had_lock) leftovers.Made(out / ".rocket6.lock");
   already();  // a merge that ended while this one waited for nothing: it won

@@ -69,7 +69,7 @@ for attempt in 1 2 3; do
     test "$((s1 + s2))" -eq 2 -a "$((s1 * s2))" -eq 0
   loser="$work/mm1.txt"
   [ "$s1" -eq 0 ] && loser="$work/mm2.txt"
-  check "concurrent merges ($attempt): the loser says why in one line" \
+  check "concurrent merges ($attempt): the loser says why in one line ($(head -c 300 "$loser"))" \
     grep -qE "^rocket6: error: $work/mm(/runs.csv: a campaign is already here|: is being written by another rocket6 mc-merge)" "$loser"
   check "concurrent merges ($attempt): one line" test "$(wc -l <"$loser")" -eq 1
   check "concurrent merges ($attempt): the straight campaign's runs.csv" \
@@ -207,6 +207,19 @@ head -1 "$work/k_straight/runs.csv" >"$work/k/runs.csv"
 check "runs.csv header alone, no campaign.json: --resume exit 0" test $? -eq 0
 check "runs.csv header alone, no campaign.json: runs.csv as a straight campaign's" \
   cmp -s "$work/k_straight/runs.csv" "$work/k/runs.csv"
+
+# Killed while it made its directory: only the marker's temporary file, or only the lock.
+for left in '..rocket6.tmp-123' '.rocket6.lock'; do
+  rm -rf "$work/k" && mkdir "$work/k"
+  printf 'rocket6' >"$work/k/$left"
+  "${kmc[@]}" --out "$work/k" --resume >/dev/null 2>"$work/err.txt"
+  status=$?
+  check "only $left left: --resume exit 0 (got $status: $(head -1 "$work/err.txt"))" \
+    test "$status" -eq 0
+  check "only $left left: runs.csv as a straight campaign's" \
+    cmp -s "$work/k_straight/runs.csv" "$work/k/runs.csv"
+  check "only $left left: no temporary file" test ! -e "$work/k/..rocket6.tmp-123"
+done
 
 # --- Blank lines after the last row ----------------------------------------------------------
 cp -r "$work/k_straight" "$user/blank"
