@@ -396,20 +396,6 @@ CampaignFile ReadCampaignFile(const std::string& file, const std::string& why) {
   return c;
 }
 
-bool PathWithin(const std::string& inner, const std::string& outer) {
-  const auto resolved = [](const std::string& p) {
-    std::error_code ec;
-    fs::path a = fs::weakly_canonical(fs::absolute(p), ec);
-    if (ec) a = fs::absolute(p).lexically_normal();
-    // "dir/" resolves to "dir/" (an empty last element): drop it, so that it is "dir".
-    if (!a.empty() && a.filename().empty()) a = a.parent_path();
-    return a;
-  };
-  const fs::path in = resolved(inner), out = resolved(outer);
-  const auto [o, i] = std::mismatch(out.begin(), out.end(), in.begin(), in.end());
-  return o == out.end();
-}
-
 std::string ResumeCommand(const CampaignOptions& opt) {
   using output::ShellQuote;
   const CampaignSpec& spec = opt.spec;

@@ -102,10 +102,6 @@ struct CampaignFile {
 };
 CampaignFile ReadCampaignFile(const std::string& file, const std::string& why);
 
-/// Whether `inner` is `outer` or lies below it, each resolved through symbolic links, ".",
-/// ".." and trailing slashes (as far as it exists): where a command must not write.
-bool PathWithin(const std::string& inner, const std::string& outer);
-
 struct CampaignResult {
   int64_t runs = 0;  ///< of this shard, with --shard
   int64_t ran = 0;   ///< flown by this invocation (the others were in runs.csv)

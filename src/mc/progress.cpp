@@ -37,9 +37,13 @@ void Progress::Update(int64_t done, int64_t failed) {
     Draw(done, failed, false);
     return;
   }
+  // A line at every 5 %, and at least one a minute between them: a 10^6-point sweep's 5 % can
+  // take hours, and a log that stays silent that long reads as a hang.
   const int64_t step = total_ > 0 ? done * 20 / total_ : 20;
-  if (step != last_step_ && done < total_) {
+  const bool quiet_too_long = now - last_draw_ >= std::chrono::seconds(60);
+  if ((step != last_step_ || quiet_too_long) && done < total_) {
     last_step_ = step;
+    last_draw_ = now;
     Draw(done, failed, false);
   }
 }

@@ -11,7 +11,8 @@ namespace rocket6::mc {
 class Progress {
  public:
   /// total runs of the campaign, of which already_done were finished before (resume).
-  /// tty: redraw one bar line in place; else print a line at every 5 % and at the end.
+  /// tty: redraw one bar line in place; else print a line at every 5 %, at least one a
+  /// minute between them, and one at the end.
   /// `command` and `unit` name the lines ("rocket6 mc: 5/100 runs", "rocket6 sweep: 2/9 points").
   Progress(std::FILE* out, bool tty, int64_t total, int64_t already_done,
            const char* command = "rocket6 mc", const char* unit = "runs");

@@ -14,6 +14,7 @@
 #include "mc/run_queue.hpp"
 #include "mc/run_table.hpp"
 #include "mc/shard.hpp"
+#include "output/output_place.hpp"
 
 namespace rocket6::mc {
 namespace fs = std::filesystem;
@@ -103,14 +104,14 @@ ReplayResult ReplayCampaignRun(const ReplayOptions& opt) {
   if (r.out_dir.empty()) {
     // out/<campaign>_run<K> where the command runs; from inside the campaign, beside it.
     r.out_dir = (fs::path("out") / run_name).string();
-    if (PathWithin(r.out_dir, dir.string()))
+    if (output::PathWithin(r.out_dir, dir.string()))
       r.out_dir = (dir_real.parent_path() / run_name).string();
   }
   r.campaign_row = CampaignRow(dir / "runs.csv", opt.run, RunTableHeader(keys));
 
   // Inside the campaign's directory (through a link, ".", "..") a run's files would make it
   // hold files no campaign writes.
-  if (PathWithin(r.out_dir, dir.string())) {
+  if (output::PathWithin(r.out_dir, dir.string())) {
     throw core::InputError({r.out_dir, 0, 0, ""},
                            fmt::format("is inside the campaign's directory {}: refusing to write "
                                        "a run there (use another --out)",

@@ -161,10 +161,10 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
   // The merged campaign is a campaign of its own: never inside a shard (whose --resume would
   // then find files no shard writes), nor a shard itself.
   for (const auto& d : shard_dirs) {
-    if (PathWithin(out_dir, d)) {
+    if (output::PathWithin(out_dir, d)) {
       Refuse(out_dir, fmt::format("is {} {}: the merged campaign goes into a directory of its "
                                   "own (use another --out)",
-                                  PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
+                                  output::PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
     }
   }
   std::vector<ShardInfo> shards;

@@ -98,11 +98,6 @@ fs::path Absolute(const std::string& p) {
   return ec ? fs::absolute(p).lexically_normal() : a;
 }
 
-// Whether `inner` is `outer` or lies below it.
-bool Within(const fs::path& inner, const fs::path& outer) {
-  const auto [o, i] = std::mismatch(outer.begin(), outer.end(), inner.begin(), inner.end());
-  return o == outer.end() || (std::next(o) == outer.end() && o->empty());
-}
 
 std::string Listed(std::vector<std::string> names) {
   std::sort(names.begin(), names.end());
@@ -194,6 +189,18 @@ std::string MarkerText(ResultKind kind) {
       MarkerLine(kind));
 }
 
+bool PathWithin(const std::string& inner, const std::string& outer) {
+  const auto resolved = [](const std::string& p) {
+    fs::path a = Absolute(p);
+    // "dir/" resolves to "dir/" (an empty last element): drop it, so that it is "dir".
+    if (!a.empty() && a.filename().empty()) a = a.parent_path();
+    return a;
+  };
+  const fs::path in = resolved(inner), out = resolved(outer);
+  const auto [o, i] = std::mismatch(out.begin(), out.end(), in.begin(), in.end());
+  return o == out.end();
+}
+
 bool SamePath(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::equivalent(a, b, ec)) return true;
@@ -226,7 +233,7 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
   const fs::path here = Absolute(dir);
   for (const auto& input : inputs) {
     const fs::path in = Absolute(input);
-    if (!overwrite && Within(in, here)) {
+    if (!overwrite && PathWithin(input, dir)) {
       refuse(fmt::format("{} the input {}: refusing to replace it (use another --out)",
                          in.parent_path() == here ? "is the directory of" : "holds", input));
     }
@@ -245,7 +252,7 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
   // above it) cannot be: refused here, before anything flies, not at the end of the flight.
   std::error_code cwd_ec;
   const fs::path cwd = fs::current_path(cwd_ec);
-  if (kind == ResultKind::kRun && !cwd_ec && Within(Absolute(cwd.string()), here)) {
+  if (kind == ResultKind::kRun && !cwd_ec && PathWithin(cwd.string(), dir)) {
     refuse(
         "is the current directory (or holds it): a run's directory is replaced whole, which the "
         "current directory cannot be (use --out NEW_DIR)");
@@ -344,8 +351,9 @@ DirectoryLock::DirectoryLock(const std::string& dir, std::string_view command) {
     throw core::InputError(
         {dir, 0, 0, ""},
         fmt::format("is being written by another rocket6 {} ({}): one writer at a time; wait for "
-                    "it to end, then --resume",
-                    command, holder.empty() ? "process unknown" : holder));
+                    "it to end{}",
+                    command, holder.empty() ? "process unknown" : holder,
+                    command == "mc-merge" ? "" : ", then --resume"));
   }
   char host[256] = "";
   ::gethostname(host, sizeof host - 1);

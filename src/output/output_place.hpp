@@ -93,6 +93,10 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
+/// Whether `inner` is `outer` or lies below it, each resolved through symbolic links, ".",
+/// ".." and trailing slashes (as far as it exists): where a command must not write.
+bool PathWithin(const std::string& inner, const std::string& outer);
+
 /// Whether two paths name the same file (or would: the same absolute, normalised path).
 bool SamePath(const std::string& a, const std::string& b);
 

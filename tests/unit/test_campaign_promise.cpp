@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "mc/campaign.hpp"
 #include "mc/run_table.hpp"
+#include "output/output_place.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scratch_dir.hpp"
 
@@ -160,15 +161,15 @@ TEST_F(CampaignPromise, PathWithinResolvesLinksDotsAndTrailingSlashes) {
   const fs::path c = scratch_.path() / "c10";
   fs::create_directories(c / "traces");
   fs::create_symlink(c, scratch_.path() / "link");
-  EXPECT_TRUE(mc::PathWithin(c.string(), c.string()));
-  EXPECT_TRUE(mc::PathWithin(c.string() + "/", c.string()));
-  EXPECT_TRUE(mc::PathWithin((c / "." / "x" / "..").string(), c.string()));
-  EXPECT_TRUE(mc::PathWithin((scratch_.path() / "link" / "sub").string(), c.string()));
+  EXPECT_TRUE(output::PathWithin(c.string(), c.string()));
+  EXPECT_TRUE(output::PathWithin(c.string() + "/", c.string()));
+  EXPECT_TRUE(output::PathWithin((c / "." / "x" / "..").string(), c.string()));
+  EXPECT_TRUE(output::PathWithin((scratch_.path() / "link" / "sub").string(), c.string()));
   EXPECT_TRUE(
-      mc::PathWithin((c / "new" / "deeper").string(), (scratch_.path() / "link/").string()));
-  EXPECT_FALSE(mc::PathWithin((scratch_.path() / "c10_run1").string(), c.string()));
-  EXPECT_FALSE(mc::PathWithin((scratch_.path() / "c1").string(), c.string()));
-  EXPECT_FALSE(mc::PathWithin(scratch_.path().string(), c.string()));
+      output::PathWithin((c / "new" / "deeper").string(), (scratch_.path() / "link/").string()));
+  EXPECT_FALSE(output::PathWithin((scratch_.path() / "c10_run1").string(), c.string()));
+  EXPECT_FALSE(output::PathWithin((scratch_.path() / "c1").string(), c.string()));
+  EXPECT_FALSE(output::PathWithin(scratch_.path().string(), c.string()));
 }
 
 }  // namespace
