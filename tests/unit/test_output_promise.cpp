@@ -17,6 +17,7 @@
 #include "output/plot.hpp"
 #include "runner/runner.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "input_error_of.hpp"
 #include "scratch_dir.hpp"
 
 namespace rocket6 {
@@ -25,14 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::ScratchDir;
 
-std::string InputErrorOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::InputErrorOf;
 
 // The Gregorian calendar: leap years every 4, not every 100, again every 400 (2000 is one,
 // 1900 and 2100 are not).

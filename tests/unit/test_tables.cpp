@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/table.hpp"
 #include "scenario/table_files.hpp"
+#include "input_error_of.hpp"
 #include "scratch_dir.hpp"
 
 namespace rocket6 {
@@ -193,15 +194,7 @@ std::string ReadText(const std::string& file) {
   return s.str();
 }
 
-// The message of the InputError that fn throws ("" when it throws none).
-std::string InputErrorOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::InputErrorOf;
 
 class TempDir : public ::testing::Test {
  protected:
