@@ -6,6 +6,9 @@
 # set, each case appends a row "script | what | status | message" to that file (the closing
 # note's table is made from it).
 user="$work/user"
+# How long a case may take before it counts as a hang (the closing note's table of the old
+# binary, which blocks on FIFOs, uses a short one).
+promise_timeout="${ROCKET6_PROMISE_TIMEOUT:-120}"
 mkdir -p "$user"
 
 snapshot() {  # every path under $user with its type and, for files, its hash (a lock file names
@@ -26,7 +29,7 @@ refused() {
   shift 2
   local before
   before="$(snapshot)"
-  timeout 120 "$@" >"$work/out.txt" 2>"$work/err.txt" </dev/null
+  timeout "$promise_timeout" "$@" >"$work/out.txt" 2>"$work/err.txt" </dev/null
   local status=$?
   check "$what: exit 2 (got $status)" test "$status" -eq 2
   check "$what: one line on stderr" test "$(wc -l <"$work/err.txt")" -eq 1
@@ -37,13 +40,13 @@ refused() {
 }
 
 # unchanged_by "description" command...: whatever the command's status, $user is unchanged
-# and it ended within 120 s (a hang is a failure); its status is left in $status.
+# and it ended within $promise_timeout s (a hang is a failure); its status is left in $status.
 unchanged_by() {
   local what="$1"
   shift
   local before
   before="$(snapshot)"
-  timeout 120 "$@" >"$work/out.txt" 2>"$work/err.txt" </dev/null
+  timeout "$promise_timeout" "$@" >"$work/out.txt" 2>"$work/err.txt" </dev/null
   status=$?
   check "$what: ended (no hang; got $status)" test "$status" -ne 124
   check "$what: nothing of the user's changed" test "$before" = "$(snapshot)"
