@@ -258,7 +258,8 @@ set_tests_properties(visualise mc_replay_resume PROPERTIES TIMEOUT 600)
 set(rocket6_test_costs
   behaviour_identity 90 cli_outcomes 85 mc_mpi_end_to_end 80 visualise 55 mc_replay_resume 40
   mc_campaign_end_to_end 37 cli_safety 25 mc_plane_campaign 22 cadac_profile 18
-  cli_effective_roundtrip 30 cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3)
+  cli_effective_roundtrip 30 cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3
+  cli_promise_campaign 60 cli_promise_sweep 35 cli_promise_outputs 15 cli_promise_keys 1)
 while(rocket6_test_costs)
   list(POP_FRONT rocket6_test_costs name cost)
   if(TEST ${name})

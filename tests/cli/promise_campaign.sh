@@ -179,23 +179,29 @@ check "campaign.json without data_files: --resume exit 0" test $? -eq 0
 check "campaign.json without data_files: records them now" grep -q '"data_files"' "$work/dc_old2/campaign.json"
 
 # --- Resumable from any kill point -----------------------------------------------------------
+# Under the sanitizers (ten times slower a flight) fewer runs and kill points: the paths a kill
+# can cut are the same, the instants only come later.
+kill_runs=12 kill_points=(0.005 0.01 0.02 0.04 0.08)
+if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then kill_runs=4 kill_points=(0.02 0.2); fi
 kmc=("${mc_any[@]}" --runs 12 --seed 11 --traces 2)
 "${kmc[@]}" --out "$work/k_straight" 2>/dev/null
+kill_mc=("${mc_any[@]}" --runs "$kill_runs" --seed 11 --traces 2)
+"${kill_mc[@]}" --out "$work/kill_straight" 2>/dev/null
 set -m
-for point in 0.005 0.01 0.02 0.04 0.08; do
+for point in "${kill_points[@]}"; do
   for sig in KILL INT; do
     rm -rf "$work/k"
-    "${kmc[@]}" --out "$work/k" --threads 2 2>/dev/null &
+    "${kill_mc[@]}" --out "$work/k" --threads 2 2>/dev/null &
     pid=$!
     sleep "$point"
     kill -s "$sig" "$pid" 2>/dev/null
     { wait "$pid"; } 2>/dev/null
-    "${kmc[@]}" --out "$work/k" --resume >/dev/null 2>"$work/err.txt"
+    "${kill_mc[@]}" --out "$work/k" --resume >/dev/null 2>"$work/err.txt"
     status=$?
     check "killed (SIG$sig at $point s), --resume: exit 0 (got $status: $(head -1 "$work/err.txt"))" \
       test "$status" -eq 0
     check "killed (SIG$sig at $point s), --resume: runs.csv as a straight campaign's" \
-      cmp -s "$work/k_straight/runs.csv" "$work/k/runs.csv"
+      cmp -s "$work/kill_straight/runs.csv" "$work/k/runs.csv"
   done
 done
 set +m
