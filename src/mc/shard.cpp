@@ -162,9 +162,10 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
   // then find files no shard writes), nor a shard itself.
   for (const auto& d : shard_dirs) {
     if (output::PathWithin(out_dir, d)) {
-      Refuse(out_dir, fmt::format("is {} {}: the merged campaign goes into a directory of its "
-                                  "own (use another --out)",
-                                  output::PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
+      Refuse(out_dir,
+             fmt::format("is {} {}: the merged campaign goes into a directory of its "
+                         "own (use another --out)",
+                         output::PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
     }
   }
   std::vector<ShardInfo> shards;

@@ -98,7 +98,6 @@ fs::path Absolute(const std::string& p) {
   return ec ? fs::absolute(p).lexically_normal() : a;
 }
 
-
 std::string Listed(std::vector<std::string> names) {
   std::sort(names.begin(), names.end());
   constexpr std::size_t kShown = 3;
@@ -148,7 +147,8 @@ bool IsOwnedName(ResultKind kind, const std::string& name) {
   if (std::find(owned.begin(), owned.end(), name) != owned.end()) return true;
   if (IsTemporary(name)) return true;
   const auto ends_with = [&](std::string_view tail) {
-    return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    return name.size() >= tail.size() &&
+           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
   };
   return kind == ResultKind::kSweep && name.rfind("sweep_", 0) == 0 && ends_with(".png");
 }
@@ -270,9 +270,10 @@ Place CheckResultDirectory(const std::string& dir, ResultKind kind,
     const bool ours_by_name = std::find(owned.begin(), owned.end(), n) != owned.end();
     if (ours_by_name || IsOwnedName(kind, n)) {
       if (fs::is_symlink(fs::symlink_status(fs::path(dir) / n, ec))) {
-        refuse(fmt::format("holds {} as a symbolic link: rocket6 never writes through a link "
-                           "(remove it, or use another --out)",
-                           n));
+        refuse(
+            fmt::format("holds {} as a symbolic link: rocket6 never writes through a link "
+                        "(remove it, or use another --out)",
+                        n));
       }
     }
     if (marked && (has_marker ? IsOwnedName(kind, n) : IsLegacyName(kind, n))) continue;
@@ -310,9 +311,10 @@ void CheckOutputFile(const std::string& file, const std::vector<std::string>& in
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(file, ec);
   if (fs::exists(st) && !fs::is_regular_file(st)) {
-    refuse(fmt::format("is {}, not a regular file: refusing to replace it with the {} (use "
-                       "another --out)",
-                       KindOfFile(st.type()), what));
+    refuse(
+        fmt::format("is {}, not a regular file: refusing to replace it with the {} (use "
+                    "another --out)",
+                    KindOfFile(st.type()), what));
   }
   const fs::path parent = Absolute(file).parent_path();
   const fs::file_status pst = fs::status(parent, ec);
@@ -322,9 +324,10 @@ void CheckOutputFile(const std::string& file, const std::vector<std::string>& in
                                        : std::string("does not exist")));
   }
   if (fs::exists(st) && !overwrite) {
-    refuse(fmt::format("exists: refusing to replace it with the {} (pass --overwrite, or another "
-                       "--out)",
-                       what));
+    refuse(
+        fmt::format("exists: refusing to replace it with the {} (pass --overwrite, or another "
+                    "--out)",
+                    what));
   }
 }
 
@@ -333,9 +336,8 @@ DirectoryLock::DirectoryLock(const std::string& dir, std::string_view command) {
   // O_NOFOLLOW: a link in the lock's place is never followed out of the directory.
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd_ < 0) {
-    throw core::InputError({dir, 0, 0, ""},
-                           fmt::format("cannot lock the directory ({}): {}", file,
-                                       std::strerror(errno)));
+    throw core::InputError({dir, 0, 0, ""}, fmt::format("cannot lock the directory ({}): {}", file,
+                                                        std::strerror(errno)));
   }
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {

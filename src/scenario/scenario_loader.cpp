@@ -508,7 +508,8 @@ sim::CompatibilitySettings ReadCompatibility(MapReader r, const sim::Scenario& r
     const bool named = r.Has(key);
     c[i] = r.Bool(key, c[i]);
     if (named && c[i] && sw.inapplicable != nullptr) {
-      if (const char* why = sw.inapplicable(read)) r.Fail(key, fmt::format("cannot be true here: it {}", why));
+      if (const char* why = sw.inapplicable(read))
+        r.Fail(key, fmt::format("cannot be true here: it {}", why));
     }
   }
   r.Finish();

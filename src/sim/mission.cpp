@@ -86,7 +86,8 @@ void ResolvePlane(const MissionRequest& req, Scenario& s, Heading& heading) {
     throw core::InputError(
         p.inclination_at,
         // Shortest round-trip digits for the inclination, and enough for the bounds that the
-        // refused value is visibly outside them (34.5 against 34.500 would read as a contradiction).
+        // refused value is visibly outside them (34.5 against 34.500 would read as a
+        // contradiction).
         fmt::format("{} deg is not reachable from the launch site: no plane of it passes "
                     "over geocentric latitude {:.6f} deg (inclinations from {:.6f} to {:.6f} "
                     "deg do)",

@@ -113,8 +113,9 @@ TEST(MissionStep, HeadingsThatDifferByATurnAgree) {
   req.heading.psi_rad = s.initial.euler_BD.psi_rad;
   req.heading.azimuth_rad = 277.0 * kDegToRad;
   const sim::Mission m = sim::ResolveMission(req, s);
-  EXPECT_NEAR(std::remainder(m.scenario.initial.euler_BD.psi_rad + 83.0 * kDegToRad, 2.0 * core::kPi),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      std::remainder(m.scenario.initial.euler_BD.psi_rad + 83.0 * kDegToRad, 2.0 * core::kPi), 0.0,
+      1e-12);
   // One degree apart is still a contradiction.
   req.heading.azimuth_rad = 276.0 * kDegToRad;
   EXPECT_THROW(sim::ResolveMission(req, s), core::InputError);

@@ -13,11 +13,11 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "input_error_of.hpp"
 #include "output/output_place.hpp"
 #include "output/plot.hpp"
 #include "runner/runner.hpp"
 #include "scenario/scenario_loader.hpp"
-#include "input_error_of.hpp"
 #include "scratch_dir.hpp"
 
 namespace rocket6 {

@@ -22,8 +22,8 @@
 #include "config/text_file.hpp"
 #include "core/error.hpp"
 #include "core/table.hpp"
-#include "scenario/table_files.hpp"
 #include "input_error_of.hpp"
+#include "scenario/table_files.hpp"
 #include "scratch_dir.hpp"
 
 namespace rocket6 {
