@@ -28,6 +28,7 @@ import io
 import json
 import math
 import os
+import stat
 import tempfile
 
 import numpy as np
@@ -151,7 +152,21 @@ def _remove_stale_temporaries():
         except OSError:
             continue  # another user's process: not ours to judge
         path = os.path.join(base, name)
-        inner = os.path.join(path, "campaign" if prefix == "rocket6_mc_" else "sweep")
+        inner_name = "campaign" if prefix == "rocket6_mc_" else "sweep"
+        inner = os.path.join(path, inner_name)
+        # Only a directory this module made: a real directory (not a link) of this user's,
+        # holding nothing but its result directory, which carries rocket6's marker. Anything
+        # else of that name is someone's file and stays.
+        try:
+            st = os.lstat(path)
+            if not stat.S_ISDIR(st.st_mode) or st.st_uid != os.getuid():
+                continue
+            held = os.listdir(path)
+            if held and (held != [inner_name] or os.path.islink(inner) or
+                         not os.path.isfile(os.path.join(inner, ".rocket6"))):
+                continue
+        except OSError:
+            continue
         lock = os.path.join(inner, ".rocket6.lock")
         try:
             if os.path.exists(lock):

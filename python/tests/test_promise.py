@@ -148,9 +148,15 @@ def test_a_killed_calls_temporary_directory_is_removed_by_the_next(tmp_path, mon
         if child.poll() is None:
             child.kill()
     assert os.path.isdir(tmp_path / left[0])  # left by the killed process
+    # A user's directory of a look-alike name (a dead process's number, but not what the module
+    # makes: a file of the user's in it) is not the module's to remove.
+    mine = tmp_path / "rocket6_mc_4194000_mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep me\n")
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     rocket6.mc(MC, runs=1, seed=3)
-    assert [n for n in os.listdir(tmp_path) if n.startswith("rocket6_")] == []
+    assert [n for n in os.listdir(tmp_path) if n.startswith("rocket6_")] == [mine.name]
+    assert (mine / "notes.txt").read_text() == "keep me\n"
 
 
 def test_a_simulation_stepped_from_four_threads_stays_whole(ideal):
