@@ -41,27 +41,35 @@ check "2 ranks of 2 threads: identical" same "$work/n2t2"
 
 # One rank (not rank 0) killed with SIGKILL once a few rows are on disk: the job ends, the rows
 # written stay; --resume under MPI, and a second time without, completes the same bytes.
-"${mpirun_[@]}" -n 3 "$mpi_bin" mc "$scenario" "${common[@]}" --out "$work/k" 2>/dev/null &
-job=$!
-victim=""
-for _ in $(seq 1 600); do
-  if [ -z "$victim" ]; then
-    for p in $(pgrep -P $job); do
-      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1'; then
-        victim=$p
-      fi
-    done
-  fi
-  test -n "$victim" && test "$({ wc -l <"$work/k/runs.csv"; } 2>/dev/null || echo 0)" -ge 4 && break
-  sleep 0.05
+# The job runs at nice 19 so that its busy-polling ranks do not starve this script's polling on
+# 2 cores; should it still finish before the kill lands (a loaded machine), it is flown again,
+# at most 3 times, so that the kill lands midway.
+rows_of() { { wc -l <"$1/runs.csv"; } 2>/dev/null || echo 0; }
+for attempt in 1 2 3; do
+  rm -rf "$work/k"
+  nice -n 19 "${mpirun_[@]}" -n 3 "$mpi_bin" mc "$scenario" "${common[@]}" --out "$work/k" 2>/dev/null &
+  job=$!
+  victim=""
+  for _ in $(seq 1 600); do
+    if [ -z "$victim" ]; then
+      for p in $(pgrep -P $job); do
+        if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1'; then
+          victim=$p
+        fi
+      done
+    fi
+    test -n "$victim" && test "$(rows_of "$work/k")" -ge 4 && break
+    sleep 0.05
+  done
+  kill -KILL "$victim" 2>/dev/null
+  wait $job
+  status=$?
+  rows_at_kill=$(($(rows_of "$work/k") - 1))
+  test $rows_at_kill -lt $runs && break
 done
 check "found rank 1's process" test -n "$victim"
-kill -KILL "$victim" 2>/dev/null
-wait $job
-status=$?
-rows_at_kill=$(($(wc -l <"$work/k/runs.csv") - 1))
 check "the job fails when a rank is killed (status $status)" test $status -ne 0
-check "killed midway ($rows_at_kill of $runs rows)" test $rows_at_kill -lt $runs
+check "killed midway ($rows_at_kill of $runs rows, attempt $attempt)" test $rows_at_kill -lt $runs
 check "the rows written are this campaign's first rows" \
   cmp -s <(head -n $((rows_at_kill + 1)) "$work/ref/runs.csv") "$work/k/runs.csv"
 "${mpirun_[@]}" -n 2 "$mpi_bin" mc "$scenario" "${common[@]}" --out "$work/k" --resume
@@ -70,24 +78,31 @@ check "killed, then resumed under MPI: identical" same "$work/k"
 "$bin" mc "$scenario" "${common[@]}" --out "$work/k" --resume
 check "resume without MPI of the finished campaign changes nothing" same "$work/k"
 
-# mpirun itself killed with SIGKILL: its ranks end too; rocket6 mc --resume completes it.
-"${mpirun_[@]}" -n 3 "$mpi_bin" mc "$scenario" "${common[@]}" --out "$work/km" 2>/dev/null &
-job=$!
-for _ in $(seq 1 600); do
-  test "$({ wc -l <"$work/km/runs.csv"; } 2>/dev/null || echo 0)" -ge 4 && break
-  sleep 0.05
-done
-ranks="$(pgrep -P $job)"
-kill -KILL $job
-wait $job 2>/dev/null
-for _ in $(seq 1 100); do
-  alive=0
-  for p in $ranks; do test -e "/proc/$p" && alive=1; done
-  test $alive -eq 0 && break
-  sleep 0.1
+# mpirun itself killed with SIGKILL: its ranks end too; rocket6 mc --resume completes it. The ranks
+# notice the lost daemon slowly (Open MPI), and may finish the runs first: the kill is "midway"
+# by the rows on disk when it lands, which is what the resume starts from when they do not.
+for attempt in 1 2 3; do
+  rm -rf "$work/km"
+  nice -n 19 "${mpirun_[@]}" -n 3 "$mpi_bin" mc "$scenario" "${common[@]}" --out "$work/km" 2>/dev/null &
+  job=$!
+  for _ in $(seq 1 600); do
+    test "$(rows_of "$work/km")" -ge 4 && break
+    sleep 0.05
+  done
+  ranks="$(pgrep -P $job)"
+  kill -KILL $job
+  rows_at_kill=$(($(rows_of "$work/km") - 1))
+  wait $job 2>/dev/null
+  for _ in $(seq 1 100); do
+    alive=0
+    for p in $ranks; do test -e "/proc/$p" && alive=1; done
+    test $alive -eq 0 && break
+    sleep 0.1
+  done
+  test $rows_at_kill -lt $runs && break
 done
 check "the ranks end when mpirun is killed" test $alive -eq 0
-check "mpirun killed midway" test "$(wc -l <"$work/km/runs.csv")" -le $runs
+check "mpirun killed midway ($rows_at_kill of $runs rows, attempt $attempt)" test $rows_at_kill -lt $runs
 "$bin" mc "$scenario" "${common[@]}" --threads 2 --out "$work/km" --resume
 check "killed mpirun, then resumed without MPI: identical" same "$work/km"
 
