@@ -22,6 +22,24 @@ double AllowedAeroAngle(const AeroSteeringLimit& limit, double qbar_pa) {
   return std::min(limit.alpha_max_rad, limit.qbar_alpha_max_pa_rad / qbar_pa);
 }
 
+double AllowedSteeringAngle(const SteeringBound& bound, double qbar_pa) {
+  if (!bound.enabled || !(qbar_pa > 0.0)) return core::kPi;
+  const double angle = std::min(bound.qbar_alpha_max_pa_rad / qbar_pa,
+                                bound.alpha_max_rad * std::max(1.0, bound.release_qbar_pa / qbar_pa));
+  return std::min(angle, core::kPi);
+}
+
+Eigen::Vector3d TurnToward(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                           double max_angle_rad) {
+  const double angle = std::atan2(from.cross(to).norm(), from.dot(to));
+  if (angle <= max_angle_rad) return to;
+  // The unit normal to `from` in the plane of the two, toward `to` (any normal when opposite).
+  Eigen::Vector3d n = to - from.dot(to) * from;
+  if (!(n.norm() > 1e-12)) n = from.unitOrthogonal();
+  n.normalize();
+  return std::cos(max_angle_rad) * from + std::sin(max_angle_rad) * n;
+}
+
 Eigen::Vector3d LimitAngleToward(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
                                  double max_angle_rad) {
   const double v_norm = v.norm();

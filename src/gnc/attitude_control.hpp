@@ -51,6 +51,38 @@ struct AeroSteeringLimit {
 /// the limit is off.
 double AllowedAeroAngle(const AeroSteeringLimit& limit, double qbar_pa);
 
+/// A continuous bound on the angle between the thrust direction the RCS turns the vehicle to
+/// and the air-relative velocity, with a rate limit on the direction itself
+/// (guidance.steering_bound; the default of the native scenarios, docs/deviations.md 41). The
+/// angle allowed at dynamic pressure q is
+///   min(qbar_alpha_max / q, alpha_max * max(1, release_qbar / q)):
+/// the structural bound q-bar x alpha while it is the tighter one, the angle itself (inside the
+/// aero tables) below, and above release_qbar a bound that grows as 1/q to a half turn (no
+/// limit) at q = alpha_max release_qbar / pi: no step anywhere. The commanded direction turns at
+/// most slew_rate_max (inertial axes), so that neither a released bound nor a new guidance
+/// solution makes the vehicle snap.
+struct SteeringBound {
+  /// Defaults in the scenario's units (guidance.steering_bound.*).
+  static constexpr double kDefaultQbarAlphaMaxKpaDeg = 150.0;
+  static constexpr double kDefaultAlphaMaxDeg = 18.0;
+  static constexpr double kDefaultReleaseQbarPa = 1000.0;
+  static constexpr double kDefaultSlewRateMaxDegps = 5.0;
+
+  bool enabled = false;
+  double qbar_alpha_max_pa_rad = kDefaultQbarAlphaMaxKpaDeg * 1e3 * core::kDegToRad;
+  double alpha_max_rad = kDefaultAlphaMaxDeg * core::kDegToRad;
+  double release_qbar_pa = kDefaultReleaseQbarPa;
+  double slew_rate_max_radps = kDefaultSlewRateMaxDegps * core::kDegToRad;
+};
+
+/// The largest angle (rad, at most pi) between thrust direction and air-relative velocity the
+/// bound allows at dynamic pressure qbar_pa; pi when the bound is off or q-bar is zero.
+double AllowedSteeringAngle(const SteeringBound& bound, double qbar_pa);
+
+/// The unit direction from turned toward to by at most max_angle_rad (to itself when closer).
+Eigen::Vector3d TurnToward(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                           double max_angle_rad);
+
 /// The unit direction u turned, in the plane of u and v, toward v until the angle between
 /// them is at most max_angle_rad; u itself when it is within already or v is zero.
 Eigen::Vector3d LimitAngleToward(const Eigen::Vector3d& u, const Eigen::Vector3d& v,

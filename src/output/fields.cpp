@@ -61,7 +61,7 @@ using sim::Observation;
 
 }  // namespace
 
-const std::array<Column, 83> kTrajectoryColumns = {{
+const std::array<Column, 84> kTrajectoryColumns = {{
     {"time_s", &Observation::time_s, "time"},
     {"alt_m", &Observation::alt_m, "position"},
     {"lat_deg", &Observation::lat_deg, "position"},
@@ -105,6 +105,7 @@ const std::array<Column, 83> kTrajectoryColumns = {{
     {"rcs_roll", &Observation::rcs_roll, "control"},
     {"rcs_pitch", &Observation::rcs_pitch, "control"},
     {"rcs_yaw", &Observation::rcs_yaw, "control"},
+    {"steer_angle_deg", &Observation::steer_angle_deg, "control"},
     {"load_factor_g", &Observation::load_factor_g, "loads"},
     {"lateral_g", &Observation::lateral_g, "loads"},
     {"axial_g", &Observation::axial_g, "loads"},

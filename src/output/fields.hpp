@@ -21,7 +21,7 @@ struct Column {
 
 /// The trajectory.csv columns in order. The first sixteen names are a published contract
 /// (see README): outside tools rely on them.
-extern const std::array<Column, 83> kTrajectoryColumns;
+extern const std::array<Column, 84> kTrajectoryColumns;
 
 /// The named groups of trajectory columns, for record.columns (docs/outputs.md lists each).
 /// "ins", "gps" and "star" are the navigation models': summary.json leaves them out of

@@ -375,6 +375,20 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
     rcs["stages"].push_back(st);
   }
   j["rcs"] = rcs;
+  // The gravity turn's pre-flight design (sim/ascent_design.hpp), when the mission step made it.
+  if (const auto& d = scenario.ascent_design) {
+    j["ascent_design"] = {
+        {"kick_pitch_deg", d->kick_pitch_rad * core::kRadToDeg},
+        {"converged", d->converged},
+        {"note", d->note},
+        {"flights", d->flights},
+        {"fuel_left_kg", d->fuel_left_kg},
+        {"zero_lift_time_s", d->zero_lift_time_s},
+        {"staging_steer_angle_deg", d->staging_steer_angle_rad * core::kRadToDeg},
+        {"staging_qbar_pa", d->staging_qbar_pa},
+        {"stage1_qbar_alpha_max_kpa_deg", d->stage1_qbar_alpha_max_parad * core::kRadToDeg / 1e3},
+        {"stage1_alpha_total_high_qbar_max_deg", d->stage1_alpha_max_rad * core::kRadToDeg}};
+  }
   const sim::Observation o = sim.Observe();
   nlohmann::json fin;
   for (const auto& c : kTrajectoryColumns) {

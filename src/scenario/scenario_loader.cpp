@@ -482,10 +482,12 @@ void ReadVehicle(MapReader r, dynamics::PlantParams& p, DataFiles& files,
 
 sim::FlightControl ReadControlMode(MapReader& r, const std::string& key, const std::string& def) {
   const std::string c =
-      r.Choice(key, def, {"none", "rcs_attitude", "tvc_acceleration", "rcs_thrust_direction"});
+      r.Choice(key, def,
+               {"none", "rcs_attitude", "tvc_acceleration", "rcs_thrust_direction", "gravity_turn"});
   if (c == "rcs_attitude") return sim::FlightControl::kRcsAttitude;
   if (c == "rcs_thrust_direction") return sim::FlightControl::kRcsThrustDirection;
   if (c == "tvc_acceleration") return sim::FlightControl::kTvcAcceleration;
+  if (c == "gravity_turn") return sim::FlightControl::kGravityTurn;
   return sim::FlightControl::kNone;
 }
 
@@ -555,6 +557,28 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
     c.rcs_lead_time_s = q.Number("lead_time_s", c.rcs_lead_time_s, Between(0.0, 100.0, "s"));
     q.Finish();
   }
+  {
+    // Stage 1's gravity turn (control: gravity_turn); read whether or not a mode flies it.
+    using G = sim::ControlParams::GravityTurn;
+    MapReader g = r.Map("gravity_turn");
+    auto& p = c.gravity_turn;
+    p.kick_start_s =
+        g.Number("kick_start_s", G::kDefaultKickStartS, Range{0.0, 1e4, true, false, "s"});
+    p.kick_rate_radps = g.Number("kick_rate_degps", G::kDefaultKickRateDegps,
+                                 Range{0.0, 90.0, false, false, "deg/s"}) *
+                        kDegToRad;
+    if (g.Has("kick_pitch_deg")) {
+      p.kick_pitch_rad = g.Number("kick_pitch_deg", 0.0, Between(0.0, 90.0, "deg")) * kDegToRad;
+    }
+    p.hold_launch_plane = g.Bool("hold_launch_plane", p.hold_launch_plane);
+    p.plane_hold_bandwidth_radps =
+        g.Number("plane_hold_bandwidth_radps", G::kDefaultPlaneHoldBandwidthRadps,
+                 Range{0.0, 10.0, false, false, "rad/s"});
+    p.qbar_beta_max_pa_rad = g.Number("qbar_beta_max_kpa_deg", G::kDefaultQbarBetaMaxKpaDeg,
+                                      Range{0.0, 1e5, true, false, "kPa deg"}) *
+                             1e3 * kDegToRad;
+    g.Finish();
+  }
   r.Finish();
 }
 
@@ -612,7 +636,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::RunParams& run
   if (!r.Has("target") && !r.Has("stages")) {
     r.Known({"period_s", "target", "stages", "ignition_delay_s", "min_accel_mps2",
              "turn_rate_limit_radps", "settle_cycles", "freeze_tgo_s", "aero_steering_limit",
-             "tolerance"});
+             "steering_bound", "tolerance"});
     r.Finish();
     return;
   }
@@ -712,6 +736,26 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::RunParams& run
       a.Fail("release_qbar_pa", fmt::format("{} Pa is above qbar_high_pa = {} Pa",
                                             lim.release_qbar_pa, lim.qbar_high_pa));
     }
+    a.Finish();
+  }
+  if (r.Has("steering_bound")) {
+    // The continuous bound on the same angle, with its slew-rate limit
+    // (gnc/attitude_control.hpp).
+    using B = gnc::SteeringBound;
+    MapReader a = r.Map("steering_bound");
+    auto& b = g.steering_bound;
+    b.enabled = a.Bool("enabled", true);
+    b.qbar_alpha_max_pa_rad = a.Number("qbar_alpha_max_kpa_deg", B::kDefaultQbarAlphaMaxKpaDeg,
+                                       Range{0.0, 1e5, false, false, "kPa deg"}) *
+                              1e3 * kDegToRad;
+    b.alpha_max_rad = a.Number("alpha_max_deg", B::kDefaultAlphaMaxDeg,
+                               Range{0.0, 90.0, false, false, "deg"}) *
+                      kDegToRad;
+    b.release_qbar_pa =
+        a.Number("release_qbar_pa", B::kDefaultReleaseQbarPa, Range{0.0, 1e6, false, false, "Pa"});
+    b.slew_rate_max_radps = a.Number("slew_rate_max_degps", B::kDefaultSlewRateMaxDegps,
+                                     Range{0.0, 360.0, false, false, "deg/s"}) *
+                            kDegToRad;
     a.Finish();
   }
   r.Finish();
@@ -1051,7 +1095,8 @@ void ReadDataPath(MapReader& top, ReaderContext& ctx, YAML::Node effective) {
 // run sampled from it. With a run seed the run flies with it (shown in the effective
 // configuration); without, with simulation.seed.
 LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFiles& files,
-                            std::optional<uint64_t> run_seed) {
+                            std::optional<uint64_t> run_seed,
+                            const std::optional<sim::AscentDesignReport>& ascent_design) {
   LoadedScenario out;
   out.effective = YAML::Node(YAML::NodeType::Map);
   sim::Scenario& s = out.scenario;
@@ -1100,6 +1145,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   request.flight = ReadFlight(top.Map("flight"), s);
   ReadSequence(top, s, request.flight);
   top.Finish();
+  request.ascent_design = ascent_design;
   sim::Mission mission = sim::ResolveMission(request, std::move(s));
   out.scenario = std::move(mission.scenario);
   // The effective scenario shows what the mission step set, as flown.
@@ -1125,7 +1171,7 @@ ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::
   t.overrides_ = ctx.overrides;
   DispersionFinder finder;
   ctx.numbers = &finder;
-  t.nominal_ = ReadScenario(ctx, t.root_, t.files_, std::nullopt);
+  t.nominal_ = ReadScenario(ctx, t.root_, t.files_, std::nullopt, std::nullopt);
   t.found_files_ = ctx.found_files;
   t.dispersions_ = finder.found();
   for (const Dispersion& d : t.dispersions_) {
@@ -1163,7 +1209,8 @@ LoadedScenario ScenarioTemplate::Sample(std::optional<uint64_t> run_seed) const 
   {
     // yaml-cpp's nodes are not safe to read from several threads at once.
     const std::lock_guard lock(*tree_mutex_);
-    out = ReadScenario(ctx, root_, files, run_seed);
+    // A dispersed run flies the nominal's ascent design, as a vehicle flies its pre-flight one.
+    out = ReadScenario(ctx, root_, files, run_seed, nominal_.scenario.ascent_design);
   }
   out.dispersed = draws;
   return out;

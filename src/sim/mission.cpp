@@ -6,6 +6,7 @@
 
 #include "core/constants.hpp"
 #include "frames/geodetic.hpp"
+#include "sim/ascent_design.hpp"
 
 namespace rocket6::sim {
 namespace {
@@ -254,6 +255,16 @@ Mission ResolveMission(const MissionRequest& req, Scenario read) {
     if (psi == cmd->psi_rad) continue;
     cmd->psi_rad = psi;
     changes.push_back({fmt::format("sequence[{}].set.attitude_cmd_deg[0]", i), psi / kDegToRad});
+  }
+  // The gravity turn's kick pitch: the nominal's design, or one made now on this scenario.
+  if (s.guidance.configured && NeedsGravityTurnDesign(s)) {
+    AscentDesignReport design = req.ascent_design ? *req.ascent_design : DesignGravityTurn(s);
+    s.control.gravity_turn.kick_pitch_rad = design.kick_pitch_rad;
+    changes.push_back({"control.gravity_turn.kick_pitch_deg", design.kick_pitch_rad / kDegToRad});
+    if (!design.converged) {
+      s.preflight_warnings.push_back("ascent design: " + design.note);
+    }
+    s.ascent_design = std::move(design);
   }
   // A target the stack is not estimated to reach is said before the flight.
   out.feasibility = EstimateFeasibility(s);

@@ -76,6 +76,10 @@ struct MissionRequest {
 
   /// What the flight section sets at t = 0 (the initial mode), as read.
   EventAction flight;
+
+  /// The ascent design of the nominal scenario (a template's), which a dispersed run flies as
+  /// the real vehicle would fly its pre-flight design; absent: the mission step designs.
+  std::optional<AscentDesignReport> ascent_design;
 };
 
 /// A value the mission step set: its scenario key (dotted, with [i] for list items) and the
@@ -103,6 +107,8 @@ struct Mission {
 /// - the envelope's limits left to the vehicle, and its aero-table ranges;
 /// - the compatibility switches, each into its module's parameters;
 /// - the initial flight mode;
+/// - the gravity turn's kick pitch, designed (sim/ascent_design.hpp) unless given or the
+///   request carries the nominal's design;
 /// - the pre-flight feasibility estimate (its warning in preflight_warnings).
 /// Throws core::InputError located at the request's keys for a contradiction or an
 /// unreachable target.

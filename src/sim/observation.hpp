@@ -20,6 +20,9 @@ struct Observation {
   double mass_kg, thrust_n, stage, fuel_expended_kg;
   double eta_deg, zeta_deg, eta_cmd_deg, zeta_cmd_deg;  ///< nozzle deflections and commands
   double rcs_roll, rcs_pitch, rcs_yaw;                  ///< thruster states, -1, 0, +1
+  /// Angle between the thrust direction the attitude control commands and the air-relative
+  /// velocity (VehicleSim::ObserveAt sets it; 0 without air).
+  double steer_angle_deg = 0;
   double load_factor_g, lateral_g, axial_g;             ///< specific force -f_z, f_y, f_x in g
   double alpha_total_deg, phi_aero_deg;
   double wind_n_mps, wind_e_mps, wind_d_mps, gust_mps;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,31 @@ struct ControlParams {
   double rcs_lead_time_s = 1.0;  ///< rate lead of the switching function (rcs_tau)
   /// The attitude hold on Euler-angle differences, as the original (docs/deviations.md 11).
   bool rcs_euler_angle_errors = false;
+
+  /// Stage 1's gravity turn (control: gravity_turn; control.gravity_turn.*, docs/ascent.md).
+  struct GravityTurn {
+    /// Defaults in the scenario's units (docs/ascent.md has the measurements). The kick starts
+    /// once the vehicle has left the pad (0.5 s, 2.4 m up; the model has no tower) and turns at
+    /// 9 deg/s, which keeps the body rate under the 10 deg/s of a trajectory review (measured
+    /// peak 9.0 deg/s): the SLV's 2.9 g of thrust leaves little time before the air thickens,
+    /// and a kick from 1 s at 9 deg/s cannot turn it enough (its design falls to the 45 deg
+    /// bound and the nozzle's take-over at 10 kPa peaks at 174 kPa deg). The plane hold's
+    /// bandwidth is a tenth of the autopilot's slowest pole (about 1 rad/s at max q), and its
+    /// lateral load relief keeps q-bar x sideslip well inside the 200 kPa deg of the
+    /// structural goal.
+    static constexpr double kDefaultKickStartS = 0.5;
+    static constexpr double kDefaultKickRateDegps = 9.0;
+    static constexpr double kDefaultPlaneHoldBandwidthRadps = 0.1;
+    static constexpr double kDefaultQbarBetaMaxKpaDeg = 50.0;
+
+    double kick_start_s = kDefaultKickStartS;
+    double kick_rate_radps = kDefaultKickRateDegps * core::kDegToRad;
+    /// The pitch the kick turns to; absent: designed before flight (sim/ascent_design.hpp).
+    std::optional<double> kick_pitch_rad;
+    bool hold_launch_plane = true;
+    double plane_hold_bandwidth_radps = kDefaultPlaneHoldBandwidthRadps;
+    double qbar_beta_max_pa_rad = kDefaultQbarBetaMaxKpaDeg * 1e3 * core::kDegToRad;
+  } gravity_turn;
 };
 
 /// Ascent guidance (linear tangent guidance), a discrete task engaged by an event.
@@ -82,6 +108,9 @@ struct GuidanceParams {
   /// The attitude control's limit on the thrust direction's angle from the air-relative
   /// velocity (guidance.aero_steering_limit).
   gnc::AeroSteeringLimit aero_limit;
+  /// The continuous bound on the same angle, with its slew-rate limit
+  /// (guidance.steering_bound; docs/deviations.md 41).
+  gnc::SteeringBound steering_bound;
   /// A cut-off farther from the target than this has not reached it (guidance.tolerance):
   /// LTG may cut off at the end of its fuel with the target still far away.
   struct Tolerance {
@@ -118,6 +147,24 @@ struct RecordParams {
   std::vector<std::pair<std::string, core::InputLocation>> columns;
 };
 
+/// What the ascent design found before flight (sim/ascent_design.hpp), for summary.json.
+struct AscentDesignReport {
+  double kick_pitch_rad = 0.0;  ///< the pitch the gravity turn's kick turns to
+  /// In the design flight at stage-2 ignition: the elevation of guidance's first thrust
+  /// direction above that of the air-relative velocity (the design's zero), and q-bar there.
+  double staging_steer_angle_rad = 0.0;
+  double staging_qbar_pa = 0.0;
+  /// Stage 1 of the design flight: its peaks of q-bar x total alpha (Pa rad) and of total alpha
+  /// while q-bar >= 1 kPa, and when the gravity turn began to fly zero lift.
+  double stage1_qbar_alpha_max_parad = 0.0;
+  double stage1_alpha_max_rad = 0.0;
+  double zero_lift_time_s = 0.0;
+  double fuel_left_kg = 0.0;  ///< at the design flight's insertion (its merit)
+  int flights = 0;            ///< pre-flight flights the design took
+  bool converged = false;     ///< the design flight inserts inside the tolerances and envelope
+  std::string note;        ///< why not, when not
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -132,6 +179,8 @@ struct Scenario {
   EnvelopeLimits envelope;  ///< what the run is checked against (sim/envelope.hpp)
   /// Said before the flight (the mission step's feasibility estimate, sim/mission.hpp).
   std::vector<std::string> preflight_warnings;
+  /// The gravity turn's design, when the mission step made one.
+  std::optional<AscentDesignReport> ascent_design;
   FlightMode initial_mode;          ///< mode at t = 0
   std::vector<EventSpec> sequence;  ///< events, tested strictly in order
 };

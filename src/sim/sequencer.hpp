@@ -18,6 +18,11 @@ enum class FlightControl {
   kTvcAcceleration,     ///< nozzle (TVC) under the pitch and yaw acceleration autopilots; RCS roll
   kRcsThrustDirection,  ///< RCS turns body x (the fixed nozzle's thrust) to the guidance's
                         ///< thrust direction and holds roll
+  /// Stage 1's gravity turn (control.gravity_turn, ControlParams::GravityTurn): the RCS pitches
+  /// the vehicle over to the kick pitch at a fixed rate and holds it until the velocity has
+  /// turned down to it; from there the nozzle flies zero lift, with a lateral command that keeps
+  /// the vehicle in its launch plane, and the RCS holds roll.
+  kGravityTurn,
 };
 
 /// When an event fires. Events are tested strictly in order: event k+1 is not looked at before

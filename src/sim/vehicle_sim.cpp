@@ -12,6 +12,7 @@
 #include "core/constants.hpp"
 #include "core/random.hpp"
 #include "dynamics/plant.hpp"
+#include "frames/geodetic.hpp"
 #include "gnc/attitude_control.hpp"
 #include "gnc/kepler.hpp"
 
@@ -30,6 +31,8 @@ gnc::RcsErrorLaw RcsLawOf(FlightControl control, bool have_steering) {
     case FlightControl::kRcsThrustDirection:
       // Until guidance has converged: hold the commanded attitude.
       return have_steering ? gnc::RcsErrorLaw::kThrustDirection : gnc::RcsErrorLaw::kAttitudeHold;
+    case FlightControl::kGravityTurn:
+      return gnc::RcsErrorLaw::kAttitudeHold;  // the kick's (RunRcs: roll only under zero lift)
   }
   return gnc::RcsErrorLaw::kOff;
 }
@@ -78,8 +81,24 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
   // allocates.
   events_.reserve(scenario.sequence.size() + dynamics::StageCount(scenario.plant.vehicle) + 8);
   rcs_tally_.resize(std::max(1, dynamics::StageCount(scenario.plant.vehicle)));
+  {
+    // The launch plane: the vertical plane through the site along the launch heading, which
+    // passes through the Earth's centre (a great circle), Earth-fixed.
+    const auto& in = scenario.initial;
+    const Eigen::Vector3d r_E =
+        frames::GeodeticToEcef({in.lat_rad, in.lon_rad, in.alt_m}, scenario.plant.earth);
+    const Eigen::Vector3d h_D(std::cos(in.euler_BD.psi_rad), std::sin(in.euler_BD.psi_rad), 0.0);
+    const Eigen::Vector3d h_E = frames::T_DE(in.lat_rad, in.lon_rad).transpose() * h_D;
+    launch_plane_n_E_ = r_E.cross(h_E).normalized();
+    kick_theta0_rad_ = mode_.attitude_cmd.theta_rad;
+  }
   AddEvent("start", 0.0);
   RecordIfDue();
+}
+
+std::optional<Eigen::Vector3d> VehicleSim::GuidanceDirection_I() const {
+  if (!steering_) return std::nullopt;
+  return gnc::SteeringLaw(*steering_, (time_ - guidance_start_).Seconds());
 }
 
 dynamics::VehicleCommands VehicleSim::Commands() const {
@@ -148,6 +167,7 @@ Observation VehicleSim::ObserveAt(double t_s) const {
     }
   }
   if (star_) o.star_fixes = star_->fixes();
+  o.steer_angle_deg = steer_angle_rad_ * core::kRadToDeg;
   return o;
 }
 
@@ -210,6 +230,7 @@ void VehicleSim::ApplyAction(const EventAction& a) {
     autopilot_state_ = {};
     control_.autopilot = {};
   }
+  if (a.control == FlightControl::kGravityTurn) kick_theta0_rad_ = mode_.attitude_cmd.theta_rad;
   if (a.hold_current_attitude) {
     // The attitude the navigation believes it has: that is what the RCS will hold.
     const auto e = dynamics::Evaluate(time_.Seconds(), state_, scenario_.plant, Inputs());
@@ -438,10 +459,66 @@ void VehicleSim::RunTurbulence(dynamics::PlantEval& e) {
   }
 }
 
+bool VehicleSim::UpdateGravityTurn(const dynamics::PlantEval& e) {
+  if (zero_lift_time_s_) return true;
+  const auto& g = scenario_.control.gravity_turn;
+  // The mission step designs the kick pitch when it is not given: a scenario flown without
+  // the mission step (a test's) and without it does not kick.
+  const double kick_pitch = g.kick_pitch_rad.value_or(kick_theta0_rad_);
+  const double t = time_.Seconds();
+  const double theta =
+      std::max(kick_theta0_rad_ - g.kick_rate_radps * std::max(t - g.kick_start_s, 0.0), kick_pitch);
+  mode_.attitude_cmd.theta_rad = theta;
+  // The kick is held until the (navigated) velocity wrt the Earth has turned down to it: from
+  // there zero lift, with no angle of attack to take out. The RCS cannot hold an unstable
+  // airframe at an angle of attack in thick air (with 12 deg at 32 kPa the SLV's pitched
+  // away): from q-bar kZeroLiftLatestQbarPa the nozzle takes over whatever the kick's state.
+  constexpr double kZeroLiftLatestQbarPa = 10e3;
+  if (e.air_data.qbar_pa < kZeroLiftLatestQbarPa) {
+    if (theta > kick_pitch || t < g.kick_start_s) return false;
+    const Eigen::Vector3d v_BE_I =
+        nav_.v_BI_I -
+        Eigen::Vector3d(0.0, 0.0, scenario_.plant.earth.omega_radps).cross(nav_.r_BI_I);
+    const Eigen::Vector3d v_D = e.T_DI * v_BE_I;
+    if (std::atan2(-v_D.z(), std::hypot(v_D.x(), v_D.y())) > kick_pitch) return false;
+  }
+  zero_lift_time_s_ = t;
+  autopilot_state_ = {};
+  AddEvent("zero_lift", t);
+  return true;
+}
+
+std::pair<double, double> VehicleSim::GravityTurnAccelCommands(
+    const dynamics::PlantEval& e, const vehicle::AirframeDerivatives& d) const {
+  const auto& g = scenario_.control.gravity_turn;
+  if (!g.hold_launch_plane) return {0.0, 0.0};
+  // Distance from the launch plane and the velocity wrt the Earth across it (navigated),
+  // brought back by a critically damped second-order law of the plane hold's bandwidth.
+  const Eigen::Matrix3d T_EI = frames::T_EI(time_.Seconds(), scenario_.plant.earth);
+  const Eigen::Vector3d n_I = T_EI.transpose() * launch_plane_n_E_;
+  const Eigen::Vector3d v_BE_I =
+      nav_.v_BI_I - Eigen::Vector3d(0.0, 0.0, scenario_.plant.earth.omega_radps).cross(nav_.r_BI_I);
+  const double w = g.plane_hold_bandwidth_radps;
+  double a = -(2.0 * w * v_BE_I.dot(n_I) + w * w * nav_.r_BI_I.dot(n_I));
+  // Load relief: no more side force than the sideslip q-bar x beta allows would give.
+  const double q = e.air_data.qbar_pa;
+  if (q > 0.0) {
+    const double a_max = std::abs(d.dyb) * g.qbar_beta_max_pa_rad / q;
+    a = std::clamp(a, -a_max, a_max);
+  }
+  const Eigen::Vector3d a_I = a * n_I;
+  // The autopilots' commands: the specific force wanted along body y, and the normal
+  // acceleration (positive up: minus the specific force along body z).
+  const Eigen::Vector3d a_B = nav_.T_BI * a_I;
+  return {-a_B.z(), a_B.y()};
+}
+
 void VehicleSim::RunAutopilot(const dynamics::PlantEval& e) {
   control_.autopilot = {};
   const bool burning = mode_.engine_on && !mode_.burned_out;
-  if (mode_.control != FlightControl::kTvcAcceleration || !burning) return;
+  const bool gravity_turn = mode_.control == FlightControl::kGravityTurn;
+  if (gravity_turn && !(UpdateGravityTurn(e) && burning)) return;
+  if (!gravity_turn && (mode_.control != FlightControl::kTvcAcceleration || !burning)) return;
   // Gains are scheduled with Mach and dynamic pressure on the slopes the vehicle model gives:
   // the SLV's at zero incidence, or the original's at the current alpha (docs/deviations.md 8),
   // which keep the previous slopes near the alpha limit.
@@ -450,14 +527,19 @@ void VehicleSim::RunAutopilot(const dynamics::PlantEval& e) {
   if (!d) return;  // a model without controls
   control_.derivatives = *d;
   have_derivatives_ = true;
+  const auto [an, al] =
+      gravity_turn ? GravityTurnAccelCommands(e, control_.derivatives)
+                   : std::pair{mode_.normal_accel_cmd_mps2, mode_.lateral_accel_cmd_mps2};
   control_.autopilot = gnc::AccelAutopilotStep(
       scenario_.control.autopilot, control_.derivatives, e.air_data.qbar_pa, e.v_BE_D.norm(),
-      nav_.f_sp_B, nav_.w_BI_B, mode_.normal_accel_cmd_mps2, mode_.lateral_accel_cmd_mps2,
-      scenario_.control.period.Seconds(), autopilot_state_);
+      nav_.f_sp_B, nav_.w_BI_B, an, al, scenario_.control.period.Seconds(), autopilot_state_);
 }
 
 void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
-  const gnc::RcsErrorLaw law = RcsLawOf(mode_.control, steering_.has_value());
+  gnc::RcsErrorLaw law = RcsLawOf(mode_.control, steering_.has_value());
+  if (mode_.control == FlightControl::kGravityTurn && zero_lift_time_s_) {
+    law = gnc::RcsErrorLaw::kRollHold;
+  }
   gnc::RcsErrorInputs in;
   in.T_BD = nav_.T_BI * e.T_DI.transpose();
   in.w_BI_B = nav_.w_BI_B;
@@ -475,6 +557,34 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
       in.u_B = gnc::LimitAngleToward(in.u_B, e.air_data.v_BA_B,
                                      gnc::AllowedAeroAngle(limit, e.air_data.qbar_pa));
     }
+    const gnc::SteeringBound& bound = scenario_.guidance.steering_bound;
+    if (bound.enabled && in.u_B.squaredNorm() > 0.0) {
+      in.u_B = gnc::LimitAngleToward(in.u_B, e.air_data.v_BA_B,
+                                     gnc::AllowedSteeringAngle(bound, e.air_data.qbar_pa));
+      // The flown direction starts from the body axis the attitude hold left it at, and turns
+      // toward the bounded command at most the slew rate.
+      const Eigen::Matrix3d T_IB = nav_.T_BI.transpose();
+      if (!u_flown_I_) u_flown_I_ = T_IB.col(0);
+      u_flown_I_ = gnc::TurnToward(*u_flown_I_, T_IB * in.u_B,
+                                   bound.slew_rate_max_radps * scenario_.control.period.Seconds());
+      in.u_B = nav_.T_BI * *u_flown_I_;
+    }
+  } else {
+    u_flown_I_.reset();
+  }
+  {
+    // The thrust direction commanded: guidance's as flown, the attitude hold's body x axis, or
+    // under the nozzle the body x axis itself.
+    Eigen::Vector3d u_B = Eigen::Vector3d::UnitX();
+    if (law == gnc::RcsErrorLaw::kThrustDirection) {
+      u_B = in.u_B;
+    } else if (law == gnc::RcsErrorLaw::kAttitudeHold) {
+      u_B = (frames::DcmFromEuler321(mode_.attitude_cmd) * in.T_BD.transpose()).row(0).transpose();
+    }
+    const Eigen::Vector3d& v = e.air_data.v_BA_B;
+    steer_angle_rad_ = v.squaredNorm() > 0.0 && u_B.squaredNorm() > 0.0
+                           ? std::atan2(u_B.cross(v).norm(), u_B.dot(v))
+                           : 0.0;
   }
   gnc::RcsParams rcs;
   rcs.trigger = mode_.rcs_trigger;

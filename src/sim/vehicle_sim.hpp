@@ -158,6 +158,10 @@ class VehicleSim {
   /// once that stage has burned out without a cut-off.
   const std::optional<Insertion>& last_burnout() const { return last_burnout_; }
   const std::optional<gnc::GpsReceiver>& gps() const { return gps_; }
+  /// Guidance's commanded thrust direction now (inertial axes), once it steers.
+  std::optional<Eigen::Vector3d> GuidanceDirection_I() const;
+  /// When stage 1's gravity turn began to fly zero lift (control: gravity_turn), if it has.
+  const std::optional<double>& zero_lift_time_s() const { return zero_lift_time_s_; }
   const std::optional<gnc::StarTracker>& star_tracker() const { return star_; }
 
  private:
@@ -169,6 +173,13 @@ class VehicleSim {
   void RunTurbulence(dynamics::PlantEval& e);
   void RunAutopilot(const dynamics::PlantEval& e);
   void RunRcs(const dynamics::PlantEval& e);
+  /// The gravity turn's kick (the RCS's pitch command) and its switch to zero lift; true once
+  /// it flies zero lift.
+  bool UpdateGravityTurn(const dynamics::PlantEval& e);
+  /// The gravity turn's acceleration commands under the nozzle (pitch, lateral; m/s^2): zero
+  /// lift, and the launch plane held with a lateral load relief.
+  std::pair<double, double> GravityTurnAccelCommands(const dynamics::PlantEval& e,
+                                                     const vehicle::AirframeDerivatives& d) const;
   Eigen::Vector3d SensedDv() const;
   /// The tasks' evaluation made ready as the first stage of the integration step, or null when
   /// the inputs it was made under have changed since.
@@ -222,6 +233,15 @@ class VehicleSim {
   gnc::LtgState ltg_state_;
   Eigen::Vector3d dv_at_last_guidance_ = Eigen::Vector3d::Zero();
   std::optional<gnc::LtgOutput> steering_;  ///< guidance's steering law, held
+  /// The direction the RCS flies to under guidance.steering_bound (inertial), slewed toward
+  /// the bounded command at most its rate a tick; empty until guidance steers.
+  std::optional<Eigen::Vector3d> u_flown_I_;
+  double steer_angle_rad_ = 0.0;  ///< of the last control tick (Observation::steer_angle_deg)
+  // The gravity turn: the pitch the kick starts from, the launch plane's normal (Earth-fixed)
+  // and when it switched to zero lift.
+  double kick_theta0_rad_ = 0.0;
+  Eigen::Vector3d launch_plane_n_E_ = Eigen::Vector3d::Zero();
+  std::optional<double> zero_lift_time_s_;
   std::optional<double> cutoff_time_s_;     ///< scheduled cut-off inside a coming step
   std::optional<Insertion> insertion_;
   std::optional<Insertion> last_burnout_;

@@ -1,0 +1,162 @@
+#include "sim/ascent_design.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/constants.hpp"
+#include "sim/vehicle_sim.hpp"
+
+namespace rocket6::sim {
+namespace {
+
+using core::kDegToRad;
+
+// The pre-flight flights' setting: 5 ms Heun, the fast setting of docs/performance.md, whose
+// ideal insertion agrees with 1 ms RK4 to 0.04 m (docs/deviations.md 33).
+constexpr int64_t kDesignStepUs = 5000;
+// A design flight that has not reached stage-2 ignition by then never will.
+constexpr double kDesignFlightLimitS = 1000.0;
+
+// What one design flight found: at stage-2 ignition, when guidance first steers, and at its
+// end.
+struct Probe {
+  bool staged = false;  ///< guidance steered before the flight ended
+  double steer_angle_rad = 0.0;
+  double qbar_pa = 0.0;
+  EnvelopeReport stage1;  ///< the envelope up to guidance's first command
+  std::optional<double> zero_lift_time_s;
+  /// Inserted inside guidance.tolerance and inside the flight envelope.
+  bool inserted = false;
+  double fuel_left_kg = 0.0;
+  /// The miss in units of the tolerances (the largest ratio), at cut-off or at the last stage's
+  /// burn-out; infinite when the flight ended otherwise.
+  double miss = std::numeric_limits<double>::infinity();
+};
+
+// The nominal scenario as the design flies it: the kick pitch given, the navigation ideal, no
+// turbulence (its draws are not known before flight), at the fast setting when the scenario's
+// periods allow it.
+Scenario DesignScenario(const Scenario& base, double kick_pitch_rad) {
+  Scenario s = base;
+  s.control.gravity_turn.kick_pitch_rad = kick_pitch_rad;
+  s.turbulence.model = TurbulenceModel::kNone;
+  s.navigation = NavigationParams{};
+  s.preflight_warnings.clear();
+  const core::SimTime fast = core::SimTime::FromMicroseconds(kDesignStepUs);
+  if (s.run.step < fast && s.control.period == s.run.step &&
+      s.guidance.period.us % fast.us == 0) {
+    s.run.step = fast;
+    s.control.period = fast;
+    s.run.integrator = dynamics::Integrator::kHeun;
+  }
+  return s;
+}
+
+double MissRatio(const Insertion& in, const GuidanceParams::Tolerance& tol) {
+  return std::max({std::abs(in.radius_error_m) / tol.radius_m,
+                   std::abs(in.speed_error_mps) / tol.speed_mps,
+                   std::abs(in.flight_path_angle_error_deg) / tol.flight_path_angle_deg});
+}
+
+Probe Fly(const Scenario& base, double kick_pitch_rad) {
+  const Scenario s = DesignScenario(base, kick_pitch_rad);
+  VehicleSim sim(s, nullptr);
+  Probe p;
+  while (!sim.Done()) {
+    sim.Step();
+    if (p.staged) continue;
+    const std::optional<Eigen::Vector3d> u_I = sim.GuidanceDirection_I();
+    if (!u_I) continue;
+    const dynamics::PlantEval e = sim.EvaluatePlant();
+    const Eigen::Vector3d up = sim.state().r_BI_I().normalized();
+    const Eigen::Vector3d v_air_I = e.T_BI.transpose() * e.air_data.v_BA_B;
+    const double v = v_air_I.norm();
+    p.staged = true;
+    p.steer_angle_rad = std::asin(std::clamp(u_I->dot(up), -1.0, 1.0)) -
+                        (v > 0.0 ? std::asin(std::clamp(v_air_I.dot(up) / v, -1.0, 1.0)) : 0.0);
+    p.qbar_pa = e.air_data.qbar_pa;
+    p.stage1 = sim.envelope().Report();
+  }
+  p.zero_lift_time_s = sim.zero_lift_time_s();
+  const auto& tol = s.guidance.tolerance;
+  if (sim.status() == RunStatus::kCompleted && sim.insertion()) {
+    p.miss = MissRatio(*sim.insertion(), tol);
+    p.fuel_left_kg = sim.insertion()->fuel_remaining_kg;
+    p.inserted = p.miss <= 1.0 && sim.envelope().Report().exceeded.empty();
+  } else if (sim.last_burnout()) {
+    p.miss = MissRatio(*sim.last_burnout(), tol);
+  }
+  return p;
+}
+
+// The design's merit of a flight: an insertion inside the tolerances and the envelope ranks by
+// the fuel it leaves (the payload it could carry), above every other flight, which rank by how
+// far they missed.
+double Merit(const Probe& p) {
+  if (p.inserted) return p.fuel_left_kg;
+  return -1e6 - std::min(p.miss, 1e6);
+}
+
+}  // namespace
+
+bool NeedsGravityTurnDesign(const Scenario& s) {
+  if (s.control.gravity_turn.kick_pitch_rad) return false;
+  if (s.initial_mode.control == FlightControl::kGravityTurn) return true;
+  return std::any_of(s.sequence.begin(), s.sequence.end(), [](const EventSpec& e) {
+    return e.action.control == FlightControl::kGravityTurn;
+  });
+}
+
+AscentDesignReport DesignGravityTurn(const Scenario& s) {
+  AscentDesignReport r;
+  // The best flight so far, and its pitch.
+  double best_deg = 0.0, best = -std::numeric_limits<double>::infinity();
+  Probe best_probe;
+  const auto merit_at = [&](double pitch_deg) {
+    ++r.flights;
+    Probe p = Fly(s, pitch_deg * kDegToRad);
+    const double m = Merit(p);
+    if (m > best) best = m, best_deg = pitch_deg, best_probe = std::move(p);
+    return m;
+  };
+  // Golden-section search over the whole range: the merit is unimodal there (measured on the
+  // shipped ascent and issue 29's cases, docs/ascent.md): a flatter ascent saves gravity loss
+  // until drag and the turn the steering bound holds back cost more, and the misses on either
+  // side grow away from the insertions.
+  double a = kDesignKickPitchMinDeg, b = kDesignKickPitchMaxDeg;
+  const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+  double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
+  double f1 = merit_at(x1), f2 = merit_at(x2);
+  while (b - a > kDesignKickPitchToleranceDeg) {
+    if (f1 >= f2) {
+      b = x2, x2 = x1, f2 = f1;
+      x1 = b - ratio * (b - a);
+      f1 = merit_at(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2;
+      x2 = a + ratio * (b - a);
+      f2 = merit_at(x2);
+    }
+  }
+  const Probe& p = best_probe;
+  r.kick_pitch_rad = best_deg * kDegToRad;
+  r.converged = p.inserted;
+  r.fuel_left_kg = p.fuel_left_kg;
+  r.staging_steer_angle_rad = p.staged ? p.steer_angle_rad : 0.0;
+  r.staging_qbar_pa = p.qbar_pa;
+  r.stage1_qbar_alpha_max_parad = p.stage1.qbar_alpha_kpadeg.value * 1e3 * kDegToRad;
+  r.stage1_alpha_max_rad = p.stage1.alpha_total_high_qbar_deg.value * kDegToRad;
+  r.zero_lift_time_s = p.zero_lift_time_s.value_or(0.0);
+  if (!p.inserted) {
+    r.note = fmt::format(
+        "no kick pitch from {:g} to {:g} deg flies the nominal vehicle to the target inside "
+        "guidance.tolerance and the flight envelope; the kick flown, {:.2f} deg, misses least",
+        kDesignKickPitchMinDeg, kDesignKickPitchMaxDeg, best_deg);
+  }
+  return r;
+}
+
+}  // namespace rocket6::sim

@@ -1,0 +1,38 @@
+// The ascent designed before flight: stage 1's gravity turn (control: gravity_turn) has one free
+// parameter, the pitch its kick turns to, and it is found here for the vehicle, site, heading,
+// payload, thrust scales, target and air at hand. The merit is the payload the ascent could
+// carry: the fuel the nominal flight leaves at an insertion inside guidance.tolerance and the
+// flight envelope (the steering bound holds the structural limits, so a flatter ascent trades
+// gravity loss against drag and against the turn the bound holds back). Pre-flight flights of
+// the nominal scenario (ideal navigation, no turbulence, the fast setting) in a golden-section
+// search over the kick pitch. Deterministic: the same scenario
+// gives the same design, bit for bit.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "sim/scenario.hpp"
+
+namespace rocket6::sim {
+
+/// The kick pitches searched (deg; docs/ascent.md): from a kick of 45 deg, below which the SLV's
+/// ascent stays in the dense air (q-bar x alpha grows again), to 85 deg, above which its ascent
+/// is so lofted that no insertion is near.
+inline constexpr double kDesignKickPitchMinDeg = 45.0;
+inline constexpr double kDesignKickPitchMaxDeg = 85.0;
+/// The golden-section search stops at this bracket (deg): near the best the fuel left changes
+/// by about 1 kg per degree (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg; 11
+/// pre-flight flights.
+inline constexpr double kDesignKickPitchToleranceDeg = 0.25;
+
+/// Designs the kick pitch of a scenario whose stage 1 flies control: gravity_turn without
+/// control.gravity_turn.kick_pitch_deg (s: resolved but for it). Returns the report, with
+/// converged false and a note when no pitch inside the bounds inserts the nominal vehicle (the
+/// one that misses least is then flown, and the run says so before flight).
+AscentDesignReport DesignGravityTurn(const Scenario& s);
+
+/// Whether a scenario flies a gravity turn (its initial mode or an event) that needs a design.
+bool NeedsGravityTurnDesign(const Scenario& s);
+
+}  // namespace rocket6::sim
