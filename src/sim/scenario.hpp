@@ -83,12 +83,17 @@ struct GuidanceParams {
   /// velocity (guidance.aero_steering_limit).
   gnc::AeroSteeringLimit aero_limit;
   /// A cut-off farther from the target than this has not reached it (guidance.tolerance):
-  /// LTG may cut off at the end of its fuel with the target still far away.
+  /// LTG may cut off at the end of its fuel with the target still far away. The defaults are
+  /// about ten times the spread of a full-error campaign (100 runs of slv_insertion.yaml at the
+  /// fast setting: sigma 2.10 m, 0.32 m/s, 0.0011 deg, 0.0007 deg in a target plane; largest
+  /// 5.5 m, 0.92 m/s, 0.0047 deg, 0.0025 deg), far below the misses of a guidance that ran out
+  /// of turning or fuel (hundreds of metres); the two angles are 2.3 m/s of velocity direction
+  /// at 6.6 km/s, as the speed's 2 m/s (docs/scenarios.md, docs/deviations.md 45).
   struct Tolerance {
-    double radius_m = 1000.0;
-    double speed_mps = 10.0;
-    double flight_path_angle_deg = 0.1;
-    double inclination_deg = 0.1;  ///< with a target plane (guidance.target.inclination_deg)
+    double radius_m = 25.0;
+    double speed_mps = 2.0;
+    double flight_path_angle_deg = 0.02;
+    double inclination_deg = 0.02;  ///< with a target plane (guidance.target.inclination_deg)
   } tolerance;
 };
 

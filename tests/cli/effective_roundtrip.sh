@@ -47,8 +47,16 @@ same_flight() {
     mkdir -p "$work/elsewhere"
     run "$work/elsewhere" "$effective" --out "$again"
     local reloaded=$status
-    check "$name ($dir): the effective scenario reloads (status $reloaded, first $first)" \
-      test "$reloaded" = "$first"
+    # A deck's vehicle alone exits with its own outcome; the deck's run exits with the highest
+    # of its vehicles' (the sensitivity deck's third misses its target, the others leave the
+    # envelope).
+    local own="$first"
+    if [ "$dir" != "$out" ]; then
+      own="$(/usr/bin/python3 -c 'import json, sys
+print({"completed": 0, "failed": 3, "target_not_reached": 4, "envelope_exceeded": 5}[json.load(open(sys.argv[1]))["status"]])' "$dir/summary.json")"
+    fi
+    check "$name ($dir): the effective scenario reloads (status $reloaded, first $own)" \
+      test "$reloaded" = "$own"
     check "$name ($dir): the same trajectory.csv" cmp -s "$dir/trajectory.csv" "$again/trajectory.csv"
     rm -rf "$again"
   done
