@@ -14,7 +14,8 @@ draws its total alpha instead, dashed, and its legend entry says so (before the 
 is recorded, the body axis stands for the thrust direction: the two differ by the nozzle
 deflection and the attitude error). Reference lines: 200 kPa deg (a launcher's usual q-bar alpha
 limit, issue 29) and 20 deg (the envelope's alpha limit while q-bar >= 1 kPa). The figure's
-title and panel titles are also its PNG text (PIL's Image.open(out).text), as rocket6_plot.py.
+title and panel titles are also its PNG text (PIL's Image.open(out).text: "Title",
+"Description"), as rocket6_plot.py's, and "Steering" names each run's steering column.
 
 Run with Debian's /usr/bin/python3 (python3-matplotlib); the Agg backend, no display needed.
 Exit status 0 drawn, 2 bad arguments or an input without the columns.
@@ -106,6 +107,7 @@ def main(argv):
               "Steering angle: commanded thrust direction from the air-relative velocity"]
     fig, ax = plt.subplots(3, 1, figsize=(10, 10), sharex=True)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    steering = []  # what each run's steering panel shows, also the PNG's "Steering" text
     for i, (label, c) in enumerate(runs):
         col = colours[i % len(colours)]
         t = c["time_s"]
@@ -113,6 +115,7 @@ def main(argv):
         qa = [q * 1e-3 * al for q, al in zip(c["qbar_pa"], alpha)]
         ax[0].plot(t, alpha, color=col, lw=1.0, label=label)
         ax[1].plot(t, qa, color=col, lw=1.0, label=label)
+        steering.append(f"{label}: {STEER if STEER in c else 'alpha_total_deg'}")
         if STEER in c:
             ax[2].plot(t, c[STEER], color=col, lw=1.0, label=label)
         else:
@@ -137,7 +140,8 @@ def main(argv):
     tmp = os.path.join(directory, f".{name}.tmp-{os.getpid()}")
     try:
         fig.savefig(tmp, dpi=110, format="png",
-                    metadata={"Title": title, "Description": " | ".join(titles)})
+                    metadata={"Title": title, "Description": " | ".join(titles),
+                              "Steering": "; ".join(steering)})
         os.replace(tmp, a.out)
     finally:
         plt.close(fig)
