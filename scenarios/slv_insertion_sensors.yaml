@@ -103,9 +103,10 @@ control:                    # period_s: the integration step (simulation.step_s)
     hysteresis_deg: 0.1
     lead_time_s: 1.0        # rcs_tau
 
-flight:                     # at lift-off: stage 1 burns and flies its gravity turn: the RCS
-  ignite_stage: 1           # kicks it over, then the nozzle flies zero lift in the launch plane;
-  control: gravity_turn     # the kick's pitch is designed before flight (docs/ascent.md)
+flight:                     # at lift-off: stage 1 burns, RCS tips the vehicle to 80 deg pitch
+  ignite_stage: 1
+  control: rcs_attitude
+  attitude_cmd_deg: [-83.0, 80.0, 0.0]   # psi, theta, phi (psibdcomx, thtbdcomx, phibdcomx)
 
 guidance:                   # linear tangent guidance of stages 2 and 3 (mguide 5)
   period_s: 0.01            # ltg_step
@@ -119,13 +120,14 @@ guidance:                   # linear tangent guidance of stages 2 and 3 (mguide 
   ignition_delay_s: 0.1     # delay_ignition
   min_accel_mps2: 3.0       # amin
   turn_rate_limit_radps: 0.01   # lamd_limit
-  # The attitude control bounds the thrust direction's angle from the air-relative velocity
-  # while the air matters, continuously, and slews it at a limited rate (docs/deviations.md 41).
-  steering_bound:
-    qbar_alpha_max_kpa_deg: 150   # q-bar x angle
-    alpha_max_deg: 18             # the angle itself, up to release_qbar_pa; as 1/q-bar below it
-    release_qbar_pa: 1000
-    slew_rate_max_degps: 5
+  # The attitude control holds the thrust direction within a cone about the air-relative
+  # velocity while the air matters (docs/deviations.md 34); guidance's solution is its own.
+  aero_steering_limit:
+    qbar_alpha_max_kpa_deg: 150   # q-bar x angle, while q-bar >= qbar_high_pa
+    alpha_max_deg: 18             # and the angle itself
+    qbar_high_pa: 1000
+    alpha_max_low_deg: 27         # down to release_qbar_pa (inside the aero tables' 30 deg)
+    release_qbar_pa: 100
 
 navigation:                 # mins 1, mgps 1, mstar 1: the deck's sensor errors
   ins:
@@ -179,6 +181,9 @@ navigation:                 # mins 1, mgps 1, mstar 1: the deck's sensor errors
     noise_tau_s: 0.02
 
 sequence:
+  - name: pitch_program     # TVC with the acceleration autopilot, RCS holds roll
+    when: {time_s: 10.0}
+    set: {control: tvc_acceleration, normal_accel_cmd_g: -0.38}   # docs/deviations.md 24
   - name: stage1_burnout    # the RCS holds the attitude through the coast (deviation 34)
     when: {burnout: true}
     set: {control: rcs_attitude, hold_attitude: true}

@@ -33,6 +33,7 @@ add_executable(rocket6_unit_tests
   unit/test_envelope.cpp
   unit/test_daveml.cpp
   unit/test_mission.cpp
+  unit/test_ascent_design.cpp
   unit/test_front_end.cpp
   unit/test_mission_step.cpp
   unit/test_sweep_promise.cpp

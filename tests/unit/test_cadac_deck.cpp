@@ -89,11 +89,11 @@ void ExpectSameInsertion(const sim::Insertion& a, const sim::Insertion& b) {
   EXPECT_NEAR(a.nav_position_error_m, b.nav_position_error_m, 1e-9);
 }
 
-// The native scenario flies the deck with its weather (mair 212: the weather deck's
-// atmosphere and wind, Dryden turbulence), which the deck as shipped has off (mair 0,
-// MODELS.md 5.1); with that one value changed the translation is the native scenario, so the
-// insertion agrees to the last bit (tolerance 1e-9 as asked; the same seed, 1234, from MONTE).
-TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesTheNativeScenario) {
+// The deck with its weather (mair 212: the weather deck's atmosphere and wind, Dryden
+// turbulence), which the deck as shipped has off (mair 0, MODELS.md 5.1), and the native
+// scenario of the same weather and seed (1234, from MONTE) both insert. Until issue 29 they
+// were one flight to the last bit; the native scenario now flies its designed gravity turn.
+TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsAndTheNativeScenarioInsert) {
   REQUIRE_SHARED_DECK(deck, "input_insertion.asc");
   const testing_support::ScratchDir dir;
   const std::string weather =
@@ -108,8 +108,15 @@ TEST(CadacInputDeck, InsertionDeckWithRocket6PhysicsFliesTheNativeScenario) {
       LoadScenario(std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion.yaml",
                    testing_support::FastUnderSanitizers({}));
   EXPECT_EQ(from_deck.scenario.run.seed, native.scenario.run.seed);
-  const sim::Insertion a = Fly(from_deck.scenario), b = Fly(native.scenario);
-  ExpectSameInsertion(a, b);
+  // The deck keeps its pitch program (-0.38 g, docs/deviations.md 24) where the native
+  // scenario flies its designed gravity turn (issue 29): both insert inside the tolerances.
+  for (const LoadedScenario* l : {&from_deck, &native}) {
+    const sim::Insertion in = Fly(l->scenario);
+    const auto& tol = l->scenario.guidance.tolerance;
+    EXPECT_LE(std::abs(in.radius_error_m), tol.radius_m);
+    EXPECT_LE(std::abs(in.speed_error_mps), tol.speed_mps);
+    EXPECT_LE(std::abs(in.flight_path_angle_error_deg), tol.flight_path_angle_deg);
+  }
 }
 
 // The deck as shipped (no weather) flies its native twin, slv_insertion_sensors.yaml, to the

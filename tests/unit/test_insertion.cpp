@@ -46,12 +46,14 @@ void ExpectGoal(const sim::Insertion& in) {
   EXPECT_LE(std::abs(in.flight_path_angle_error_deg), kGoalAngleDeg);
 }
 
-TEST(Insertion, PaperTestCaseMeetsTheGoalWithBecoNear182s) {
+// The designed gravity turn (issue 29) leaves more stage-3 fuel than the -0.38 g lifting
+// program did (202 kg, docs/deviations.md 24), and cuts off before the last stage's burn-out
+// (stage 3 ignites at 113.1 s and burns 73.5 s).
+TEST(Insertion, PaperTestCaseMeetsTheGoalWithMoreFuelThanTheLiftingProgram) {
   const sim::Insertion in = Fly({});
   ExpectGoal(in);
-  // The original: BECO 182.66 s (this kind of machine), the paper 182.26 s.
-  EXPECT_NEAR(in.time_s, 182.5, 1.0);
-  EXPECT_GT(in.fuel_remaining_kg, 0.0);
+  EXPECT_GT(in.fuel_remaining_kg, 202.0);
+  EXPECT_LT(in.time_s, 113.1 + 3291.0 / 44.77);
 }
 
 TEST(Insertion, HalvingTheStepChangesEachErrorByLessThanTheGoal) {
@@ -80,7 +82,7 @@ TEST(Insertion, HorizontalInsertion) {
 TEST(Insertion, CapeCanaveralEastward) {
   const sim::Insertion in =
       Fly({"initial.lat_deg=28.5", "initial.lon_deg=-80.6", "initial.psi_deg=90",
-           "flight.attitude_cmd_deg=[90, 80, 0]", "guidance.target.radius_m=6500000",
+           "guidance.target.radius_m=6500000",
            "guidance.target.inertial_speed_mps=7000", "guidance.target.flight_path_angle_deg=0.5"},
           /*fast_under_sanitizers=*/false);  // at 5 ms Heun: dv 0.073 m/s, outside the goal
   ExpectGoal(in);

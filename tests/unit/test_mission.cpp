@@ -224,16 +224,23 @@ TEST(MissionPlanning, FixedNodeIsMet) {
 }
 
 // One key turns the lift-off and every attitude command derived from the launch heading:
-// the same flight, bit for bit, as setting both old keys by hand.
+// the same flight, bit for bit, as setting the old keys by hand. The shipped scenario's gravity
+// turn kicks from the initial attitude; a flight section's command repeating the written
+// heading follows the azimuth too.
 TEST(MissionPlanning, LaunchAzimuthAloneFliesThatPlane) {
   const Flown a = Fly({"initial.launch_azimuth_deg=-90"});
-  const Flown b = Fly({"initial.psi_deg=-90", "flight.attitude_cmd_deg=[-90, 80, 0]"});
+  const Flown b = Fly({"initial.psi_deg=-90"});
   EXPECT_EQ(a.in.time_s, b.in.time_s);
   EXPECT_EQ(a.in.radius_m, b.in.radius_m);
   EXPECT_EQ(a.in.inclination_deg, b.in.inclination_deg);
-  // The old way with psi_deg alone leaves the lift-off command at -83 deg (the trap).
-  const Flown c = Fly({"initial.psi_deg=-90"});
-  EXPECT_GT(std::abs(c.in.inclination_deg - a.in.inclination_deg), 0.5);
+  const Flown c = Fly({"initial.launch_azimuth_deg=-90", "flight.attitude_cmd_deg=[-83, 90, 0]"});
+  const Flown d = Fly({"initial.psi_deg=-90", "flight.attitude_cmd_deg=[-90, 90, 0]"});
+  EXPECT_EQ(c.in.time_s, d.in.time_s);
+  EXPECT_EQ(c.in.radius_m, d.in.radius_m);
+  EXPECT_EQ(c.in.inclination_deg, d.in.inclination_deg);
+  // psi_deg alone leaves a written command at -83 deg (the trap): another flight.
+  const Flown e = Fly({"initial.psi_deg=-90", "flight.attitude_cmd_deg=[-83, 90, 0]"});
+  EXPECT_NE(e.in.inclination_deg, d.in.inclination_deg);
   // Launched at -90 deg (a little north of due west over the rotating Earth): retrograde, an
   // inclination near 180 deg - 34.68 deg.
   EXPECT_NEAR(a.in.inclination_deg, 180.0 - 34.68, 2.0);
@@ -282,7 +289,7 @@ TEST(MissionPlanning, PayloadEdgeOnThePapersTarget) {
 TEST(MissionPlanning, ThrustScaleWithStagingOnBurnout) {
   const std::vector<std::string> slow = {"vehicle.stages[1].thrust_scale=0.9"};
   std::vector<std::string> staged = slow;
-  staged.push_back("sequence[3].when={after_burnout_s: 1.0}");
+  staged.push_back("sequence[2].when={after_burnout_s: 1.0}");
   const Flown f = Fly(staged);
   EXPECT_LE(std::abs(f.in.radius_error_m), kGoalRadiusM);
   EXPECT_LE(std::abs(f.in.speed_error_mps), kGoalSpeedMps);

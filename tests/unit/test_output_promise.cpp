@@ -168,7 +168,7 @@ TEST(Plot, FigureFileIsTheFileMatplotlibWrites) {
 }
 
 // rows = end_time / record_period + 1 at kTrajectoryBytesPerValue a value: a 10^7 s run
-// recorded every 0.1 s with all 83 columns is ~108 GB; the shipped 200 s ascent is not warned.
+// recorded every 0.1 s with all 84 columns is ~109 GB; the shipped 200 s ascent is not warned.
 TEST(Runner, TrajectorySizeWarnedBeforeTheFlight) {
   const std::string sphere =
       std::string(ROCKET6_SOURCE_DIR) + "/scenarios/nesc/atmos_06_sphere_drag.yaml";
@@ -178,7 +178,7 @@ TEST(Runner, TrajectorySizeWarnedBeforeTheFlight) {
   EXPECT_FALSE(runner::TrajectorySizeWarning(load("200")));
   const auto w = runner::TrajectorySizeWarning(load("10000000"));
   ASSERT_TRUE(w);
-  EXPECT_NE(w->find("about 108 GB (100000001 rows of 83 columns"), std::string::npos) << *w;
+  EXPECT_NE(w->find("about 109 GB (100000001 rows of 84 columns"), std::string::npos) << *w;
 }
 
 }  // namespace

@@ -1,0 +1,184 @@
+// Issue 29's ascent: the steering bound's shape (continuous, no step), the slew of the
+// commanded direction, stage 1's gravity turn (zero lift after the kick: no angle of attack at
+// max q, and the launch plane held against the deck's wind), and its design before flight
+// (deterministic, and at the best of its merit: a kick a degree either side leaves less fuel).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/constants.hpp"
+#include "frames/geodetic.hpp"
+#include "gnc/attitude_control.hpp"
+#include "sanitized.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "sim/ascent_design.hpp"
+#include "sim/vehicle_sim.hpp"
+
+namespace rocket6 {
+namespace {
+
+using core::kDegToRad;
+using core::kRadToDeg;
+
+const std::string kIdeal = std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion_ideal.yaml";
+const std::string kFull = std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion.yaml";
+const std::vector<std::string> kFast = {"simulation.step_s=0.005", "control.period_s=0.005",
+                                        "simulation.integrator=heun"};
+
+gnc::SteeringBound Bound() {
+  gnc::SteeringBound b;
+  b.enabled = true;
+  return b;
+}
+
+// min(150 kPa deg / q, 18 deg max(1, 1 kPa / q)): the structural bound at high q-bar, the angle
+// itself in between, growing as 1/q below 1 kPa to a half turn at 18 deg * 1 kPa / 180 deg.
+TEST(SteeringBound, ValuesOfItsThreeParts) {
+  const gnc::SteeringBound b = Bound();
+  EXPECT_NEAR(gnc::AllowedSteeringAngle(b, 100e3) * kRadToDeg, 1.5, 1e-12);
+  EXPECT_NEAR(gnc::AllowedSteeringAngle(b, 5e3) * kRadToDeg, 18.0, 1e-12);
+  EXPECT_NEAR(gnc::AllowedSteeringAngle(b, 500.0) * kRadToDeg, 36.0, 1e-12);
+  EXPECT_NEAR(gnc::AllowedSteeringAngle(b, 100.0), core::kPi, 1e-12);  // 180 deg: capped
+  EXPECT_EQ(gnc::AllowedSteeringAngle(b, 0.0), core::kPi);
+  gnc::SteeringBound off = b;
+  off.enabled = false;
+  EXPECT_EQ(gnc::AllowedSteeringAngle(off, 100e3), core::kPi);
+}
+
+// No step anywhere: over q-bar from 10 Pa to 200 kPa in steps of 0.1 %, the angle allowed
+// changes by less than 0.2 % of itself from one to the next (the cone's tiers jumped from 27
+// to 180 deg at 100 Pa and from 18 to 27 deg at 1 kPa).
+TEST(SteeringBound, IsContinuousInQbar) {
+  const gnc::SteeringBound b = Bound();
+  double previous = gnc::AllowedSteeringAngle(b, 10.0);
+  for (double q = 10.0 * 1.001; q < 200e3; q *= 1.001) {
+    const double a = gnc::AllowedSteeringAngle(b, q);
+    EXPECT_LE(std::abs(a - previous), 2e-3 * std::max(a, previous)) << q;
+    EXPECT_LE(a, previous);  // it never grows with q-bar
+    previous = a;
+  }
+}
+
+// The slew: a direction turns toward another by at most the angle given, in their plane.
+TEST(SteeringBound, TurnTowardMovesAtMostTheAngleGiven) {
+  const Eigen::Vector3d from = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d to = Eigen::Vector3d(0.0, 1.0, 1.0).normalized();
+  const Eigen::Vector3d u = gnc::TurnToward(from, to, 0.1);
+  EXPECT_NEAR(u.norm(), 1.0, 1e-15);
+  EXPECT_NEAR(std::acos(u.dot(from)), 0.1, 1e-12);
+  EXPECT_NEAR(std::acos(std::clamp(u.dot(to), -1.0, 1.0)), core::kPi / 2 - 0.1, 1e-12);
+  EXPECT_NEAR(u.dot(from.cross(to).normalized()), 0.0, 1e-15);  // in their plane
+  EXPECT_EQ(gnc::TurnToward(from, to, 2.0), to);                // close enough: the target
+}
+
+sim::VehicleSim FlyToEnd(const scenario::LoadedScenario& l) {
+  sim::VehicleSim s(l.scenario, nullptr);
+  s.RunToEnd();
+  return s;
+}
+
+// The design is a pure function of the scenario: loaded twice, the same kick to the last bit;
+// it converged, and the effective scenario names it.
+TEST(AscentDesign, IsDeterministicAndRecorded) {
+  const auto a = scenario::LoadScenario(kIdeal, kFast), b = scenario::LoadScenario(kIdeal, kFast);
+  ASSERT_TRUE(a.scenario.ascent_design);
+  ASSERT_TRUE(b.scenario.ascent_design);
+  EXPECT_EQ(a.scenario.ascent_design->kick_pitch_rad, b.scenario.ascent_design->kick_pitch_rad);
+  EXPECT_TRUE(a.scenario.ascent_design->converged) << a.scenario.ascent_design->note;
+  EXPECT_EQ(*a.scenario.control.gravity_turn.kick_pitch_rad,
+            a.scenario.ascent_design->kick_pitch_rad);
+  EXPECT_EQ(a.effective["control"]["gravity_turn"]["kick_pitch_deg"].as<double>(),
+            a.scenario.ascent_design->kick_pitch_rad * kRadToDeg);
+  // Given, the kick is not designed: the effective scenario reloaded flies without a design.
+  const auto given = scenario::LoadScenario(
+      kIdeal, {"control.gravity_turn.kick_pitch_deg=60", "simulation.end_time_s=1"});
+  EXPECT_FALSE(given.scenario.ascent_design);
+}
+
+// The designed kick is the best of its neighbours by the design's own merit, the fuel left at
+// an insertion (flown here at the design's setting, outside the design).
+TEST(AscentDesign, TheDesignedKickLeavesMoreFuelThanADegreeEitherSide) {
+  const auto l = scenario::LoadScenario(kIdeal, kFast);
+  const double kick_deg = l.scenario.ascent_design->kick_pitch_rad * kRadToDeg;
+  const auto fuel_at = [&](double deg) {
+    std::vector<std::string> sets = kFast;
+    sets.push_back("control.gravity_turn.kick_pitch_deg=" + std::to_string(deg));
+    const auto s = FlyToEnd(scenario::LoadScenario(kIdeal, sets));
+    EXPECT_TRUE(s.insertion()) << deg;
+    return s.insertion() ? s.insertion()->fuel_remaining_kg : 0.0;
+  };
+  const double best = FlyToEnd(l).insertion()->fuel_remaining_kg;
+  EXPECT_NEAR(best, l.scenario.ascent_design->fuel_left_kg, 1e-9);
+  EXPECT_GT(best, fuel_at(kick_deg - 1.0));
+  EXPECT_GT(best, fuel_at(kick_deg + 1.0));
+}
+
+// A dispersed run flies the nominal's design (the pre-flight design of a real vehicle), not one
+// of its own draws.
+TEST(AscentDesign, ADispersedRunFliesTheNominalsDesign) {
+  const auto t = scenario::ScenarioTemplate::FromFile(
+      std::string(ROCKET6_SOURCE_DIR) + "/scenarios/slv_insertion_mc.yaml", kFast);
+  const auto run = t.Sample(12345u);
+  ASSERT_TRUE(t.nominal().scenario.ascent_design);
+  EXPECT_EQ(*run.scenario.control.gravity_turn.kick_pitch_rad,
+            t.nominal().scenario.ascent_design->kick_pitch_rad);
+}
+
+// Zero lift: after the kick the nozzle flies no normal acceleration, so through max q the angle
+// of attack is that of the wind's changes only (ideal: none); the flight's largest q-bar x
+// alpha lies outside stage 1's zero-lift phase.
+TEST(GravityTurn, NoAngleOfAttackThroughMaxQ) {
+  struct AtMaxQ : sim::Recorder {
+    double qbar_pa = 0.0, alpha_deg = 0.0;
+    void Record(const sim::Observation& o) override {
+      if (o.qbar_pa > qbar_pa) qbar_pa = o.qbar_pa, alpha_deg = o.alpha_total_deg;
+    }
+  } rec;
+  const auto l = scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers({}));
+  sim::VehicleSim s(l.scenario, &rec);
+  s.RunToEnd();
+  ASSERT_TRUE(s.zero_lift_time_s());
+  EXPECT_GT(rec.qbar_pa, 100e3);
+  EXPECT_LT(rec.alpha_deg, 0.2);
+}
+
+// The distance of a point from the launch plane (through the site along the heading, and the
+// Earth's centre).
+double FromLaunchPlaneM(const sim::Scenario& s, const sim::Observation& o) {
+  const auto& in = s.initial;
+  const Eigen::Vector3d site =
+      frames::GeodeticToEcef({in.lat_rad, in.lon_rad, in.alt_m}, s.plant.earth);
+  const Eigen::Vector3d h_D(std::cos(in.euler_BD.psi_rad), std::sin(in.euler_BD.psi_rad), 0.0);
+  const Eigen::Vector3d n =
+      site.cross(frames::T_DE(in.lat_rad, in.lon_rad).transpose() * h_D).normalized();
+  const Eigen::Vector3d r = frames::GeodeticToEcef(
+      {o.lat_deg * kDegToRad, o.lon_deg * kDegToRad, o.alt_m}, s.plant.earth);
+  return r.dot(n);
+}
+
+// Through the deck's wind the plane hold keeps stage 1 near its launch plane: at burn-out a
+// fifth of the distance the crosswind drifts it without the hold (measured 163 m against 846 m).
+TEST(GravityTurn, TheLaunchPlaneIsHeldAgainstTheWind) {
+  const auto off_plane_at_burnout = [&](bool hold) {
+    std::vector<std::string> sets = kFast;
+    sets.push_back(std::string("control.gravity_turn.hold_launch_plane=") +
+                   (hold ? "true" : "false"));
+    sets.push_back("control.gravity_turn.kick_pitch_deg=52.2");
+    const auto l = scenario::LoadScenario(kFull, sets);
+    const auto s = FlyToEnd(l);
+    for (const auto& e : s.events()) {
+      if (e.name == "stage1_burnout") return std::abs(FromLaunchPlaneM(l.scenario, e.state));
+    }
+    ADD_FAILURE() << "no stage-1 burn-out";
+    return 0.0;
+  };
+  const double held = off_plane_at_burnout(true), drifted = off_plane_at_burnout(false);
+  EXPECT_LT(held, 300.0);
+  EXPECT_LT(held, drifted / 3.0);
+}
+
+}  // namespace
+}  // namespace rocket6
