@@ -30,6 +30,9 @@ struct Probe {
   std::optional<double> zero_lift_time_s;
   /// Inserted inside guidance.tolerance and inside the flight envelope.
   bool inserted = false;
+  /// How far the flight went beyond the design's structural and rate limits (the larger
+  /// ratio of peak to limit, less one; 0 inside them).
+  double excess = 0.0;
   double fuel_left_kg = 0.0;
   /// The miss in units of the tolerances (the largest ratio), at cut-off or at the last stage's
   /// burn-out; infinite when the flight ended otherwise.
@@ -82,22 +85,27 @@ Probe Fly(const Scenario& base, double kick_pitch_rad) {
   }
   p.zero_lift_time_s = sim.zero_lift_time_s();
   const auto& tol = s.guidance.tolerance;
+  const EnvelopeReport env = sim.envelope().Report();
+  p.excess = std::max({env.qbar_alpha_kpadeg.value / kDesignQbarAlphaMaxKpaDeg - 1.0,
+                       env.body_rate_degps.value / kDesignBodyRateMaxDegps - 1.0, 0.0});
   if (sim.status() == RunStatus::kCompleted && sim.insertion()) {
     p.miss = MissRatio(*sim.insertion(), tol);
     p.fuel_left_kg = sim.insertion()->fuel_remaining_kg;
-    p.inserted = p.miss <= 1.0 && sim.envelope().Report().exceeded.empty();
+    p.inserted = p.miss <= 1.0 && env.exceeded.empty();
   } else if (sim.last_burnout()) {
     p.miss = MissRatio(*sim.last_burnout(), tol);
   }
   return p;
 }
 
-// The design's merit of a flight: an insertion inside the tolerances and the envelope ranks by
-// the fuel it leaves (the payload it could carry), above every other flight, which rank by how
-// far they missed.
+// The design's merit of a flight: an insertion inside the tolerances, the envelope and the
+// design's limits ranks by the fuel it leaves (the payload it could carry), above insertions
+// beyond the design's limits (ranked by how far beyond), above misses (ranked by how far they
+// missed).
 double Merit(const Probe& p) {
-  if (p.inserted) return p.fuel_left_kg;
-  return -1e6 - std::min(p.miss, 1e6);
+  if (p.inserted && p.excess == 0.0) return p.fuel_left_kg;
+  if (p.inserted) return -1e5 - std::min(p.excess, 1e4);
+  return -1e6 - std::min(p.miss, 1e5);
 }
 
 }  // namespace
@@ -143,18 +151,20 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
   }
   const Probe& p = best_probe;
   r.kick_pitch_rad = best_deg * kDegToRad;
-  r.converged = p.inserted;
+  r.converged = p.inserted && p.excess == 0.0;
   r.fuel_left_kg = p.fuel_left_kg;
   r.staging_steer_angle_rad = p.staged ? p.steer_angle_rad : 0.0;
   r.staging_qbar_pa = p.qbar_pa;
   r.stage1_qbar_alpha_max_parad = p.stage1.qbar_alpha_kpadeg.value * 1e3 * kDegToRad;
   r.stage1_alpha_max_rad = p.stage1.alpha_total_high_qbar_deg.value * kDegToRad;
   r.zero_lift_time_s = p.zero_lift_time_s.value_or(0.0);
-  if (!p.inserted) {
+  if (!r.converged) {
     r.note = fmt::format(
         "no kick pitch from {:g} to {:g} deg flies the nominal vehicle to the target inside "
-        "guidance.tolerance and the flight envelope; the kick flown, {:.2f} deg, misses least",
-        kDesignKickPitchMinDeg, kDesignKickPitchMaxDeg, best_deg);
+        "guidance.tolerance, the flight envelope, {:g} kPa deg of q-bar x alpha and {:g} deg/s "
+        "of body rate; the kick flown, {:.2f} deg, comes nearest",
+        kDesignKickPitchMinDeg, kDesignKickPitchMaxDeg, kDesignQbarAlphaMaxKpaDeg,
+        kDesignBodyRateMaxDegps, best_deg);
   }
   return r;
 }
