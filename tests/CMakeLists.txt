@@ -12,6 +12,7 @@ add_executable(rocket6_unit_tests
   unit/test_smoke.cpp
   unit/test_insertion.cpp
   unit/test_ltg.cpp
+  unit/test_ltg_coast.cpp
   unit/test_navigation.cpp
   env/test_atmosphere_us76.cpp
   unit/test_random.cpp

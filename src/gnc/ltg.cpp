@@ -86,9 +86,17 @@ void AddSeriesSegment(double vex, double tau, double tb, double l_seg, double t1
 ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double accel_mps2,
                                        double vgo_mps) {
   const int n = static_cast<int>(p.stages.size());
-  // The burning stage: the first whose burn-out epoch lies ahead.
+  // The burning (or coasting) stage: the first whose burn-out epoch lies ahead.
   int i = 0;
   while (i < n - 1 && t_s >= p.stages[i].burnout_epoch_s) ++i;
+  // Where stage k's burn ends on the guidance clock: its epoch, unless it burns less than its
+  // interval and is not the last (whose burn is what vgo asks) and coasts are modelled.
+  const auto burn_end = [&](int k) {
+    const LtgStageParams& st = p.stages[k];
+    const double start = k == 0 ? 0.0 : p.stages[k - 1].burnout_epoch_s;
+    if (p.ltg_coast_as_burn || k == n - 1 || st.burn_time_s <= 0.0) return st.burnout_epoch_s;
+    return std::min(start + st.burn_time_s, st.burnout_epoch_s);
+  };
 
   ThrustIntegrals out;
   // Global moments M_k = int a s^k ds over the burn, s from now.
@@ -99,19 +107,21 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
   for (int k = i; k < n; ++k) {
     const LtgStageParams& st = p.stages[k];
     const double stage_start = k == 0 ? 0.0 : p.stages[k - 1].burnout_epoch_s;
+    // The coast after this stage's burn, from its burn's end (or from now, inside it).
+    const double coast = st.burnout_epoch_s - std::max(burn_end(k), t_s);
     double tau, tb;
     if (k == i) {
-      tb = std::max(st.burnout_epoch_s - t_s, 0.0);
+      tb = std::max(burn_end(k) - t_s, 0.0);
       tau = st.characteristic_time_s - (t_s - stage_start);
       if (accel_mps2 >= p.min_accel_mps2 && t_s > stage_start + p.ignition_delay_s) {
         tau = st.exhaust_velocity_mps / accel_mps2;
       }
     } else {
-      tb = st.burnout_epoch_s - stage_start;
+      tb = burn_end(k) - stage_start;
       tau = st.characteristic_time_s;
     }
     tb = std::min(tb, 0.999 * tau);  // the stage cannot burn past its mass
-    double l = -st.exhaust_velocity_mps * std::log1p(-tb / tau);
+    double l = tb > 0.0 ? -st.exhaust_velocity_mps * std::log1p(-tb / tau) : 0.0;
     const bool last = l_sum + l >= vgo_mps || k == n - 1;
     if (last) {
       // This stage finishes the job: burn just long enough for the rest of vgo. The last
@@ -126,18 +136,29 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
       t0 += tb;
       l_sum += l;
       if (last) break;
+      if (coast > 0.0) {
+        // No thrust while time passes: the sums of the burns so far lengthen by the coast
+        // (S = tgo M0 - M1, Q = tgo M1 - M2, P = tgo M2 - M3 with M0 = L, M1 = J, M2 = H).
+        series.s += series.l * coast;
+        series.q += series.j * coast;
+        series.p += series.h * coast;
+        t0 += coast;
+      }
       continue;
     }
-    double m[4];
-    StageMoments(st.exhaust_velocity_mps, tau, tb, m);
-    // Shift the stage's moments to the global time origin: s = t0 + u.
-    big[0] += m[0];
-    big[1] += m[1] + t0 * m[0];
-    big[2] += m[2] + 2 * t0 * m[1] + t0 * t0 * m[0];
-    big[3] += m[3] + 3 * t0 * m[2] + 3 * t0 * t0 * m[1] + t0 * t0 * t0 * m[0];
+    if (tb > 0.0) {
+      double m[4];
+      StageMoments(st.exhaust_velocity_mps, tau, tb, m);
+      // Shift the stage's moments to the global time origin: s = t0 + u.
+      big[0] += m[0];
+      big[1] += m[1] + t0 * m[0];
+      big[2] += m[2] + 2 * t0 * m[1] + t0 * t0 * m[0];
+      big[3] += m[3] + 3 * t0 * m[2] + 3 * t0 * t0 * m[1] + t0 * t0 * t0 * m[0];
+    }
     t0 += tb;
     l_sum += l;
     if (last) break;
+    if (coast > 0.0) t0 += coast;  // the next stage's moments start after it
   }
   out.tgo = t0;
   if (p.ltg_series_integrals) {
@@ -156,6 +177,20 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
   out.q = out.tgo * big[1] - big[2];
   out.p = out.tgo * big[2] - big[3];
   return out;
+}
+
+void TrackConvergence(const LtgParams& p, double t_s, double tgo_prev_s, double tgo_s,
+                      bool tracked, LtgConvergence& cv) {
+  const double dt_cycle_s = t_s - cv.last_cycle_s;
+  cv.last_cycle_s = t_s;
+  if (!tracked) return;
+  cv.tgo_change_s = std::abs(tgo_s - (tgo_prev_s - dt_cycle_s));
+  cv.agreeing_cycles = cv.tgo_change_s <= p.convergence_tgo_tol_s ? cv.agreeing_cycles + 1 : 0;
+  cv.converged = cv.agreeing_cycles >= p.convergence_cycles;
+  if (cv.converged) {
+    if (cv.first_converged_s < 0.0) cv.first_converged_s = t_s;
+    cv.last_converged_s = t_s;
+  }
 }
 
 LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
@@ -211,9 +246,18 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
   st.tgo = ti.tgo;
   out.tgo_s = ti.tgo;
 
+  // Convergence, once the solution steers (after the settling cycles) and until it freezes.
+  LtgConvergence& cv = st.convergence;
+  const bool tracked = !st.frozen && st.cycles > p.settle_cycles;
+  const double dt_cycle_s = t_s - cv.last_cycle_s;
+  TrackConvergence(p, t_s, tgo_prev, ti.tgo, tracked, cv);
+
   // The original's cut-off recomputes the steering to the end: it freezes only below tgo 0.
   const double freeze_tgo_s = p.ltg_cutoff_ten_steps ? 0.0 : p.freeze_tgo_s;
-  if (!st.frozen && ti.tgo < freeze_tgo_s && st.cycles > p.settle_cycles) st.frozen = true;
+  if (!st.frozen && ti.tgo < freeze_tgo_s && st.cycles > p.settle_cycles) {
+    st.frozen = true;
+    cv.converged_when_frozen = cv.converged;
+  }
   if (!st.frozen && ti.tgo > 0.0 && ti.l > 0.0) {
     const double t_lam_rel = ti.j / ti.l;
     const Eigen::Vector3d lambda = st.v_go / vgo;
@@ -238,7 +282,18 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
     Eigen::Vector3d lambda_dot = Eigen::Vector3d::Zero();
     if (std::abs(q_prime) > 1e-9) lambda_dot = (r_go - lambda * ti.s) / q_prime;
     const double ld = lambda_dot.norm();
-    if (ld > p.turn_rate_limit_radps) lambda_dot *= p.turn_rate_limit_radps / ld;
+    if (tracked) cv.unlimited_turn_rate_radps = ld;
+    if (tracked && ld > cv.max_unlimited_turn_rate_radps) {
+      cv.max_unlimited_turn_rate_radps = ld;
+      cv.max_unlimited_turn_rate_time_s = t_s;
+    }
+    if (ld > p.turn_rate_limit_radps) {
+      lambda_dot *= p.turn_rate_limit_radps / ld;
+      if (tracked) {
+        ++cv.saturated_cycles;
+        cv.saturated_s += dt_cycle_s;
+      }
+    }
     st.lambda = lambda;
     st.lambda_dot = lambda_dot;
     st.t_lambda = t_s + t_lam_rel;

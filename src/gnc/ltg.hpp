@@ -10,10 +10,17 @@ namespace rocket6::gnc {
 
 /// One stage that the linear tangent guidance steers. Times are on the guidance clock, which
 /// starts when guidance is engaged (the first steered stage's ignition).
+/// A stage burns from the previous stage's burn-out epoch (0 for the first) for burn_time_s,
+/// then coasts until its own epoch, where the next stage ignites: zero thrust while time passes
+/// (stage 2 of the SLV burns 50.51 s of a 51.5 s interval).
 struct LtgStageParams {
   double exhaust_velocity_mps = 0.0;   ///< Isp g0
   double characteristic_time_s = 0.0;  ///< tau = mass at ignition / mass flow
   double burnout_epoch_s = 0.0;        ///< guidance-clock time by which the stage is spent
+  /// The burn's length from ignition; 0 (or not less than the interval to burnout_epoch_s):
+  /// burns until its epoch, no coast. The last guided stage's is not used: it is asked for the
+  /// rest of the velocity to be gained, however long that takes.
+  double burn_time_s = 0.0;
 };
 
 /// Insertion target: radius from Earth's centre, inertial speed and inertial flight path
@@ -52,6 +59,36 @@ struct LtgParams {
   /// integration steps are to go, with the steering recomputed to the end (no freeze: the
   /// steering is not frozen, whatever freeze_tgo_s says), and no command after it.
   bool ltg_cutoff_ten_steps = false;
+  /// The original's stage model (docs/deviations.md 38): a stage burns until its burn-out
+  /// epoch, so a coast before the next ignition counts as burn; burn_time_s is not used.
+  bool ltg_coast_as_burn = false;
+
+  /// Convergence: the time to go predicted at a cycle agrees with the previous cycle's less
+  /// the time between them to within convergence_tgo_tol_s, for convergence_cycles cycles in
+  /// a row (docs/outputs.md, "guidance", says why these figures).
+  double convergence_tgo_tol_s = 0.02;
+  int convergence_cycles = 5;
+  /// A run whose turn rate sat on turn_rate_limit_radps for longer than this is warned of.
+  double saturation_warning_s = 1.0;
+};
+
+/// How LTG's solution behaved, cycle by cycle, over the steered part of the flight (after the
+/// settling cycles, until the steering froze). Times on the guidance clock.
+struct LtgConvergence {
+  /// |tgo_k - (tgo_{k-1} - (t_k - t_{k-1}))| of the last cycle, s.
+  double tgo_change_s = 0.0;
+  int agreeing_cycles = 0;          ///< consecutive cycles with tgo_change_s within the tolerance
+  bool converged = false;           ///< agreeing_cycles >= LtgParams::convergence_cycles
+  double first_converged_s = -1.0;  ///< guidance-clock time of the first convergence; -1: never
+  double last_converged_s = -1.0;   ///< of the latest cycle that was converged; -1: never
+  /// Converged at the cycle where the steering froze (freeze_tgo_s); unset while not frozen.
+  std::optional<bool> converged_when_frozen;
+  int saturated_cycles = 0;  ///< cycles with the unlimited |lambda_dot| over turn_rate_limit
+  double saturated_s = 0.0;  ///< and the time between those cycles and their predecessors
+  double unlimited_turn_rate_radps = 0.0;  ///< |lambda_dot| before the limit, last cycle
+  double max_unlimited_turn_rate_radps = 0.0;   ///< the largest |lambda_dot| before the limit
+  double max_unlimited_turn_rate_time_s = 0.0;  ///< its guidance-clock time
+  double last_cycle_s = 0.0;                    ///< guidance-clock time of the previous cycle
 };
 
 /// Guidance memory between cycles.
@@ -69,6 +106,7 @@ struct LtgState {
   Eigen::Vector3d u_z = Eigen::Vector3d::Zero();  ///< down-range direction (corrector)
   double tgo = 0.0;                               ///< time to go to cut-off, s
   bool frozen = false;
+  LtgConvergence convergence;
 };
 
 /// The thrust integrals of the remaining burn (from now, s = 0, to cut-off, s = tgo) of the
@@ -84,9 +122,17 @@ struct ThrustIntegrals {
 /// Time to go and thrust integrals for velocity to be gained vgo_mps from guidance-clock time
 /// t_s, the current stage's tau measured from the thrust acceleration accel_mps2 when that is
 /// meaningful. Stages are used in turn until their velocity capability covers vgo; the last
-/// stage is asked for the rest even beyond its fuel (tgo then exceeds its burn).
+/// stage is asked for the rest even beyond its fuel (tgo then exceeds its burn). A stage's
+/// coast (burn_time_s shorter than its interval) adds to tgo with no thrust; t_s inside a coast
+/// starts with the rest of it.
 ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double accel_mps2,
                                        double vgo_mps);
+
+/// One cycle of the convergence test: the time to go tgo_s predicted at guidance-clock time
+/// t_s against tgo_prev_s, the previous cycle's (at cv.last_cycle_s), less the time between
+/// them. A cycle not tracked (settling, or the steering frozen) only moves the clock.
+void TrackConvergence(const LtgParams& p, double t_s, double tgo_prev_s, double tgo_s,
+                      bool tracked, LtgConvergence& cv);
 
 struct LtgOutput {
   bool steering = false;  ///< the steering law below is valid (false while settling)

@@ -652,7 +652,7 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::RunParams& run
   double previous_epoch = 0.0;
   for (MapReader& st : r.MapList("stages")) {
     gnc::LtgStageParams p;
-    st.Known({"exhaust_velocity_mps", "characteristic_time_s", "burnout_epoch_s"});
+    st.Known({"exhaust_velocity_mps", "characteristic_time_s", "burnout_epoch_s", "burn_time_s"});
     p.exhaust_velocity_mps =
         st.RequiredNumber("exhaust_velocity_mps", Range{0.0, 1e5, true, false, "m/s"});
     p.characteristic_time_s =
@@ -662,6 +662,8 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::RunParams& run
       st.Fail("burnout_epoch_s", fmt::format("{} s is not after the previous stage's {} s",
                                              p.burnout_epoch_s, previous_epoch));
     }
+    // Absent: the mission step gives the SLV's (fuel / flow), or the stage burns to its epoch.
+    p.burn_time_s = st.Number("burn_time_s", 0.0, Range{0.0, 1e5, false, false, "s"});
     previous_epoch = p.burnout_epoch_s;
     st.Finish();
     l.stages.push_back(p);

@@ -29,7 +29,7 @@ struct CompatibilitySwitch {
   const char* (*inapplicable)(const Scenario& s) = nullptr;
 };
 
-inline constexpr std::size_t kCompatibilitySwitchCount = 12;
+inline constexpr std::size_t kCompatibilitySwitchCount = 13;
 
 /// Every switch, in the order the scenario schema lists them.
 extern const std::array<CompatibilitySwitch, kCompatibilitySwitchCount> kCompatibilitySwitches;

@@ -164,6 +164,31 @@ void ResolvePayloadAndThrust(const MissionRequest& req, Scenario& s) {
   }
 }
 
+// The guided stages' burn times not given (guidance.stages[].burn_time_s), from the SLV's
+// stages as they fly (after the payload and thrust scales): fuel / flow, so that LTG's stage
+// model coasts where the vehicle does (stage 2 burns 50.51 s of its 51.5 s interval). Not
+// under ltg_coast_as_burn, the original's model, which has no burn times (deviation 38). The
+// guided stages are the stack's last ones; the last one's burn time is written for the reader,
+// LTG does not use it (it asks the last stage for what is left).
+void ResolveGuidedBurnTimes(const MissionRequest& req, Scenario& s,
+                            std::vector<MissionChange>& changes) {
+  const auto* slv = std::get_if<dynamics::SlvModel>(&s.plant.vehicle);
+  if (slv == nullptr || !s.guidance.configured || s.guidance.ltg.ltg_coast_as_burn) return;
+  const auto& stages = slv->params.stages;
+  auto& guided = s.guidance.ltg.stages;
+  if (guided.size() > stages.size()) {
+    throw core::InputError(
+        req.guided_stages_at,
+        fmt::format("{} guided stages, but the vehicle has {}", guided.size(), stages.size()));
+  }
+  for (std::size_t j = 0; j < guided.size(); ++j) {
+    if (guided[j].burn_time_s > 0.0) continue;  // given: flown as written
+    const auto& v = stages[stages.size() - guided.size() + j];
+    guided[j].burn_time_s = v.fuel_mass_kg / v.fuel_flow_kgps;
+    changes.push_back({fmt::format("guidance.stages[{}].burn_time_s", j), guided[j].burn_time_s});
+  }
+}
+
 // The limits not given take the vehicle's: the SLV is checked against every limit (its alpha
 // and load limits the deck's alplimx and alimitx, the others docs/scenarios.md's defaults); a
 // model without stages (the NESC rigid bodies, a tumbling brick among them) only against the
@@ -245,6 +270,7 @@ Mission ResolveMission(const MissionRequest& req, Scenario read) {
   }
   ResolvePayloadAndThrust(req, s);
   ApplyCompatibility(req.compatibility, s);
+  ResolveGuidedBurnTimes(req, s, changes);
   ResolveEnvelope(req, s, changes);
   ResolveInitialMode(req, heading, s, changes);
   for (std::size_t i = 0; i < s.sequence.size(); ++i) {

@@ -180,6 +180,7 @@ std::map<std::string, bool> Flags(const sim::Scenario& s) {
       {"ltg_series_integrals", s.guidance.ltg.ltg_series_integrals},
       {"ltg_cutoff_ten_steps", s.guidance.ltg.ltg_cutoff_ten_steps},
       {"ltg_oblique_range_to_go", s.guidance.ltg.ltg_oblique_range_to_go},
+      {"ltg_coast_as_burn", s.guidance.ltg.ltg_coast_as_burn},
   };
 }
 
