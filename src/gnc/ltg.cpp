@@ -179,8 +179,8 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
   return out;
 }
 
-void TrackConvergence(const LtgParams& p, double t_s, double tgo_prev_s, double tgo_s,
-                      bool tracked, LtgConvergence& cv) {
+void TrackConvergence(const LtgParams& p, double t_s, double tgo_prev_s, double tgo_s, bool tracked,
+                      LtgConvergence& cv) {
   const double dt_cycle_s = t_s - cv.last_cycle_s;
   cv.last_cycle_s = t_s;
   if (!tracked) return;

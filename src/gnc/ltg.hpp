@@ -39,11 +39,13 @@ struct LtgParams {
   /// (the 3-D form of Zipfel 2014 Eq. 2). Without it LTG flies the plane it rises in.
   std::optional<OrbitPlaneTarget> plane;
   std::vector<LtgStageParams> stages;
-  double gm_m3ps2 = 3.986004418e14;     ///< for the Keplerian predictor
-  double ignition_delay_s = 0.1;        ///< before it, a new stage's tau is not measured
-  double min_accel_mps2 = 3.0;          ///< below it, tau is not measured from the thrust
-  double turn_rate_limit_radps = 0.01;  ///< |lambda_dot| limit
-  int settle_cycles = 9;                ///< cycles before the first steering command
+  double gm_m3ps2 = 3.986004418e14;  ///< for the Keplerian predictor
+  double ignition_delay_s = 0.1;     ///< before it, a new stage's tau is not measured
+  double min_accel_mps2 = 3.0;       ///< below it, tau is not measured from the thrust
+  /// |lambda_dot| limit: 0.03 rad/s, 2.6 times the largest demand measured on feasible targets
+  /// (docs/scenarios.md, deviation 39); the original's lamd_limit is 0.01.
+  double turn_rate_limit_radps = 0.03;
+  int settle_cycles = 9;  ///< cycles before the first steering command
   /// With less time to go the steering parameters (lambda, lambda_dot, t_lambda) are frozen:
   /// the law is singular as tgo -> 0. Time to go and the velocity to be gained still update.
   double freeze_tgo_s = 2.0;
@@ -66,8 +68,8 @@ struct LtgParams {
   /// Convergence: the time to go predicted at a cycle agrees with the previous cycle's less
   /// the time between them to within convergence_tgo_tol_s, for convergence_cycles cycles in
   /// a row (docs/outputs.md, "guidance", says why these figures).
-  double convergence_tgo_tol_s = 0.02;
-  int convergence_cycles = 5;
+  double convergence_tgo_tol_s = 0.01;
+  int convergence_cycles = 10;
   /// A run whose turn rate sat on turn_rate_limit_radps for longer than this is warned of.
   double saturation_warning_s = 1.0;
 };
@@ -85,7 +87,7 @@ struct LtgConvergence {
   std::optional<bool> converged_when_frozen;
   int saturated_cycles = 0;  ///< cycles with the unlimited |lambda_dot| over turn_rate_limit
   double saturated_s = 0.0;  ///< and the time between those cycles and their predecessors
-  double unlimited_turn_rate_radps = 0.0;  ///< |lambda_dot| before the limit, last cycle
+  double unlimited_turn_rate_radps = 0.0;       ///< |lambda_dot| before the limit, last cycle
   double max_unlimited_turn_rate_radps = 0.0;   ///< the largest |lambda_dot| before the limit
   double max_unlimited_turn_rate_time_s = 0.0;  ///< its guidance-clock time
   double last_cycle_s = 0.0;                    ///< guidance-clock time of the previous cycle
@@ -131,8 +133,8 @@ ThrustIntegrals ComputeThrustIntegrals(const LtgParams& p, double t_s, double ac
 /// One cycle of the convergence test: the time to go tgo_s predicted at guidance-clock time
 /// t_s against tgo_prev_s, the previous cycle's (at cv.last_cycle_s), less the time between
 /// them. A cycle not tracked (settling, or the steering frozen) only moves the clock.
-void TrackConvergence(const LtgParams& p, double t_s, double tgo_prev_s, double tgo_s,
-                      bool tracked, LtgConvergence& cv);
+void TrackConvergence(const LtgParams& p, double t_s, double tgo_prev_s, double tgo_s, bool tracked,
+                      LtgConvergence& cv);
 
 struct LtgOutput {
   bool steering = false;  ///< the steering law below is valid (false while settling)

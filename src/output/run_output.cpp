@@ -222,6 +222,36 @@ nlohmann::json OptionalJson(const std::optional<double>& v, double scale) {
   return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
 }
 
+// LTG's convergence and turn-rate saturation (docs/outputs.md, "guidance"); run times, the
+// guidance clock's times moved by its start. null where guidance never ran a cycle.
+nlohmann::json GuidanceJson(const sim::Scenario& scenario,
+                            const std::optional<sim::GuidanceReport>& report) {
+  if (!report) return nullptr;
+  const gnc::LtgConvergence& c = report->ltg;
+  const auto& p = scenario.guidance.ltg;
+  const auto run_time = [&](double t_guidance_s) {
+    return t_guidance_s < 0.0 ? nlohmann::json(nullptr)
+                              : nlohmann::json(report->start_time_s + t_guidance_s);
+  };
+  nlohmann::json j;
+  j["converged_at_cutoff"] = report->converged_at_cutoff
+                                 ? nlohmann::json(*report->converged_at_cutoff)
+                                 : nlohmann::json(nullptr);
+  j["converged_time_s"] = run_time(c.first_converged_s);
+  j["last_converged_time_s"] = run_time(c.last_converged_s);
+  j["final_tgo_change_s"] = c.tgo_change_s;
+  j["convergence_tolerance_s"] = p.convergence_tgo_tol_s;
+  j["convergence_cycles"] = p.convergence_cycles;
+  j["saturated_s"] = c.saturated_s;
+  j["saturated_cycles"] = c.saturated_cycles;
+  j["turn_rate_limit_radps"] = p.turn_rate_limit_radps;
+  j["max_turn_rate_radps"] = c.max_unlimited_turn_rate_radps;
+  j["max_turn_rate_time_s"] = c.max_unlimited_turn_rate_radps > 0.0
+                                  ? run_time(c.max_unlimited_turn_rate_time_s)
+                                  : nlohmann::json(nullptr);
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json EnvelopeJson(const sim::EnvelopeLimits& l, const sim::EnvelopeReport& e) {
@@ -375,6 +405,7 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
     rcs["stages"].push_back(st);
   }
   j["rcs"] = rcs;
+  if (scenario.guidance.configured) j["guidance"] = GuidanceJson(scenario, sim.guidance_report());
   const sim::Observation o = sim.Observe();
   nlohmann::json fin;
   for (const auto& c : kTrajectoryColumns) {

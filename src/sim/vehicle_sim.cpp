@@ -301,6 +301,8 @@ void VehicleSim::RunGuidance() {
       gnc::LtgStep(scenario_.guidance.ltg, (time_ - guidance_start_).Seconds(), nav_.r_BI_I,
                    nav_.v_BI_I, dv, nav_.f_sp_B.norm(), ltg_state_);
   if (out.steering) steering_ = out;
+  if (!guidance_report_) guidance_report_.emplace().start_time_s = guidance_start_.Seconds();
+  guidance_report_->ltg = ltg_state_.convergence;
   // Cut-off before the next cycle: schedule it at its exact instant; the step that contains
   // it is split there.
   const bool burning = mode_.engine_on && !mode_.burned_out;
@@ -309,11 +311,40 @@ void VehicleSim::RunGuidance() {
     // go (docs/deviations.md 22).
     if (burning && out.tgo_s < 10.0 * scenario_.run.step.Seconds()) {
       cutoff_time_s_ = time_.Seconds();
+      ReportGuidanceAtCutoff();
     }
     return;
   }
   if (burning && out.steering && out.tgo_s < scenario_.guidance.period.Seconds()) {
     cutoff_time_s_ = time_.Seconds() + std::max(out.tgo_s, 0.0);
+    ReportGuidanceAtCutoff();
+  }
+}
+
+// Once, when guidance decides the cut-off: a solution that had not converged, or that spent
+// long on its turn-rate limit, steered to a cut-off it may not have planned; the insertion's
+// errors show how far, the warning says why.
+void VehicleSim::ReportGuidanceAtCutoff() {
+  GuidanceReport& g = *guidance_report_;
+  if (g.converged_at_cutoff) return;
+  const gnc::LtgConvergence& c = g.ltg;
+  const auto& p = scenario_.guidance.ltg;
+  g.converged_at_cutoff = c.converged_when_frozen.value_or(c.converged);
+  if (!*g.converged_at_cutoff) {
+    warnings_.push_back(fmt::format(
+        "guidance had not converged at cut-off (t = {:.4f} s): its last time-to-go change was "
+        "{:.4f} s against a tolerance of {:g} s for {} cycles; last converged {}",
+        time_.Seconds(), c.tgo_change_s, p.convergence_tgo_tol_s, p.convergence_cycles,
+        c.last_converged_s < 0.0
+            ? std::string("never")
+            : fmt::format("at t = {:.2f} s", g.start_time_s + c.last_converged_s)));
+  }
+  if (c.saturated_s > p.saturation_warning_s) {
+    warnings_.push_back(fmt::format(
+        "guidance's turn rate sat on its limit guidance.turn_rate_limit_radps = {:g} rad/s for "
+        "{:.2f} s (more than {:g} s); the unlimited rate reached {:.4f} rad/s",
+        p.turn_rate_limit_radps, c.saturated_s, p.saturation_warning_s,
+        c.max_unlimited_turn_rate_radps));
   }
 }
 

@@ -100,6 +100,16 @@ struct ControlOutputs {
   vehicle::AirframeDerivatives derivatives;
 };
 
+/// How LTG's solution behaved over the run (summary.json "guidance"): its convergence and
+/// turn-rate saturation cycle by cycle (gnc::LtgConvergence), and at the cut-off.
+struct GuidanceReport {
+  double start_time_s = 0.0;  ///< run time of the guidance clock's zero
+  gnc::LtgConvergence ltg;
+  /// Converged at the cut-off (at the cycle where the steering froze, if it froze first);
+  /// unset while guidance has not decided a cut-off.
+  std::optional<bool> converged_at_cutoff;
+};
+
 /// One vehicle flying one scenario. Step() is the only place where the models are wired.
 class VehicleSim {
  public:
@@ -138,6 +148,8 @@ class VehicleSim {
   /// What the run did that a user should know of (a stage dropped while burning), one line
   /// each; the command line prints them on stderr.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// LTG's convergence and saturation, once guidance has run a cycle.
+  const std::optional<GuidanceReport>& guidance_report() const { return guidance_report_; }
   /// The insertion, once guidance has cut the engine off.
   const std::optional<Insertion>& insertion() const { return insertion_; }
   /// RCS thruster switchings per axis (roll, pitch, yaw) since the start.
@@ -166,6 +178,7 @@ class VehicleSim {
   void RunTasks();
   void RunNavigation(const dynamics::PlantEval& e);
   void RunGuidance();
+  void ReportGuidanceAtCutoff();
   void RunTurbulence(dynamics::PlantEval& e);
   void RunAutopilot(const dynamics::PlantEval& e);
   void RunRcs(const dynamics::PlantEval& e);
@@ -222,7 +235,8 @@ class VehicleSim {
   gnc::LtgState ltg_state_;
   Eigen::Vector3d dv_at_last_guidance_ = Eigen::Vector3d::Zero();
   std::optional<gnc::LtgOutput> steering_;  ///< guidance's steering law, held
-  std::optional<double> cutoff_time_s_;     ///< scheduled cut-off inside a coming step
+  std::optional<GuidanceReport> guidance_report_;
+  std::optional<double> cutoff_time_s_;  ///< scheduled cut-off inside a coming step
   std::optional<Insertion> insertion_;
   std::optional<Insertion> last_burnout_;
   double burnout_time_s_ = 0.0;  // of the stage that burned out last

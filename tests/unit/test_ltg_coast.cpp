@@ -8,6 +8,7 @@
 
 #include "gnc/ltg.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "sim/vehicle_sim.hpp"
 
 namespace rocket6::gnc {
 namespace {
@@ -249,6 +250,33 @@ TEST(LtgCoast, MissionGivesTheGuidedStagesTheSlvsBurns) {
   EXPECT_TRUE(original.scenario.guidance.ltg.ltg_coast_as_burn);
   EXPECT_EQ(original.scenario.guidance.ltg.stages[0].burn_time_s, 0.0);
   EXPECT_EQ(original.effective["guidance"]["stages"][0]["burn_time_s"].as<double>(), 0.0);
+}
+
+// The ideal run's report: converged at cut-off, never on the turn-rate limit, no warning; with
+// a limit below its demand (0.0036 rad/s) it saturates and says so.
+TEST(LtgCoast, RunReportsConvergenceAndSaturation) {
+  const char* file = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml";
+  const auto fly = [&](const std::vector<std::string>& sets) {
+    const scenario::LoadedScenario l = scenario::LoadScenario(file, sets);
+    sim::VehicleSim sim(l.scenario, nullptr);
+    sim.RunToEnd();
+    EXPECT_TRUE(sim.insertion().has_value());
+    EXPECT_TRUE(sim.guidance_report().has_value());
+    return std::make_pair(*sim.guidance_report(), sim.warnings());
+  };
+  const std::vector<std::string> fast = {"simulation.step_s=0.005", "simulation.integrator=heun"};
+  const auto [own, own_warnings] = fly(fast);
+  EXPECT_EQ(own.converged_at_cutoff, std::optional<bool>(true));
+  EXPECT_EQ(own.ltg.saturated_cycles, 0);
+  EXPECT_GT(own.ltg.first_converged_s, 0.0);
+  EXPECT_LT(own.ltg.max_unlimited_turn_rate_radps, 0.01);
+  EXPECT_TRUE(own_warnings.empty());
+  std::vector<std::string> tight = fast;
+  tight.push_back("guidance.turn_rate_limit_radps=0.002");
+  const auto [sat, sat_warnings] = fly(tight);
+  EXPECT_GT(sat.ltg.saturated_s, 1.0);
+  ASSERT_FALSE(sat_warnings.empty());
+  EXPECT_NE(sat_warnings.back().find("sat on its limit"), std::string::npos) << sat_warnings.back();
 }
 
 }  // namespace
