@@ -118,7 +118,7 @@ guidance:                   # linear tangent guidance of stages 2 and 3 (mguide 
     - {exhaust_velocity_mps: 2785.0, characteristic_time_s: 112.2, burnout_epoch_s: 126.0}
   ignition_delay_s: 0.1     # delay_ignition
   min_accel_mps2: 3.0       # amin
-  turn_rate_limit_radps: 0.01   # lamd_limit
+  turn_rate_limit_radps: 0.03   # the deck's lamd_limit 0.01 saturates on feasible targets (deviation 39)
   # The attitude control holds the thrust direction within a cone about the air-relative
   # velocity while the air matters (docs/deviations.md 34); guidance's solution is its own.
   aero_steering_limit:

@@ -248,7 +248,9 @@ LtgOutput LtgStep(const LtgParams& p, double t_s, const Eigen::Vector3d& r_I,
 
   // Convergence, once the solution steers (after the settling cycles) and until it freezes.
   LtgConvergence& cv = st.convergence;
-  const bool tracked = !st.frozen && st.cycles > p.settle_cycles;
+  // The last freeze_tgo_s are left out also where the steering is not frozen there (the
+  // original's cut-off): the law is singular as tgo -> 0, and its rate with it.
+  const bool tracked = !st.frozen && st.cycles > p.settle_cycles && ti.tgo >= p.freeze_tgo_s;
   const double dt_cycle_s = t_s - cv.last_cycle_s;
   TrackConvergence(p, t_s, tgo_prev, ti.tgo, tracked, cv);
 

@@ -75,7 +75,7 @@ struct LtgParams {
 };
 
 /// How LTG's solution behaved, cycle by cycle, over the steered part of the flight (after the
-/// settling cycles, until the steering froze). Times on the guidance clock.
+/// settling cycles, while freeze_tgo_s or more are to go). Times on the guidance clock.
 struct LtgConvergence {
   /// |tgo_k - (tgo_{k-1} - (t_k - t_{k-1}))| of the last cycle, s.
   double tgo_change_s = 0.0;
