@@ -987,8 +987,16 @@ class Translator {
     w.Line(2, fmt::format("ignition_delay_s: {}", s.Yaml("delay_ignition", 0.1)),
            s.Line("delay_ignition"), "delay_ignition");
     w.Line(2, fmt::format("min_accel_mps2: {}", s.Yaml("amin", 3)), s.Line("amin"), "amin");
-    w.Line(2, fmt::format("turn_rate_limit_radps: {}", s.Yaml("lamd_limit", 0.01)),
-           s.Line("lamd_limit"), "lamd_limit");
+    std::string turn_rate_limit = s.Yaml("lamd_limit", 0.01);
+    if (opt_.rocket6_physics && s.Get("lamd_limit", 0.01) == 0.01) {
+      // docs/deviations.md 39: the native scenarios' limit.
+      w.Comment(2,
+                "the deck's lamd_limit 0.01 rad/s is REPLACED by 0.03, as in scenarios/"
+                "slv_insertion*.yaml: 0.01 saturates on feasible targets (docs/deviations.md 39)");
+      turn_rate_limit = "0.03";
+    }
+    w.Line(2, fmt::format("turn_rate_limit_radps: {}", turn_rate_limit), s.Line("lamd_limit"),
+           "lamd_limit");
     if (opt_.rocket6_physics) {
       // docs/deviations.md 34: not in the original; the native scenarios' values.
       w.Comment(2,

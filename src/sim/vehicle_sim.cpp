@@ -303,6 +303,18 @@ void VehicleSim::RunGuidance() {
   if (out.steering) steering_ = out;
   if (!guidance_report_) guidance_report_.emplace().start_time_s = guidance_start_.Seconds();
   guidance_report_->ltg = ltg_state_.convergence;
+  // Saturation is said when it has lasted long enough, cut-off or not (an unreachable target
+  // may burn out without one).
+  const auto& ltg_p = scenario_.guidance.ltg;
+  if (!guidance_report_->saturation_warned &&
+      ltg_state_.convergence.saturated_s > ltg_p.saturation_warning_s) {
+    guidance_report_->saturation_warned = true;
+    warnings_.push_back(fmt::format(
+        "guidance's turn rate has sat on its limit guidance.turn_rate_limit_radps = {:g} rad/s "
+        "for more than {:g} s at t = {:.2f} s: the solution asks for more turn than is flown "
+        "(summary.json guidance.saturated_s says how long in all)",
+        ltg_p.turn_rate_limit_radps, ltg_p.saturation_warning_s, time_.Seconds()));
+  }
   // Cut-off before the next cycle: schedule it at its exact instant; the step that contains
   // it is split there.
   const bool burning = mode_.engine_on && !mode_.burned_out;
@@ -321,9 +333,8 @@ void VehicleSim::RunGuidance() {
   }
 }
 
-// Once, when guidance decides the cut-off: a solution that had not converged, or that spent
-// long on its turn-rate limit, steered to a cut-off it may not have planned; the insertion's
-// errors show how far, the warning says why.
+// Once, when guidance decides the cut-off: a solution that had not converged steered to a
+// cut-off it may not have planned; the insertion's errors show how far, the warning says why.
 void VehicleSim::ReportGuidanceAtCutoff() {
   GuidanceReport& g = *guidance_report_;
   if (g.converged_at_cutoff) return;
@@ -338,13 +349,6 @@ void VehicleSim::ReportGuidanceAtCutoff() {
         c.last_converged_s < 0.0
             ? std::string("never")
             : fmt::format("at t = {:.2f} s", g.start_time_s + c.last_converged_s)));
-  }
-  if (c.saturated_s > p.saturation_warning_s) {
-    warnings_.push_back(fmt::format(
-        "guidance's turn rate sat on its limit guidance.turn_rate_limit_radps = {:g} rad/s for "
-        "{:.2f} s (more than {:g} s); the unlimited rate reached {:.4f} rad/s",
-        p.turn_rate_limit_radps, c.saturated_s, p.saturation_warning_s,
-        c.max_unlimited_turn_rate_radps));
   }
 }
 

@@ -108,6 +108,7 @@ struct GuidanceReport {
   /// Converged at the cut-off (at the cycle where the steering froze, if it froze first);
   /// unset while guidance has not decided a cut-off.
   std::optional<bool> converged_at_cutoff;
+  bool saturation_warned = false;  ///< the saturation warning given (once, when it is due)
 };
 
 /// One vehicle flying one scenario. Step() is the only place where the models are wired.

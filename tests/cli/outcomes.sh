@@ -69,15 +69,17 @@ unreachable fpa_30 guidance.target.flight_path_angle_deg=30 flight_path_angle_de
 # At 8000 m/s the vehicle stays inside the envelope all the same.
 check "speed 8000: envelope not exceeded" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
 # A radius 230 km too high: LTG cuts off when stage 3's fuel is nearly gone, 161 km short;
-# outside the guidance tolerance that is no insertion either.
+# outside the guidance tolerance that is no insertion either. At the original's turn-rate limit
+# (0.01 rad/s): at the default 0.03 LTG turns after the target and burns the fuel out instead
+# (no cut-off, the case above).
 "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/radius" --quiet --set guidance.target.radius_m=6700000 \
-  2> "$work/radius.err"
+  --set guidance.turn_rate_limit_radps=0.01 2> "$work/radius.err"
 check "radius 6700 km: exit 4" test $? -eq 4
 check "... status" test "$(json "$work/radius/summary.json" 'j["status"]')" = target_not_reached
 check "... the cut-off's errors kept" test "$(json "$work/radius/summary.json" 'int(j["insertion"]["radius_error_m"] > 1e5)')" = 1
 check "... one console line" grep -q '^rocket6: target_not_reached: cut-off at t = .* outside the guidance tolerance' "$work/radius.err"
 "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/tol" --quiet --set guidance.target.radius_m=6700000 \
-  --set guidance.tolerance.radius_m=2e5 2> /dev/null
+  --set guidance.turn_rate_limit_radps=0.01 --set guidance.tolerance.radius_m=2e5 2> /dev/null
 check "... within a wider tolerance: exit 0" test $? -eq 0
 check "speed 8000: > 1000 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 1000)')" = 1
 
