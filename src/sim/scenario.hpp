@@ -117,7 +117,7 @@ struct GuidanceParams {
   /// fast setting: sigma 2.10 m, 0.32 m/s, 0.0011 deg, 0.0007 deg in a target plane; largest
   /// 5.5 m, 0.92 m/s, 0.0047 deg, 0.0025 deg), far below the misses of a guidance that ran out
   /// of turning or fuel (hundreds of metres); the two angles are 2.3 m/s of velocity direction
-  /// at 6.6 km/s, as the speed's 2 m/s (docs/scenarios.md, docs/deviations.md 45).
+  /// at 6.6 km/s, as the speed's 2 m/s (docs/scenarios.md, docs/deviations.md 42).
   struct Tolerance {
     double radius_m = 25.0;
     double speed_mps = 2.0;

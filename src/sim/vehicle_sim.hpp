@@ -100,6 +100,17 @@ struct ControlOutputs {
   vehicle::AirframeDerivatives derivatives;
 };
 
+/// How LTG's solution behaved over the run (summary.json "guidance"): its convergence and
+/// turn-rate saturation cycle by cycle (gnc::LtgConvergence), and at the cut-off.
+struct GuidanceReport {
+  double start_time_s = 0.0;  ///< run time of the guidance clock's zero
+  gnc::LtgConvergence ltg;
+  /// Converged at the cut-off (at the cycle where the steering froze, if it froze first);
+  /// unset while guidance has not decided a cut-off.
+  std::optional<bool> converged_at_cutoff;
+  bool saturation_warned = false;  ///< the saturation warning given (once, when it is due)
+};
+
 /// One vehicle flying one scenario. Step() is the only place where the models are wired.
 class VehicleSim {
  public:
@@ -138,6 +149,8 @@ class VehicleSim {
   /// What the run did that a user should know of (a stage dropped while burning), one line
   /// each; the command line prints them on stderr.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// LTG's convergence and saturation, once guidance has run a cycle.
+  const std::optional<GuidanceReport>& guidance_report() const { return guidance_report_; }
   /// The insertion, once guidance has cut the engine off.
   const std::optional<Insertion>& insertion() const { return insertion_; }
   /// RCS thruster switchings per axis (roll, pitch, yaw) since the start.
@@ -170,6 +183,7 @@ class VehicleSim {
   void RunTasks();
   void RunNavigation(const dynamics::PlantEval& e);
   void RunGuidance();
+  void ReportGuidanceAtCutoff();
   void RunTurbulence(dynamics::PlantEval& e);
   void RunAutopilot(const dynamics::PlantEval& e);
   void RunRcs(const dynamics::PlantEval& e);
@@ -242,7 +256,8 @@ class VehicleSim {
   double kick_theta0_rad_ = 0.0;
   Eigen::Vector3d launch_plane_n_E_ = Eigen::Vector3d::Zero();
   std::optional<double> zero_lift_time_s_;
-  std::optional<double> cutoff_time_s_;     ///< scheduled cut-off inside a coming step
+  std::optional<GuidanceReport> guidance_report_;
+  std::optional<double> cutoff_time_s_;  ///< scheduled cut-off inside a coming step
   std::optional<Insertion> insertion_;
   std::optional<Insertion> last_burnout_;
   double burnout_time_s_ = 0.0;  // of the stage that burned out last
