@@ -48,7 +48,10 @@ struct LtgParams {
   int settle_cycles = 9;  ///< cycles before the first steering command
   /// With less time to go the steering parameters (lambda, lambda_dot, t_lambda) are frozen:
   /// the law is singular as tgo -> 0. Time to go and the velocity to be gained still update.
-  double freeze_tgo_s = 2.0;
+  /// 1 s (issue 29): the frozen steering's end game leaves a speed error that grows with the
+  /// frozen time, 0.016-0.080 m/s at 2 s and 0.010-0.043 m/s at 1 s over issue 29's targets;
+  /// at 0.5 s the law's singularity turns the vehicle beyond the envelope (azimuth 0 deg).
+  double freeze_tgo_s = 1.0;
   /// The original's range to go: its radial and cross-range parts taken along ud and uy and
   /// added as if they were orthogonal, which they are not once the predicted cut-off point
   /// lies off the current trajectory plane (docs/deviations.md 35). rocket6 removes the

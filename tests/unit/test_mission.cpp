@@ -262,9 +262,10 @@ TEST(MissionPlanning, ApsidesTargetIsConvertedToRadiusSpeedAngle) {
   EXPECT_LE(std::abs(f.in.flight_path_angle_error_deg), kGoalAngleDeg);
 }
 
-// The payload trade (rocket6 sweep --vary vehicle.payload_mass_kg=240:250:11 finds the edge
-// at 243 kg, 1 ms step): 240 kg still reaches cut-off on the paper's target, 250 kg does not.
-// Beyond the estimated reach the run carries the pre-flight warning.
+// The payload trade (rocket6 sweep --vary vehicle.payload_mass_kg=280:320:9 at the fast
+// setting finds the edge between 300 and 305 kg with the designed gravity turn; it was 243 kg
+// with the -0.38 g program): 300 kg still reaches cut-off on the paper's target, 310 kg does
+// not. Beyond the reach the run carries the design's warning and the pre-flight estimate's.
 TEST(MissionPlanning, PayloadEdgeOnThePapersTarget) {
   const auto fly = [](double payload_kg) {
     const scenario::LoadedScenario l = scenario::LoadScenario(
@@ -277,11 +278,12 @@ TEST(MissionPlanning, PayloadEdgeOnThePapersTarget) {
   const auto [reached_0, warnings_0] = fly(0.0);
   EXPECT_TRUE(reached_0);
   EXPECT_TRUE(warnings_0.empty());
-  EXPECT_TRUE(fly(240.0).first);
-  const auto [reached_250, warnings_250] = fly(250.0);
-  EXPECT_FALSE(reached_250);
-  ASSERT_EQ(warnings_250.size(), 1u);
-  EXPECT_NE(warnings_250[0].find("likely out of reach"), std::string::npos);
+  EXPECT_TRUE(fly(300.0).first);
+  const auto [reached_310, warnings_310] = fly(310.0);
+  EXPECT_FALSE(reached_310);
+  ASSERT_EQ(warnings_310.size(), 2u);
+  EXPECT_NE(warnings_310[0].find("ascent design: no kick pitch"), std::string::npos);
+  EXPECT_NE(warnings_310[1].find("likely out of reach"), std::string::npos);
 }
 
 // A slower stage 2 (thrust scale 0.9: a 56.1 s burn instead of 50.5 s) staged on burn-out is
@@ -294,8 +296,9 @@ TEST(MissionPlanning, ThrustScaleWithStagingOnBurnout) {
   EXPECT_LE(std::abs(f.in.radius_error_m), kGoalRadiusM);
   EXPECT_LE(std::abs(f.in.speed_error_mps), kGoalSpeedMps);
   EXPECT_LE(std::abs(f.in.flight_path_angle_error_deg), kGoalAngleDeg);
-  // Cut-off later by about the longer burn (182.15 s nominal, staged on burn-out).
-  EXPECT_NEAR(f.in.time_s, 182.15 + 9552.0 / 189.1 * (1.0 / 0.9 - 1.0), 0.5);
+  // Cut-off later by about the longer burn than the nominal's, staged on burn-out.
+  const Flown nominal = Fly({"sequence[2].when={after_burnout_s: 1.0}"});
+  EXPECT_NEAR(f.in.time_s, nominal.in.time_s + 9552.0 / 189.1 * (1.0 / 0.9 - 1.0), 0.5);
   const scenario::LoadedScenario l =
       scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers(slow));
   sim::VehicleSim sim(l.scenario, nullptr);
