@@ -14,9 +14,9 @@ IDEAL = "scenarios/slv_insertion_ideal.yaml"
 MC = "scenarios/slv_insertion_mc.yaml"
 SPEED = "guidance.target.inertial_speed_mps"
 FUEL3 = "vehicle.stages[2].fuel_mass_kg"
-# Stage 3 with 3000 kg of fuel burns out before guidance can cut off; with 3250 it reaches
+# Stage 3 with 2900 kg of fuel burns out before guidance can cut off; with 3250 it reaches
 # every target speed.
-VARY = ["--vary", f"{SPEED}=6550:6650:3", "--vary", f"{FUEL3}=3000,3250,3291"]
+VARY = ["--vary", f"{SPEED}=6550:6650:3", "--vary", f"{FUEL3}=2900,3250,3291"]
 
 
 def rows_of(path):
@@ -37,7 +37,7 @@ def test_sweep_writes_its_table_and_plots(cli_sweep):
     assert [r["point"] for r in rows] == [str(k) for k in range(9)]
     # Row-major, the last key fastest; the range's ends exactly as written.
     assert [(r[SPEED], r[FUEL3]) for r in rows] == [
-        (v, f) for v in ["6550", "6600", "6650"] for f in ["3000", "3250", "3291"]]
+        (v, f) for v in ["6550", "6600", "6650"] for f in ["2900", "3250", "3291"]]
     assert [r["status"] for r in rows] == ["target_not_reached", "completed", "completed"] * 3
     assert "no boost engine cut-off" in rows[0]["reason"] and rows[0]["beco_time_s"] == ""
     assert float(rows[0]["shortfall_speed_mps"]) > 0
@@ -81,7 +81,7 @@ def test_a_grid_point_is_the_plain_run(cli_sweep, tmp_path):
 def test_python_sweep_is_the_cli_sweep(cli_sweep, tmp_path):
     out, _ = cli_sweep
     sc = rocket6.load(IDEAL, step=0.005, integrator="heun")
-    s = rocket6.sweep(sc, {SPEED: (6550, 6650, 3), FUEL3: [3000, 3250, 3291]}, threads=2,
+    s = rocket6.sweep(sc, {SPEED: (6550, 6650, 3), FUEL3: [2900, 3250, 3291]}, threads=2,
                       out=tmp_path / "py")
     assert (tmp_path / "py" / "sweep.csv").read_bytes() == (out / "sweep.csv").read_bytes()
     assert [p.rsplit("/", 1)[1] for p in s.plots] == [
@@ -109,7 +109,7 @@ def test_sweep_resumes(cli_sweep, tmp_path):
     cli("sweep", IDEAL, *VARY, "--threads", "2", *FAST, "--out", str(d), "--resume")
     assert (d / "sweep.csv").read_bytes() == whole
     other = cli("sweep", IDEAL, "--vary", f"{SPEED}=6500:6650:3", "--vary",
-                f"{FUEL3}=3000,3250,3291",
+                f"{FUEL3}=2900,3250,3291",
                 *FAST, "--out", str(d), "--resume", check=False)
     assert other.returncode == 2 and "another sweep" in other.stderr
 

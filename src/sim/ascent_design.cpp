@@ -28,7 +28,7 @@ struct Probe {
   double qbar_pa = 0.0;
   EnvelopeReport stage1;  ///< the envelope up to guidance's first command
   std::optional<double> zero_lift_time_s;
-  /// Inserted inside guidance.tolerance and inside the flight envelope.
+  /// Cut off inside the default guidance.tolerance.
   bool inserted = false;
   /// How far the flight went beyond the design's structural and rate limits (the larger
   /// ratio of peak to limit, less one; 0 inside them).
@@ -84,14 +84,21 @@ Probe Fly(const Scenario& base, double kick_pitch_rad) {
     p.stage1 = sim.envelope().Report();
   }
   p.zero_lift_time_s = sim.zero_lift_time_s();
-  const auto& tol = s.guidance.tolerance;
+  // The default tolerances, not the scenario's: a tolerance tightened to be told of a miss
+  // does not change the ascent either.
+  const GuidanceParams::Tolerance tol{};
+  // The design's own limits, not the envelope's (which a user may tighten to be told, not to
+  // fly another ascent): the structural and rate limits, the 20 deg goal while q-bar >= 1 kPa
+  // and no incidence beyond the aero tables while q-bar >= 100 Pa.
   const EnvelopeReport env = sim.envelope().Report();
   p.excess = std::max({env.qbar_alpha_kpadeg.value / kDesignQbarAlphaMaxKpaDeg - 1.0,
-                       env.body_rate_degps.value / kDesignBodyRateMaxDegps - 1.0, 0.0});
+                       env.body_rate_degps.value / kDesignBodyRateMaxDegps - 1.0,
+                       env.alpha_total_high_qbar_deg.value / kDesignAlphaMaxDeg - 1.0,
+                       env.alpha_outside_tables_s, 0.0});
   if (sim.status() == RunStatus::kCompleted && sim.insertion()) {
     p.miss = MissRatio(*sim.insertion(), tol);
     p.fuel_left_kg = sim.insertion()->fuel_remaining_kg;
-    p.inserted = p.miss <= 1.0 && env.exceeded.empty();
+    p.inserted = p.miss <= 1.0;
   } else if (sim.last_burnout()) {
     p.miss = MissRatio(*sim.last_burnout(), tol);
   }
@@ -161,10 +168,11 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
   if (!r.converged) {
     r.note = fmt::format(
         "no kick pitch from {:g} to {:g} deg flies the nominal vehicle to the target inside "
-        "guidance.tolerance, the flight envelope, {:g} kPa deg of q-bar x alpha and {:g} deg/s "
-        "of body rate; the kick flown, {:.2f} deg, comes nearest",
+        "guidance.tolerance, {:g} kPa deg of q-bar x alpha, {:g} deg/s of body rate, {:g} deg "
+        "of alpha while q-bar >= 1 kPa and the aero tables; the kick flown, {:.2f} deg, comes "
+        "nearest",
         kDesignKickPitchMinDeg, kDesignKickPitchMaxDeg, kDesignQbarAlphaMaxKpaDeg,
-        kDesignBodyRateMaxDegps, best_deg);
+        kDesignBodyRateMaxDegps, kDesignAlphaMaxDeg, best_deg);
   }
   return r;
 }

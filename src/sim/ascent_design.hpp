@@ -1,8 +1,8 @@
 // The ascent designed before flight: stage 1's gravity turn (control: gravity_turn) has one free
 // parameter, the pitch its kick turns to, and it is found here for the vehicle, site, heading,
 // payload, thrust scales, target and air at hand. The merit is the payload the ascent could
-// carry: the fuel the nominal flight leaves at an insertion inside guidance.tolerance, the
-// flight envelope and the design's structural and rate limits (the steering bound holds the structural limits, so a flatter ascent trades
+// carry: the fuel the nominal flight leaves at an insertion inside the default guidance.tolerance and the
+// design's structural, rate and incidence limits (the steering bound holds the structural limits, so a flatter ascent trades
 // gravity loss against drag and against the turn the bound holds back). Pre-flight flights of
 // the nominal scenario (ideal navigation, no turbulence, the fast setting) in a golden-section
 // search over the kick pitch. Deterministic: the same scenario
@@ -26,11 +26,14 @@ inline constexpr double kDesignKickPitchMaxDeg = 85.0;
 /// pre-flight flights.
 inline constexpr double kDesignKickPitchToleranceDeg = 0.25;
 
-/// The design's limits beyond the envelope's (docs/ascent.md): what a trajectory review asks of
-/// a launcher's structure and attitude control, q-bar x total alpha (launchers hold 150-250 kPa
-/// deg) and the body rate, over the whole design flight.
+/// The design's limits (docs/ascent.md), its own and not the envelope's (a user tightens the
+/// envelope to be told, not to fly another ascent): what a trajectory review asks of a
+/// launcher's structure and attitude control, q-bar x total alpha (launchers hold 150-250 kPa
+/// deg), the body rate and the total alpha while q-bar >= 1 kPa, over the whole design flight;
+/// and no incidence beyond the aero tables while q-bar >= 100 Pa.
 inline constexpr double kDesignQbarAlphaMaxKpaDeg = 200.0;
 inline constexpr double kDesignBodyRateMaxDegps = 10.0;
+inline constexpr double kDesignAlphaMaxDeg = 20.0;
 
 /// Designs the kick pitch of a scenario whose stage 1 flies control: gravity_turn without
 /// control.gravity_turn.kick_pitch_deg (s: resolved but for it). Returns the report, with

@@ -31,17 +31,17 @@ one_limit() {  # one_limit NAME --set KEY=VALUE
   check "$name exceeded: one console line" grep -q "^rocket6: envelope_exceeded: left the flight envelope: $name " "$work/$name.err"
   check "$name exceeded: worst above the limit" test "$(json "$work/$name/summary.json" 'int(j["envelope"]["exceeded"][0]["worst"] > j["envelope"]["exceeded"][0]["limit_value"])')" = 1
 }
-# The shipped ideal ascent peaks at 17.5 deg while q-bar >= 1 kPa, 9.6 deg/s, and stays
-# inside the aero tables' 30 deg (docs/deviations.md 34); with the cone about the air-relative
-# velocity opened up it reaches 31 deg at 64 s.
+# The shipped ideal ascent (its designed gravity turn, docs/ascent.md) peaks at 15.9 deg while
+# q-bar >= 1 kPa, 132 kPa deg, 0.17 g and 9.0 deg/s, and stays inside the aero tables' 30 deg;
+# a kick to 60 deg lofts it, and guidance's dive after the bound's release goes beyond them
+# (docs/ascent.md's table of kick pitches). The design's
+# limits are its own: tightening the envelope changes what is reported, not the ascent.
 one_limit alpha_total --set envelope.alpha_limit_deg=15
-one_limit qbar_alpha --set envelope.qbar_alpha_limit_kpa_deg=500
-one_limit normal_load_factor --set envelope.load_limit_g=0.3
+one_limit qbar_alpha --set envelope.qbar_alpha_limit_kpa_deg=100
+one_limit normal_load_factor --set envelope.load_limit_g=0.1
 one_limit body_rate --set envelope.body_rate_limit_degps=5
 one_limit aero_table_alpha_range --set envelope.table_range_min_qbar_pa=100 \
-  --set guidance.aero_steering_limit.alpha_max_deg=90 \
-  --set guidance.aero_steering_limit.alpha_max_low_deg=90 \
-  --set guidance.aero_steering_limit.qbar_alpha_max_kpa_deg=1e5
+  --set control.gravity_turn.kick_pitch_deg=60
 # The lateral load factor of the ideal ascent peaks at 0.0085 g, its normal one at 0.45 g.
 "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.005 \
   2> /dev/null
@@ -68,20 +68,17 @@ unreachable speed_8000 guidance.target.inertial_speed_mps=8000 inertial_speed_mp
 unreachable fpa_30 guidance.target.flight_path_angle_deg=30 flight_path_angle_deg
 # At 8000 m/s the vehicle stays inside the envelope all the same.
 check "speed 8000: envelope not exceeded" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
-# A radius 230 km too high: LTG cuts off when stage 3's fuel is nearly gone, 161 km short;
-# outside the guidance tolerance that is no insertion either. At the original's turn-rate limit
-# (0.01 rad/s): at the default 0.03 LTG turns after the target and burns the fuel out instead
-# (no cut-off, the case above).
-"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/radius" --quiet --set guidance.target.radius_m=6700000 \
-  --set guidance.turn_rate_limit_radps=0.01 2> "$work/radius.err"
-check "radius 6700 km: exit 4" test $? -eq 4
+# A cut-off outside the guidance tolerance is no insertion either: the ideal ascent's (0.07 m
+# from the radius) against a tolerance of 1 mm; within the default one it is.
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/radius" --quiet \
+  --set guidance.tolerance.radius_m=0.001 2> "$work/radius.err"
+check "radius 1 mm tolerance: exit 4" test $? -eq 4
 check "... status" test "$(json "$work/radius/summary.json" 'j["status"]')" = target_not_reached
-check "... the cut-off's errors kept" test "$(json "$work/radius/summary.json" 'int(j["insertion"]["radius_error_m"] > 1e5)')" = 1
+check "... the cut-off's errors kept" test "$(json "$work/radius/summary.json" 'int(abs(j["insertion"]["radius_error_m"]) > 0.001)')" = 1
 check "... one console line" grep -q '^rocket6: target_not_reached: cut-off at t = .* outside the guidance tolerance' "$work/radius.err"
-"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/tol" --quiet --set guidance.target.radius_m=6700000 \
-  --set guidance.turn_rate_limit_radps=0.01 --set guidance.tolerance.radius_m=2e5 2> /dev/null
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/tol" --quiet --set guidance.tolerance.radius_m=1 2> /dev/null
 check "... within a wider tolerance: exit 0" test $? -eq 0
-check "speed 8000: > 1000 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 1000)')" = 1
+check "speed 8000: > 900 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 900)')" = 1
 
 # Impossible targets are refused before flight (exit 2, one line naming the key).
 "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/below" --quiet --set guidance.target.radius_m=6000000 2> "$work/below.err"

@@ -210,8 +210,8 @@ refused "run --out a directory whose marker is a FIFO (no hang)" \
 # A run that would write ~100 GB says so before it flies.
 timeout 60 "$bin" run "$sphere" "${fast[@]}" --out "$work/long" \
   --set simulation.end_time_s=10000000 2>"$work/err.txt"
-check "a 10^7 s run: warned of ~108 GB" \
-  grep -q "^rocket6: warning: trajectory.csv may grow to about 108 GB (100000001 rows of" \
+check "a 10^7 s run: warned of ~109 GB" \
+  grep -q "^rocket6: warning: trajectory.csv may grow to about 109 GB (100000001 rows of" \
   "$work/err.txt"
 "$bin" run "$sphere" "${fast[@]}" --out "$work/short" 2>"$work/err.txt"
 check "a short run: no size warning" test ! -s "$work/err.txt"

@@ -101,8 +101,8 @@ check "run progress on a terminal" grep -q "rocket6 run: t = .* s of at most .* 
   >/dev/null 2>"$work/pipe.txt"
 check "run progress: silent in a pipe" test ! -s "$work/pipe.txt"
 
-# tools/ascent_plots.py (docs/ascent.md): a run and a campaign's traces, three panels; a run
-# without steer_angle_deg draws total alpha there and says so, one with it draws the column.
+# tools/ascent_plots.py (docs/ascent.md): a run and a campaign's traces, three panels, the
+# steering angle from steer_angle_deg; a trajectory without it draws total alpha and says so.
 "$bin" mc "$src/scenarios/slv_insertion.yaml" --runs 2 --traces 2 --out "$work/camp2" \
   "${fast[@]}" >/dev/null 2>&1
 "$py" "$src/tools/ascent_plots.py" "$work/ideal" "$work/camp2" --out "$work/ascent.png" >/dev/null
@@ -110,23 +110,25 @@ check "ascent_plots: a run and a campaign, exit 0" test $? -eq 0 -a -s "$work/as
 check "... one line per run: the run and both traces" \
   test "$(png_text "$work/ascent.png" Title)" = "Ascent: ideal, camp2 run 0, camp2 run 1"
 check "... three panels" test "$(png_text "$work/ascent.png" Description | tr '|' '\n' | wc -l)" -eq 3
-check "... total alpha for the steering angle of runs without it" test "$(png_text "$work/ascent.png" Steering)" = \
-  "ideal: alpha_total_deg; camp2 run 0: alpha_total_deg; camp2 run 1: alpha_total_deg"
-"$py" - "$work/ideal/trajectory.csv" "$work/steer.csv" <<'PY'
+check "... the steering angle drawn from each run's steer_angle_deg" \
+  test "$(png_text "$work/ascent.png" Steering)" = \
+  "ideal: steer_angle_deg; camp2 run 0: steer_angle_deg; camp2 run 1: steer_angle_deg"
+# A trajectory without the column (an older run's, or record.columns leaving it out).
+"$py" - "$work/ideal/trajectory.csv" "$work/nosteer.csv" <<'PY'
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1])))
+k = rows[0].index("steer_angle_deg")
 with open(sys.argv[2], "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(rows[0] + ["steer_angle_deg"])
-    w.writerows(r + ["1.5"] for r in rows[1:])
+    csv.writer(f).writerows(r[:k] + r[k + 1:] for r in rows)
 PY
-"$py" "$src/tools/ascent_plots.py" "$work/steer.csv" "$work/few" --out "$work/ascent2.png" \
+"$py" "$src/tools/ascent_plots.py" "$work/nosteer.csv" "$work/few" --out "$work/ascent2.png" \
   >/dev/null 2>"$work/err.txt"
 check "ascent_plots: a trajectory without alpha_total_deg: exit 2, naming it" \
   grep -q "few/trajectory.csv: no column alpha_total_deg" "$work/err.txt"
-"$py" "$src/tools/ascent_plots.py" "$work/steer.csv" --out "$work/ascent2.png" >/dev/null
-check "ascent_plots: a CSV with steer_angle_deg, exit 0" test $? -eq 0 -a -s "$work/ascent2.png"
-check "... drawn from the column" test "$(png_text "$work/ascent2.png" Steering)" = "steer: steer_angle_deg"
+"$py" "$src/tools/ascent_plots.py" "$work/nosteer.csv" --out "$work/ascent2.png" >/dev/null
+check "ascent_plots: a CSV without steer_angle_deg, exit 0" test $? -eq 0 -a -s "$work/ascent2.png"
+check "... total alpha for its steering angle" \
+  test "$(png_text "$work/ascent2.png" Steering)" = "nosteer: alpha_total_deg"
 
 echo "visualise: $passes passed, $failures failed"
 test "$failures" -eq 0
