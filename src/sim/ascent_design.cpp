@@ -137,11 +137,16 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
     if (m > best) best = m, best_deg = pitch_deg, best_probe = std::move(p);
     return m;
   };
-  // Golden-section search over the whole range: the merit is unimodal there (measured on the
-  // shipped ascent and issue 29's cases, docs/ascent.md): a flatter ascent saves gravity loss
-  // until drag and the turn the steering bound holds back cost more, and the misses on either
-  // side grow away from the insertions.
-  double a = kDesignKickPitchMinDeg, b = kDesignKickPitchMaxDeg;
+  // A coarse grid over the whole range finds the region of the best (the merit is not
+  // unimodal over all of it: lofted kicks rank by how long they fly beyond the tables, which
+  // can lead a search away from the insertions), then a golden-section search narrows it:
+  // near the best the merit is unimodal (docs/ascent.md's table).
+  for (double deg = kDesignKickPitchMinDeg; deg <= kDesignKickPitchMaxDeg + 1e-9;
+       deg += kDesignGridStepDeg) {
+    merit_at(deg);
+  }
+  double a = std::max(best_deg - kDesignGridStepDeg, kDesignKickPitchMinDeg);
+  double b = std::min(best_deg + kDesignGridStepDeg, kDesignKickPitchMaxDeg);
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
   double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
   double f1 = merit_at(x1), f2 = merit_at(x2);

@@ -4,8 +4,8 @@
 // carry: the fuel the nominal flight leaves at an insertion inside the default guidance.tolerance and the
 // design's structural, rate and incidence limits (the steering bound holds the structural limits, so a flatter ascent trades
 // gravity loss against drag and against the turn the bound holds back). Pre-flight flights of
-// the nominal scenario (ideal navigation, no turbulence, the fast setting) in a golden-section
-// search over the kick pitch. Deterministic: the same scenario
+// the nominal scenario (ideal navigation, no turbulence, the fast setting) on a coarse grid of
+// kick pitches, then a golden-section search about the best. Deterministic: the same scenario
 // gives the same design, bit for bit.
 #pragma once
 
@@ -21,9 +21,10 @@ namespace rocket6::sim {
 /// is so lofted that no insertion is near.
 inline constexpr double kDesignKickPitchMinDeg = 45.0;
 inline constexpr double kDesignKickPitchMaxDeg = 85.0;
-/// The golden-section search stops at this bracket (deg): near the best the fuel left changes
-/// by about 1 kg per degree (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg; 11
-/// pre-flight flights.
+/// The coarse grid's spacing (deg) and the bracket at which the golden-section search about
+/// its best stops (deg): near the best the fuel left changes by about 1 kg per degree
+/// (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg; 9 + 9 pre-flight flights.
+inline constexpr double kDesignGridStepDeg = 5.0;
 inline constexpr double kDesignKickPitchToleranceDeg = 0.25;
 
 /// The design's limits (docs/ascent.md), its own and not the envelope's (a user tightens the

@@ -10,8 +10,12 @@ trap 'rm -rf "$work"' EXIT
 # end-to-end test of that build) a flight costs ten times as much: a script adds
 # "${sanitized_fast[@]}" to the runs whose checks hold at the fast setting too. The sanitizers
 # look for memory and undefined-behaviour errors, which the code paths show at any step.
+# There the gravity turn's kick is given (the ideal ascent's design, docs/ascent.md) rather than
+# designed at each load (19 pre-flight flights, seconds under the sanitizers).
 sanitized_fast=()
-if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then sanitized_fast=(--step 0.005 --integrator heun); fi
+if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then
+  sanitized_fast=(--step 0.005 --integrator heun --set control.gravity_turn.kick_pitch_deg=52)
+fi
 failures=0
 passes=0
 check() {  # check "description" command...

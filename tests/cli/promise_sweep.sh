@@ -10,7 +10,7 @@ source "$(dirname "$0")/promise_lib.sh"
 ideal="$src/scenarios/slv_insertion_ideal.yaml"
 # The sweep's promises concern its files, not the ascent: a kick pitch given (the design's for
 # this scenario, docs/ascent.md) skips the pre-flight design that each point's load would make
-# (0.45 s a point, ten times that under the sanitizers).
+# (0.65 s a point, ten times that under the sanitizers).
 fast=(--step 0.005 --integrator heun --set control.gravity_turn.kick_pitch_deg=52.2)
 # The figures are tested by python_api; here a script that draws nothing saves ~2 s a sweep.
 : >"$work/no_plot.py"

@@ -20,10 +20,14 @@ inline bool Sanitized() {
 
 // `sets` after the fast setting under the sanitizers (so that a test's own step wins);
 // unchanged otherwise.
+// Under the sanitizers the gravity turn's kick is given (the ideal ascent's design, docs/ascent.md)
+// instead of designed at each load: the design's 19 pre-flight flights cost seconds there, and
+// tests/unit/test_ascent_design.cpp designs under every build.
 inline std::vector<std::string> FastUnderSanitizers(std::vector<std::string> sets) {
   if (Sanitized()) {
-    sets.insert(sets.begin(), {"simulation.step_s=0.005", "control.period_s=0.005",
-                               "simulation.integrator=heun"});
+    sets.insert(sets.begin(),
+                {"simulation.step_s=0.005", "control.period_s=0.005", "simulation.integrator=heun",
+                 "control.gravity_turn.kick_pitch_deg=52"});
   }
   return sets;
 }
