@@ -24,8 +24,9 @@ double AllowedAeroAngle(const AeroSteeringLimit& limit, double qbar_pa) {
 
 double AllowedSteeringAngle(const SteeringBound& bound, double qbar_pa) {
   if (!bound.enabled || !(qbar_pa > 0.0)) return core::kPi;
-  const double angle = std::min(bound.qbar_alpha_max_pa_rad / qbar_pa,
-                                bound.alpha_max_rad * std::max(1.0, bound.release_qbar_pa / qbar_pa));
+  const double angle =
+      std::min(bound.qbar_alpha_max_pa_rad / qbar_pa,
+               bound.alpha_max_rad * std::max(1.0, bound.release_qbar_pa / qbar_pa));
   return std::min(angle, core::kPi);
 }
 
@@ -44,15 +45,8 @@ Eigen::Vector3d LimitAngleToward(const Eigen::Vector3d& u, const Eigen::Vector3d
                                  double max_angle_rad) {
   const double v_norm = v.norm();
   if (!(v_norm > 0.0) || max_angle_rad >= core::kPi) return u;
-  const Eigen::Vector3d w = v / v_norm;
-  const double angle = std::atan2(w.cross(u).norm(), w.dot(u));
-  if (angle <= max_angle_rad) return u;
-  // The unit vector normal to w in the plane of w and u, toward u (any normal when u is
-  // opposite to w).
-  Eigen::Vector3d n = u - w.dot(u) * w;
-  if (!(n.norm() > 1e-12)) n = w.unitOrthogonal();
-  n.normalize();
-  return std::cos(max_angle_rad) * w + std::sin(max_angle_rad) * n;
+  // From v's direction toward u by at most the angle: u itself when it is within.
+  return TurnToward(v / v_norm, u, max_angle_rad);
 }
 
 Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in) {

@@ -481,9 +481,9 @@ void ReadVehicle(MapReader r, dynamics::PlantParams& p, DataFiles& files,
 }
 
 sim::FlightControl ReadControlMode(MapReader& r, const std::string& key, const std::string& def) {
-  const std::string c =
-      r.Choice(key, def,
-               {"none", "rcs_attitude", "tvc_acceleration", "rcs_thrust_direction", "gravity_turn"});
+  const std::string c = r.Choice(
+      key, def,
+      {"none", "rcs_attitude", "tvc_acceleration", "rcs_thrust_direction", "gravity_turn"});
   if (c == "rcs_attitude") return sim::FlightControl::kRcsAttitude;
   if (c == "rcs_thrust_direction") return sim::FlightControl::kRcsThrustDirection;
   if (c == "tvc_acceleration") return sim::FlightControl::kTvcAcceleration;
@@ -750,9 +750,9 @@ void ReadGuidance(MapReader r, sim::GuidanceParams& g, const sim::RunParams& run
     b.qbar_alpha_max_pa_rad = a.Number("qbar_alpha_max_kpa_deg", B::kDefaultQbarAlphaMaxKpaDeg,
                                        Range{0.0, 1e5, false, false, "kPa deg"}) *
                               1e3 * kDegToRad;
-    b.alpha_max_rad = a.Number("alpha_max_deg", B::kDefaultAlphaMaxDeg,
-                               Range{0.0, 90.0, false, false, "deg"}) *
-                      kDegToRad;
+    b.alpha_max_rad =
+        a.Number("alpha_max_deg", B::kDefaultAlphaMaxDeg, Range{0.0, 90.0, false, false, "deg"}) *
+        kDegToRad;
     b.release_qbar_pa =
         a.Number("release_qbar_pa", B::kDefaultReleaseQbarPa, Range{0.0, 1e6, false, false, "Pa"});
     b.slew_rate_max_radps = a.Number("slew_rate_max_degps", B::kDefaultSlewRateMaxDegps,

@@ -49,8 +49,7 @@ Scenario DesignScenario(const Scenario& base, double kick_pitch_rad) {
   s.navigation = NavigationParams{};
   s.preflight_warnings.clear();
   const core::SimTime fast = core::SimTime::FromMicroseconds(kDesignStepUs);
-  if (s.run.step < fast && s.control.period == s.run.step &&
-      s.guidance.period.us % fast.us == 0) {
+  if (s.run.step < fast && s.control.period == s.run.step && s.guidance.period.us % fast.us == 0) {
     s.run.step = fast;
     s.control.period = fast;
     s.run.integrator = dynamics::Integrator::kHeun;

@@ -1,12 +1,12 @@
 // The ascent designed before flight: stage 1's gravity turn (control: gravity_turn) has one free
 // parameter, the pitch its kick turns to, and it is found here for the vehicle, site, heading,
 // payload, thrust scales, target and air at hand. The merit is the payload the ascent could
-// carry: the fuel the nominal flight leaves at an insertion inside the default guidance.tolerance and the
-// design's structural, rate and incidence limits (the steering bound holds the structural limits, so a flatter ascent trades
-// gravity loss against drag and against the turn the bound holds back). Pre-flight flights of
-// the nominal scenario (ideal navigation, no turbulence, the fast setting) on a coarse grid of
-// kick pitches, then a golden-section search about the best. Deterministic: the same scenario
-// gives the same design, bit for bit.
+// carry: the fuel the nominal flight leaves at an insertion inside the default guidance.tolerance
+// and the design's structural, rate and incidence limits (the steering bound holds the structural
+// limits, so a flatter ascent trades gravity loss against drag and against the turn the bound holds
+// back). Pre-flight flights of the nominal scenario (ideal navigation, no turbulence, the fast
+// setting) on a coarse grid of kick pitches, then a golden-section search about the best.
+// Deterministic: the same scenario gives the same design, bit for bit.
 #pragma once
 
 #include <optional>

@@ -67,8 +67,7 @@ const std::array<CompatibilitySwitch, kCompatibilitySwitchCount> kCompatibilityS
      [](Scenario& s, bool on) { s.guidance.ltg.ltg_cutoff_ten_steps = on; }},
     {"ltg_oblique_range_to_go", 35,
      [](Scenario& s, bool on) { s.guidance.ltg.ltg_oblique_range_to_go = on; }},
-    {"ltg_coast_as_burn", 38,
-     [](Scenario& s, bool on) { s.guidance.ltg.ltg_coast_as_burn = on; }},
+    {"ltg_coast_as_burn", 38, [](Scenario& s, bool on) { s.guidance.ltg.ltg_coast_as_burn = on; }},
 }};
 
 CompatibilitySettings OriginalProfile() {

@@ -23,7 +23,7 @@ struct Observation {
   /// Angle between the thrust direction the attitude control commands and the air-relative
   /// velocity (VehicleSim::ObserveAt sets it; 0 without air).
   double steer_angle_deg = 0;
-  double load_factor_g, lateral_g, axial_g;             ///< specific force -f_z, f_y, f_x in g
+  double load_factor_g, lateral_g, axial_g;  ///< specific force -f_z, f_y, f_x in g
   double alpha_total_deg, phi_aero_deg;
   double wind_n_mps, wind_e_mps, wind_d_mps, gust_mps;
   // Navigation (all 0 with an ideal INS): INS errors (computed minus true, inertial axes) as of

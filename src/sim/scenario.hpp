@@ -167,7 +167,7 @@ struct AscentDesignReport {
   double fuel_left_kg = 0.0;  ///< at the design flight's insertion (its merit)
   int flights = 0;            ///< pre-flight flights the design took
   bool converged = false;     ///< the design flight inserts inside the tolerances and envelope
-  std::string note;        ///< why not, when not
+  std::string note;           ///< why not, when not
 };
 
 struct Scenario {

@@ -501,8 +501,8 @@ bool VehicleSim::UpdateGravityTurn(const dynamics::PlantEval& e) {
   // the mission step (a test's) and without it does not kick.
   const double kick_pitch = g.kick_pitch_rad.value_or(kick_theta0_rad_);
   const double t = time_.Seconds();
-  const double theta =
-      std::max(kick_theta0_rad_ - g.kick_rate_radps * std::max(t - g.kick_start_s, 0.0), kick_pitch);
+  const double theta = std::max(
+      kick_theta0_rad_ - g.kick_rate_radps * std::max(t - g.kick_start_s, 0.0), kick_pitch);
   mode_.attitude_cmd.theta_rad = theta;
   // The kick is held until the (navigated) velocity wrt the Earth has turned down to it: from
   // there zero lift, with no angle of attack to take out. The RCS cannot hold an unstable
@@ -562,9 +562,9 @@ void VehicleSim::RunAutopilot(const dynamics::PlantEval& e) {
   if (!d) return;  // a model without controls
   control_.derivatives = *d;
   have_derivatives_ = true;
-  const auto [an, al] =
-      gravity_turn ? GravityTurnAccelCommands(e, control_.derivatives)
-                   : std::pair{mode_.normal_accel_cmd_mps2, mode_.lateral_accel_cmd_mps2};
+  const auto [an, al] = gravity_turn
+                            ? GravityTurnAccelCommands(e, control_.derivatives)
+                            : std::pair{mode_.normal_accel_cmd_mps2, mode_.lateral_accel_cmd_mps2};
   control_.autopilot = gnc::AccelAutopilotStep(
       scenario_.control.autopilot, control_.derivatives, e.air_data.qbar_pa, e.v_BE_D.norm(),
       nav_.f_sp_B, nav_.w_BI_B, an, al, scenario_.control.period.Seconds(), autopilot_state_);

@@ -82,8 +82,8 @@ TEST(Insertion, HorizontalInsertion) {
 TEST(Insertion, CapeCanaveralEastward) {
   const sim::Insertion in =
       Fly({"initial.lat_deg=28.5", "initial.lon_deg=-80.6", "initial.psi_deg=90",
-           "guidance.target.radius_m=6500000",
-           "guidance.target.inertial_speed_mps=7000", "guidance.target.flight_path_angle_deg=0.5"},
+           "guidance.target.radius_m=6500000", "guidance.target.inertial_speed_mps=7000",
+           "guidance.target.flight_path_angle_deg=0.5"},
           /*fast_under_sanitizers=*/false);  // at 5 ms Heun: dv 0.073 m/s, outside the goal
   ExpectGoal(in);
   // Launched due east from 28.5 deg N, the orbit's inclination is the launch latitude.
