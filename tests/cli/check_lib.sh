@@ -11,10 +11,28 @@ trap 'rm -rf "$work"' EXIT
 # "${sanitized_fast[@]}" to the runs whose checks hold at the fast setting too. The sanitizers
 # look for memory and undefined-behaviour errors, which the code paths show at any step.
 # There the gravity turn's kick is given (the ideal ascent's design, docs/ascent.md) rather than
-# designed at each load (19 pre-flight flights, seconds under the sanitizers).
+# designed at each load (19 pre-flight flights, tens of seconds under the sanitizers): every
+# run, mc and sweep of the script goes through a wrapper that adds it unless the command gives
+# one; tests/unit/test_ascent_design.cpp designs under every build.
 sanitized_fast=()
 if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then
-  sanitized_fast=(--step 0.005 --integrator heun --set control.gravity_turn.kick_pitch_deg=52)
+  sanitized_fast=(--step 0.005 --integrator heun)
+  real_bin="$bin"
+  bin="$work/bin/rocket6"
+  mkdir -p "$work/bin"
+  cat >"$bin" <<WRAPPER
+#!/usr/bin/env bash
+case "\$1" in
+  run | mc | sweep)
+    case " \$* " in
+      *kick_pitch_deg*) ;;
+      *) exec "$real_bin" "\$@" --set control.gravity_turn.kick_pitch_deg=52 ;;
+    esac
+    ;;
+esac
+exec "$real_bin" "\$@"
+WRAPPER
+  chmod +x "$bin"
 fi
 failures=0
 passes=0
