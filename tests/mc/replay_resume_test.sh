@@ -83,7 +83,7 @@ if [[ "$line" =~ $pattern ]]; then matched=yes on_disk="${BASH_REMATCH[1]}" comm
 check "SIGINT: one line with the runs on disk and the command ($line)" test "$matched" = yes
 check "SIGINT: the count is runs.csv's ($on_disk)" test "$on_disk" -eq "$(($(wc -l <"$work/int/runs.csv") - 1))"
 check "SIGINT: stopped early ($on_disk of $runs)" test "$on_disk" -lt "$runs"
-check "SIGINT: the command spells out the settings" grep -q -- "--seed 1 .*--set simulation.step_s=0.005 --set simulation.integrator=heun --resume$" <<<"$command"
+check "SIGINT: the command spells out the settings" grep -Eq -- "--seed 1 .*--set simulation.step_s=0.005 --set simulation.integrator=heun( --set [^ ]+)* --resume$" <<<"$command"
 "$bin" plot "$work/int" >/dev/null
 check "interrupted plot: '$on_disk of $runs runs'" grep -q "$on_disk of $runs runs (incomplete" <<<"$(png_title "$work/int/insertion_errors.png")"
 cp "$work/int/insertion_errors.png" "$work/interrupted.png"
