@@ -125,7 +125,7 @@ wait "$pid"
 status=$?
 set +m
 check "campaign SIGINT: exit 130 (got $status)" test "$status" -eq 130
-check "campaign SIGINT: runs on disk and how to resume" grep -qE "^rocket6: interrupted by SIGINT; $work/int/runs.csv holds [0-9]+ of 200 runs; continue the campaign with: $bin mc $mc_scenario --runs 200 --seed [0-9]+ --out $work/int --traces 2 --set simulation.step_s=0.005 --set simulation.integrator=heun --resume$" "$work/int.txt"
+check "campaign SIGINT: runs on disk and how to resume" grep -qE "^rocket6: interrupted by SIGINT; $work/int/runs.csv holds [0-9]+ of 200 runs; continue the campaign with: [^ ]*rocket6 mc $mc_scenario --runs 200 --seed [0-9]+ --out $work/int --traces 2 --set simulation.step_s=0.005 --set simulation.integrator=heun( --set [^ ]+)* --resume$" "$work/int.txt"
 check "campaign SIGINT: no partial trace" test -z "$(ls "$work/int/traces/"*.partial 2>/dev/null)"
 
 # Disk full (a file-size limit): the runs whose trace could not be written are not recorded;

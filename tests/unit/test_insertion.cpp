@@ -68,13 +68,17 @@ TEST(Insertion, HalvingTheStepChangesEachErrorByLessThanTheGoal) {
 
 // A higher, slower, steeper target.
 TEST(Insertion, HigherSteeperTarget) {
+  // Under the sanitizers too with its own designed kick (FastUnderSanitizers gives the ideal's):
+  // dv 0.073 m/s with the ideal's at the fast setting.
   ExpectGoal(Fly({"guidance.target.radius_m=6500000", "guidance.target.inertial_speed_mps=6550",
-                  "guidance.target.flight_path_angle_deg=2"}));
+                  "guidance.target.flight_path_angle_deg=2"},
+                 /*fast_under_sanitizers=*/false));
 }
 
 // Horizontal insertion at a higher radius.
 TEST(Insertion, HorizontalInsertion) {
-  ExpectGoal(Fly({"guidance.target.radius_m=6480000", "guidance.target.flight_path_angle_deg=0"}));
+  ExpectGoal(Fly({"guidance.target.radius_m=6480000", "guidance.target.flight_path_angle_deg=0"},
+                 /*fast_under_sanitizers=*/false));
 }
 
 // Another launch site and azimuth: Cape Canaveral due east, where the Earth's rotation helps,
