@@ -281,9 +281,13 @@ TEST(MissionPlanning, PayloadEdgeOnThePapersTarget) {
   EXPECT_TRUE(fly(300.0).first);
   const auto [reached_310, warnings_310] = fly(310.0);
   EXPECT_FALSE(reached_310);
-  ASSERT_EQ(warnings_310.size(), 2u);
-  EXPECT_NE(warnings_310[0].find("ascent design: no kick pitch"), std::string::npos);
-  EXPECT_NE(warnings_310[1].find("likely out of reach"), std::string::npos);
+  // The design's warning only where the kick is designed (under the sanitizers it is given).
+  const std::size_t designed = testing_support::Sanitized() ? 0 : 1;
+  ASSERT_EQ(warnings_310.size(), designed + 1);
+  if (designed == 1) {
+    EXPECT_NE(warnings_310[0].find("ascent design: no kick pitch"), std::string::npos);
+  }
+  EXPECT_NE(warnings_310.back().find("likely out of reach"), std::string::npos);
 }
 
 // A slower stage 2 (thrust scale 0.9: a 56.1 s burn instead of 50.5 s) staged on burn-out is
