@@ -11,6 +11,7 @@
 
 #include "gnc/kepler.hpp"
 #include "gnc/ltg.hpp"
+#include "thrust_moments.hpp"
 
 namespace rocket6::gnc {
 namespace {
@@ -217,19 +218,8 @@ TEST(Ltg, ThrustIntegralsMatchQuadrature) {
   EXPECT_NEAR(ti.tgo, tb1 + tb2, 1e-9);
   const double tgo = tb1 + tb2;
   double m[4] = {0, 0, 0, 0};
-  // Simpson's rule over one stage's segment [s0, s1] of a(s) = vex / (tau - (s - s0)).
-  const auto simpson = [&](double s0, double s1, double vex, double tau) {
-    const int n = 20000;
-    const double h = (s1 - s0) / n;
-    for (int i = 0; i <= n; ++i) {
-      const double s = s0 + i * h;
-      const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-      const double a = vex / (tau - (s - s0));
-      for (int k = 0; k < 4; ++k) m[k] += w * h / 3.0 * a * std::pow(s, k);
-    }
-  };
-  simpson(0.0, tb1, 2800.0, tau1);
-  simpson(tb1, tgo, 3000.0, 90.0);
+  testing_support::SimpsonMoments(0.0, tb1, 2800.0, tau1, m);
+  testing_support::SimpsonMoments(tb1, tgo, 3000.0, 90.0, m);
   const double rel = 1e-9;
   EXPECT_NEAR(ti.l, m[0], rel * m[0]);
   EXPECT_NEAR(ti.l, vgo, 1e-9 * vgo);

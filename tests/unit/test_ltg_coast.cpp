@@ -9,22 +9,12 @@
 #include "gnc/ltg.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
+#include "thrust_moments.hpp"
 
 namespace rocket6::gnc {
 namespace {
 
-// Simpson's rule of the moments m_k = int a s^k ds over one burning segment [s0, s1] of
-// a(s) = vex / (tau - (s - s0)), added to m.
-void SimpsonMoments(double s0, double s1, double vex, double tau, double m[4]) {
-  const int n = 20000;
-  const double h = (s1 - s0) / n;
-  for (int i = 0; i <= n; ++i) {
-    const double s = s0 + i * h;
-    const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    const double a = vex / (tau - (s - s0));
-    for (int k = 0; k < 4; ++k) m[k] += w * h / 3.0 * a * std::pow(s, k);
-  }
-}
+using testing_support::SimpsonMoments;
 
 void ExpectMoments(const ThrustIntegrals& ti, const double m[4], double rel) {
   EXPECT_NEAR(ti.l, m[0], rel * m[0]);
