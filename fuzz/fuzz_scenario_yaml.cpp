@@ -58,16 +58,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   rocket6::fuzz::WriteFile(g_scenario, text);
   std::string effective;
+  // No ascent design: it flies the vehicle 19 times (0.7 s in release, beyond the 10 s
+  // per-input limit under the sanitizers), flight and not reading, which the tests cover.
+  rocket6::scenario::LoadOptions options;
+  options.design_ascent = false;
   try {
     const rocket6::scenario::LoadedScenario loaded =
-        rocket6::scenario::LoadScenario(g_scenario, Overrides(text));
+        rocket6::scenario::LoadScenario(g_scenario, Overrides(text), options);
     effective = rocket6::scenario::EmitYaml(loaded.effective);
   } catch (const rocket6::core::InputError&) {
     return 0;  // a refusal with a message: what bad input must get
   }
   rocket6::fuzz::WriteFile(g_effective, effective);
   try {
-    rocket6::scenario::LoadScenario(g_effective, {});
+    rocket6::scenario::LoadScenario(g_effective, {}, options);
   } catch (const rocket6::core::InputError& e) {
     std::fprintf(stderr, "the effective configuration does not load back: %s\n", e.what());
     std::abort();

@@ -53,10 +53,11 @@ Loaded LoadUnchecked(const Source& source) {
     return l;
   }
   if (!cadac::IsCadacDeck(source.file)) {
-    l.vehicles.push_back({fs::path(source.file).stem().string(),
-                          scenario::ScenarioTemplate::FromFile(source.file, source.overrides,
-                                                               cadac::ReadTablesOrCadacDeck),
-                          ""});
+    l.vehicles.push_back(
+        {fs::path(source.file).stem().string(),
+         scenario::ScenarioTemplate::FromFile(source.file, source.overrides,
+                                              {.tables = cadac::ReadTablesOrCadacDeck}),
+         ""});
     l.master_seed = l.vehicles[0].scenario.nominal().scenario.run.seed;
     l.inputs = l.vehicles[0].scenario.data_files();
     l.inputs.insert(l.inputs.begin(), source.file);

@@ -1098,7 +1098,8 @@ void ReadDataPath(MapReader& top, ReaderContext& ctx, YAML::Node effective) {
 // configuration); without, with simulation.seed.
 LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFiles& files,
                             std::optional<uint64_t> run_seed,
-                            const std::optional<sim::AscentDesignReport>& ascent_design) {
+                            const std::optional<sim::AscentDesignReport>& ascent_design,
+                            bool design_ascent) {
   LoadedScenario out;
   out.effective = YAML::Node(YAML::NodeType::Map);
   sim::Scenario& s = out.scenario;
@@ -1148,6 +1149,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   ReadSequence(top, s, request.flight);
   top.Finish();
   request.ascent_design = ascent_design;
+  request.design_ascent = design_ascent;
   sim::Mission mission = sim::ResolveMission(request, std::move(s));
   out.scenario = std::move(mission.scenario);
   // The effective scenario shows what the mission step set, as flown.
@@ -1161,19 +1163,20 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
 ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::string& file,
                                             const std::string& directory,
                                             const std::vector<std::string>& overrides,
-                                            const TableReader& tables) {
+                                            const TemplateOptions& options) {
   ScenarioTemplate t;
+  t.design_ascent_ = options.design_ascent;
   t.file_ = file;
   t.directory_ = directory;
   t.data_path_ = DefaultDataPath();
-  t.files_ = DataFiles(tables);
+  t.files_ = DataFiles(options.tables);
   ReaderContext ctx = t.Context();
   t.root_ = config::ParseScenarioText(text, file);
   config::ApplyOverrides(t.root_, overrides, ctx);
   t.overrides_ = ctx.overrides;
   DispersionFinder finder;
   ctx.numbers = &finder;
-  t.nominal_ = ReadScenario(ctx, t.root_, t.files_, std::nullopt, std::nullopt);
+  t.nominal_ = ReadScenario(ctx, t.root_, t.files_, std::nullopt, std::nullopt, t.design_ascent_);
   t.found_files_ = ctx.found_files;
   t.dispersions_ = finder.found();
   for (const Dispersion& d : t.dispersions_) {
@@ -1184,9 +1187,9 @@ ScenarioTemplate ScenarioTemplate::FromText(const std::string& text, const std::
 
 ScenarioTemplate ScenarioTemplate::FromFile(const std::string& file,
                                             const std::vector<std::string>& overrides,
-                                            const TableReader& tables) {
+                                            const TemplateOptions& options) {
   return FromText(config::ReadUserFile(file, "scenario file", config::kMaxScenarioFileBytes), file,
-                  std::filesystem::path(file).parent_path().string(), overrides, tables);
+                  std::filesystem::path(file).parent_path().string(), overrides, options);
 }
 
 ReaderContext ScenarioTemplate::Context() const {
@@ -1212,7 +1215,8 @@ LoadedScenario ScenarioTemplate::Sample(std::optional<uint64_t> run_seed) const 
     // yaml-cpp's nodes are not safe to read from several threads at once.
     const std::lock_guard lock(*tree_mutex_);
     // A dispersed run flies the nominal's ascent design, as a vehicle flies its pre-flight one.
-    out = ReadScenario(ctx, root_, files, run_seed, nominal_.scenario.ascent_design);
+    out =
+        ReadScenario(ctx, root_, files, run_seed, nominal_.scenario.ascent_design, design_ascent_);
   }
   out.dispersed = draws;
   return out;
@@ -1220,7 +1224,9 @@ LoadedScenario ScenarioTemplate::Sample(std::optional<uint64_t> run_seed) const 
 
 LoadedScenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
                             const LoadOptions& options) {
-  return ScenarioTemplate::FromFile(file, overrides).Sample(options.run_seed);
+  TemplateOptions load;
+  load.design_ascent = options.design_ascent;
+  return ScenarioTemplate::FromFile(file, overrides, load).Sample(options.run_seed);
 }
 
 std::vector<std::string> DefaultDataPath() {

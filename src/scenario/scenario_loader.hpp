@@ -29,6 +29,13 @@ struct LoadedScenario {
   std::vector<DispersedValue> dispersed;
 };
 
+/// How a ScenarioTemplate is loaded.
+struct TemplateOptions {
+  TableReader tables;  ///< reads its table files (LoadTableFile when empty)
+  /// false: no ascent design flown at load (sim::MissionRequest::design_ascent).
+  bool design_ascent = true;
+};
+
 /// A scenario loaded once, the template of its runs: the text parsed and checked, the --set
 /// overrides applied, the data files it names parsed, its distributions found, and the
 /// scenario with every distribution at its mean. Runs are sampled from it, each with its own
@@ -37,16 +44,15 @@ class ScenarioTemplate {
  public:
   /// Loads and validates a scenario file. Every problem throws core::InputError with file,
   /// line, column, key and what was expected.
-  /// `tables` reads its table files (LoadTableFile when empty).
   static ScenarioTemplate FromFile(const std::string& file,
                                    const std::vector<std::string>& overrides,
-                                   const TableReader& tables = {});
+                                   const TemplateOptions& options = {});
   /// As FromFile, from text in memory: `file` names it in messages, relative data-file paths
   /// resolve in `directory`.
   static ScenarioTemplate FromText(const std::string& text, const std::string& file,
                                    const std::string& directory,
                                    const std::vector<std::string>& overrides,
-                                   const TableReader& tables = {});
+                                   const TemplateOptions& options = {});
 
   /// A run: with a run seed, every distribution takes its draw from its own stream of that
   /// seed (scenario/dispersion.hpp) and the run flies with it (scenario.run.seed = run_seed,
@@ -77,6 +83,7 @@ class ScenarioTemplate {
   DataFiles files_;
   std::vector<Dispersion> dispersions_;
   LoadedScenario nominal_;
+  bool design_ascent_ = true;  ///< TemplateOptions::design_ascent
   std::shared_ptr<std::mutex> tree_mutex_ = std::make_shared<std::mutex>();
 };
 
@@ -84,6 +91,8 @@ class ScenarioTemplate {
 struct LoadOptions {
   /// ScenarioTemplate::Sample's run seed.
   std::optional<uint64_t> run_seed;
+  /// false: no ascent design flown at load (sim::MissionRequest::design_ascent).
+  bool design_ascent = true;
 };
 
 /// ScenarioTemplate::FromFile(file, overrides).Sample(options.run_seed), for a single run.

@@ -70,6 +70,7 @@ Probe Fly(const Scenario& base, double kick_pitch_rad) {
   while (!sim.Done()) {
     sim.Step();
     if (p.staged) continue;
+    if (sim.time().Seconds() > kDesignFlightLimitS) break;
     const std::optional<Eigen::Vector3d> u_I = sim.GuidanceDirection_I();
     if (!u_I) continue;
     const dynamics::PlantEval e = sim.EvaluatePlant();

@@ -283,7 +283,7 @@ Mission ResolveMission(const MissionRequest& req, Scenario read) {
     changes.push_back({fmt::format("sequence[{}].set.attitude_cmd_deg[0]", i), psi / kDegToRad});
   }
   // The gravity turn's kick pitch: the nominal's design, or one made now on this scenario.
-  if (s.guidance.configured && NeedsGravityTurnDesign(s)) {
+  if (req.design_ascent && s.guidance.configured && NeedsGravityTurnDesign(s)) {
     AscentDesignReport design = req.ascent_design ? *req.ascent_design : DesignGravityTurn(s);
     s.control.gravity_turn.kick_pitch_rad = design.kick_pitch_rad;
     changes.push_back({"control.gravity_turn.kick_pitch_deg", design.kick_pitch_rad / kDegToRad});

@@ -80,6 +80,10 @@ struct MissionRequest {
   /// The ascent design of the nominal scenario (a template's), which a dispersed run flies as
   /// the real vehicle would fly its pre-flight design; absent: the mission step designs.
   std::optional<AscentDesignReport> ascent_design;
+  /// false: a gravity turn without its kick pitch is not designed (no flight is made before the
+  /// flight; it would pitch over to its initial pitch). For readers that only check the text,
+  /// the scenario fuzzer (fuzz/fuzz_scenario_yaml.cpp), whose inputs must load in milliseconds.
+  bool design_ascent = true;
 };
 
 /// A value the mission step set: its scenario key (dotted, with [i] for list items) and the
@@ -107,8 +111,8 @@ struct Mission {
 /// - the envelope's limits left to the vehicle, and its aero-table ranges;
 /// - the compatibility switches, each into its module's parameters;
 /// - the initial flight mode;
-/// - the gravity turn's kick pitch, designed (sim/ascent_design.hpp) unless given or the
-///   request carries the nominal's design;
+/// - the gravity turn's kick pitch, designed (sim/ascent_design.hpp) unless given, the
+///   request carries the nominal's design or asks for none (design_ascent false);
 /// - the pre-flight feasibility estimate (its warning in preflight_warnings).
 /// Throws core::InputError located at the request's keys for a contradiction or an
 /// unreachable target.

@@ -83,6 +83,9 @@ sim::VehicleSim FlyToEnd(const scenario::LoadedScenario& l) {
 // The design is a pure function of the scenario: loaded twice, the same kick to the last bit;
 // it converged, and the effective scenario names it.
 TEST(AscentDesign, IsDeterministicAndRecorded) {
+  // Under the sanitizers one design (ADispersedRunFliesTheNominalsDesign's) goes through the
+  // design's code; two more here would add 50 s and no other path.
+  if (testing_support::Sanitized()) GTEST_SKIP() << "designs twice: the Release suite's";
   const auto a = scenario::LoadScenario(kIdeal, kFast), b = scenario::LoadScenario(kIdeal, kFast);
   ASSERT_TRUE(a.scenario.ascent_design);
   ASSERT_TRUE(b.scenario.ascent_design);
@@ -101,6 +104,8 @@ TEST(AscentDesign, IsDeterministicAndRecorded) {
 // The designed kick is the best of its neighbours by the design's own merit, the fuel left at
 // an insertion (flown here at the design's setting, outside the design).
 TEST(AscentDesign, TheDesignedKickLeavesMoreFuelThanADegreeEitherSide) {
+  if (testing_support::Sanitized())
+    GTEST_SKIP() << "a design and three flights: the Release suite's";
   const auto l = scenario::LoadScenario(kIdeal, kFast);
   const double kick_deg = l.scenario.ascent_design->kick_pitch_rad * kRadToDeg;
   const auto fuel_at = [&](double deg) {
@@ -114,6 +119,14 @@ TEST(AscentDesign, TheDesignedKickLeavesMoreFuelThanADegreeEitherSide) {
   EXPECT_NEAR(best, l.scenario.ascent_design->fuel_left_kg, 1e-9);
   EXPECT_GT(best, fuel_at(kick_deg - 1.0));
   EXPECT_GT(best, fuel_at(kick_deg + 1.0));
+}
+
+// A load that asks for no design (the scenario fuzzer's) makes none and gives no kick pitch.
+TEST(AscentDesign, NoneWhenTheLoadAsksForNone) {
+  const auto l = scenario::LoadScenario(kIdeal, kFast, {.run_seed = {}, .design_ascent = false});
+  EXPECT_FALSE(l.scenario.ascent_design);
+  EXPECT_FALSE(l.scenario.control.gravity_turn.kick_pitch_rad);
+  EXPECT_FALSE(l.effective["control"]["gravity_turn"]["kick_pitch_deg"]);
 }
 
 // A dispersed run flies the nominal's design (the pre-flight design of a real vehicle), not one
