@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 sanitized_fast=()
 if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then
   sanitized_fast=(--step 0.005 --integrator heun)
-  real_bin="$bin"
+  real_bin="$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")"  # scripts cd elsewhere
   bin="$work/bin/rocket6"
   mkdir -p "$work/bin"
   cat >"$bin" <<WRAPPER

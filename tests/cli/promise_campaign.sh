@@ -183,10 +183,10 @@ check "campaign.json without data_files: records them now" grep -q '"data_files"
 # can cut are the same, the instants only come later.
 kill_runs=12 kill_points=(0.005 0.01 0.02 0.04 0.08)
 if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then kill_runs=4 kill_points=(0.02 0.2); fi
-kmc=("${mc_any[@]}" --runs 12 --seed 11 --traces 2)
+# The same campaign serves the kill points and the cases after them.
+kmc=("${mc_any[@]}" --runs "$kill_runs" --seed 11 --traces 2)
+kill_mc=("${kmc[@]}")
 "${kmc[@]}" --out "$work/k_straight" 2>/dev/null
-kill_mc=("${mc_any[@]}" --runs "$kill_runs" --seed 11 --traces 2)
-"${kill_mc[@]}" --out "$work/kill_straight" 2>/dev/null
 set -m
 for point in "${kill_points[@]}"; do
   for sig in KILL INT; do
@@ -201,7 +201,7 @@ for point in "${kill_points[@]}"; do
     check "killed (SIG$sig at $point s), --resume: exit 0 (got $status: $(head -1 "$work/err.txt"))" \
       test "$status" -eq 0
     check "killed (SIG$sig at $point s), --resume: runs.csv as a straight campaign's" \
-      cmp -s "$work/kill_straight/runs.csv" "$work/k/runs.csv"
+      cmp -s "$work/k_straight/runs.csv" "$work/k/runs.csv"
   done
 done
 set +m
@@ -230,7 +230,7 @@ done
 # --- Blank lines after the last row ----------------------------------------------------------
 cp -r "$work/k_straight" "$user/blank"
 printf '\n\n' >>"$user/blank/runs.csv"
-refused "--resume over blank lines" "$user/blank/runs.csv:14: a blank line; runs.csv holds only" \
+refused "--resume over blank lines" "$user/blank/runs.csv:$((kill_runs + 2)): a blank line; runs.csv holds only" \
   "${kmc[@]}" --out "$user/blank" --resume
 rm -rf "$user/blank"
 
@@ -244,16 +244,17 @@ for name in ("insertion_errors.png", "traces.png"):
     open(os.path.join(d, name), "w").write("drawn from %d runs\n" % rows)
 EOF
 "${kmc[@]}" --out "$work/fig" 2>/dev/null
-head -7 "$work/fig/runs.csv" >"$work/fig/runs6.csv" && mv "$work/fig/runs6.csv" "$work/fig/runs.csv"
+head -$((kill_runs / 2 + 1)) "$work/fig/runs.csv" >"$work/fig/runs_half.csv" && mv "$work/fig/runs_half.csv" "$work/fig/runs.csv"
 ROCKET6_PLOT_SCRIPT="$work/plot.py" "$bin" plot "$work/fig" >/dev/null 2>&1
-check "figure of the incomplete campaign drawn" grep -q "drawn from 6 runs" "$work/fig/traces.png"
+check "figure of the incomplete campaign drawn" grep -q "drawn from $((kill_runs / 2)) runs" "$work/fig/traces.png"
 ROCKET6_PLOT_SCRIPT="$work/plot.py" "${kmc[@]}" --out "$work/fig" --resume >/dev/null 2>&1
 check "resumed campaign: exit 0" test $? -eq 0
-check "resumed campaign: insertion_errors.png redrawn from the 12 runs" \
-  grep -q "drawn from 12 runs" "$work/fig/insertion_errors.png"
-check "resumed campaign: traces.png redrawn from the 12 runs" grep -q "drawn from 12 runs" "$work/fig/traces.png"
+check "resumed campaign: insertion_errors.png redrawn from the $kill_runs runs" \
+  grep -q "drawn from $kill_runs runs" "$work/fig/insertion_errors.png"
+check "resumed campaign: traces.png redrawn from the $kill_runs runs" \
+  grep -q "drawn from $kill_runs runs" "$work/fig/traces.png"
 # Without a plotter that works the stale figures are removed, not kept.
-head -7 "$work/fig/runs.csv" >"$work/fig/runs6.csv" && mv "$work/fig/runs6.csv" "$work/fig/runs.csv"
+head -$((kill_runs / 2 + 1)) "$work/fig/runs.csv" >"$work/fig/runs_half.csv" && mv "$work/fig/runs_half.csv" "$work/fig/runs.csv"
 ROCKET6_PLOT_SCRIPT="$work/no_such_plot.py" "${kmc[@]}" --out "$work/fig" --resume >/dev/null 2>&1
 check "resumed campaign, no plotter: no stale figure" test ! -e "$work/fig/insertion_errors.png" -a ! -e "$work/fig/traces.png"
 

@@ -100,18 +100,21 @@ done
 
 # --- Campaigns ------------------------------------------------------------------------------
 # One writer: a second mc on the same --out is refused, naming the first; the first ends whole.
-"$bin" mc "$mc_scenario" --runs 40 --traces 0 --out "$work/two" "${fast[@]}" 2>/dev/null &
+# The first must outlast the second's load: 40 runs, 16 under the sanitizers (ten times slower).
+two_runs=40
+if [ "${ROCKET6_SANITIZED:-0}" = 1 ]; then two_runs=16; fi
+"$bin" mc "$mc_scenario" --runs "$two_runs" --traces 0 --out "$work/two" "${fast[@]}" 2>/dev/null &
 first=$!
 sleep 0.3
-"$bin" mc "$mc_scenario" --runs 40 --traces 0 --out "$work/two" --resume "${fast[@]}" \
+"$bin" mc "$mc_scenario" --runs "$two_runs" --traces 0 --out "$work/two" --resume "${fast[@]}" \
   2>"$work/err.txt"
 status=$?
 check "second writer: exit 2 (got $status)" test "$status" -eq 2
 check "second writer: names the holder" grep -qE "^rocket6: error: $work/two: is being written by another rocket6 mc \(process $first on " "$work/err.txt"
 wait "$first"
 check "first writer: exit 0" test $? -eq 0
-check "first writer: 40 rows, none twice" test "$(tail -n +2 "$work/two/runs.csv" | cut -d, -f1 | sort -u | wc -l)" -eq 40
-check "first writer: 41 lines" test "$(wc -l <"$work/two/runs.csv")" -eq 41
+check "first writer: $two_runs rows, none twice" test "$(tail -n +2 "$work/two/runs.csv" | cut -d, -f1 | sort -u | wc -l)" -eq "$two_runs"
+check "first writer: $((two_runs + 1)) lines" test "$(wc -l <"$work/two/runs.csv")" -eq $((two_runs + 1))
 set +m
 
 # A campaign interrupted says how many runs are on disk and how to resume.

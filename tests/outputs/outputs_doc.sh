@@ -5,13 +5,14 @@
 # a run that fails) and a 3-run dispersed campaign (three, so that the error ellipse is
 # written), all at the fast setting, then checks the names against docs/outputs.md.
 set -uo pipefail
-bin="$1"
-src="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+# $bin, $src, $work (removed at exit) and, under the sanitizers, the wrapper that gives the
+# gravity turn's kick instead of designing it at each load.
+source "$(dirname "$0")/../cli/check_lib.sh"
 fast=(--step 0.005 --integrator heun --quiet)
 s="$src/scenarios"
-"$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/ideal" || exit 1
+# The ideal run designs its ascent (summary.json's ascent_design) under every build: the
+# binary itself, not the sanitizers' wrapper that gives the kick.
+"${real_bin:-$bin}" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/ideal" || exit 1
 "$bin" run "$s/slv_insertion.yaml" "${fast[@]}" --out "$work/full" || exit 1
 "$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/short" \
   --set guidance.target.inertial_speed_mps=8000 2> /dev/null

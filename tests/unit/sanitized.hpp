@@ -32,6 +32,13 @@ inline std::vector<std::string> FastUnderSanitizers(std::vector<std::string> set
   return sets;
 }
 
+// `sets` with the gravity turn's kick given under the sanitizers (the step as the test sets it);
+// unchanged otherwise.
+inline std::vector<std::string> KickGivenUnderSanitizers(std::vector<std::string> sets) {
+  if (Sanitized()) sets.push_back("control.gravity_turn.kick_pitch_deg=52");
+  return sets;
+}
+
 // The overrides that halve the integration step a test flies, the control period kept (it
 // follows the step unless set): the scenarios' 1 ms to 0.5 ms, or under the sanitizers the
 // fast setting's 5 ms to 2.5 ms.

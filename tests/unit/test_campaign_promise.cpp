@@ -142,7 +142,9 @@ TEST_F(CampaignPromise, DigestsSeeAnEditOfTheWeatherTable) {
   fs::copy_file(fs::path(ROCKET6_SOURCE_DIR) / "scenarios/slv_insertion_mc.yaml", dir / "mc.yaml");
   fs::copy(fs::path(ROCKET6_SOURCE_DIR) / "data/slv", dir / "slv", fs::copy_options::recursive);
   const auto load = [&] {
-    return scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {});
+    // The files read, not a flight: no ascent design.
+    return scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {},
+                                                {.tables = {}, .design_ascent = false});
   };
   const std::vector<mc::DataFileDigest> before = mc::DataFileDigests(load());
   const std::string weather = (dir / "slv/weather_wallops.yaml").string();

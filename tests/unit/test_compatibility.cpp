@@ -213,7 +213,8 @@ TEST(Compatibility, ProfileTurnsEverySwitchOnAndASwitchOverridesIt) {
 // (ltg_cutoff_ten_steps) is what does without the freeze.
 TEST(Compatibility, ProfileLeavesFreezeTgoAsRead) {
   const scenario::LoadedScenario s = scenario::LoadScenario(
-      ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {"compatibility.profile=rocket6g"});
+      ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {"compatibility.profile=rocket6g"},
+      {.run_seed = {}, .design_ascent = false});         // the keys resolved, not a flight
   EXPECT_EQ(s.scenario.guidance.ltg.freeze_tgo_s, 1.0);  // the default (gnc/ltg.hpp)
   EXPECT_EQ(s.effective["guidance"]["freeze_tgo_s"].as<double>(), 1.0);
   EXPECT_TRUE(s.scenario.guidance.ltg.ltg_cutoff_ten_steps);

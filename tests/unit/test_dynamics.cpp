@@ -65,8 +65,10 @@ TEST(Heun, GlobalErrorFallsFourfoldPerHalvedStep) {
 // 5 ms step of --step 0.005 (w h = 0.5), against the analytic step response from rest
 // (test_actuator.cpp gives it): through the plant's own steps, a 1 deg pitch command.
 double NozzleStepResponseError(Integrator method, double h_s) {
+  // The plant alone: no ascent design (its flights are not this test's).
   const scenario::LoadedScenario l =
-      scenario::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {});
+      scenario::LoadScenario(ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml", {},
+                             {.run_seed = {}, .design_ascent = false});
   const sim::VehicleSim sim(l.scenario, nullptr);
   ContinuousState s = sim.state();
   PlantInputs u;

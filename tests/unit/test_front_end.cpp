@@ -18,6 +18,7 @@
 #include "output/run_record.hpp"
 #include "runner/commands.hpp"
 #include "runner/runner.hpp"
+#include "sanitized.hpp"
 #include "scratch_dir.hpp"
 
 namespace rocket6 {
@@ -42,7 +43,10 @@ TEST(StepRule, StepIsOneKey) {
 
 TEST(StepRule, ControlPeriodFollowsTheStep) {
   const auto run = [](const std::vector<std::string>& sets) {
-    return LoadWith(kIdeal, sets).vehicles[0].scenario.nominal().scenario;
+    return LoadWith(kIdeal, testing_support::KickGivenUnderSanitizers(sets))
+        .vehicles[0]
+        .scenario.nominal()
+        .scenario;
   };
   EXPECT_EQ(run({}).control.period.us, 1000);
   const sim::Scenario fast = run(runner::WithStep({}, 0.005, std::nullopt));
@@ -55,7 +59,10 @@ TEST(StepRule, ControlPeriodFollowsTheStep) {
 TEST(StepRule, TheFastSettingFliesAsTheTwoKeysDid) {
   const auto fly = [](const std::vector<std::string>& sets) {
     runner::MemoryRecorder memory;
-    runner::Fly(LoadWith(kIdeal, sets).vehicles[0].scenario.Sample(std::nullopt), &memory);
+    runner::Fly(LoadWith(kIdeal, testing_support::KickGivenUnderSanitizers(sets))
+                    .vehicles[0]
+                    .scenario.Sample(std::nullopt),
+                &memory);
     return memory.samples().back();
   };
   const sim::Observation one = fly(runner::WithStep({}, 0.005, "heun"));

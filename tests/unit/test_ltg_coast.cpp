@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gnc/ltg.hpp"
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/vehicle_sim.hpp"
 #include "thrust_moments.hpp"
@@ -222,7 +223,9 @@ TEST(LtgCoast, SaturationIsCounted) {
 // scales, and says so in the effective scenario; under the original's profile it does not.
 TEST(LtgCoast, MissionGivesTheGuidedStagesTheSlvsBurns) {
   const char* file = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml";
-  const scenario::LoadedScenario own = scenario::LoadScenario(file, {});
+  // What the mission step resolves, not a flight: no ascent design.
+  const scenario::LoadOptions no_design{.run_seed = {}, .design_ascent = false};
+  const scenario::LoadedScenario own = scenario::LoadScenario(file, {}, no_design);
   const auto& st = own.scenario.guidance.ltg.stages;
   ASSERT_EQ(st.size(), 2u);
   EXPECT_DOUBLE_EQ(st[0].burn_time_s, 9552.0 / 189.1);
@@ -230,13 +233,13 @@ TEST(LtgCoast, MissionGivesTheGuidedStagesTheSlvsBurns) {
   EXPECT_DOUBLE_EQ(own.effective["guidance"]["stages"][0]["burn_time_s"].as<double>(),
                    9552.0 / 189.1);
   const scenario::LoadedScenario scaled =
-      scenario::LoadScenario(file, {"vehicle.stages[1].thrust_scale=1.02"});
+      scenario::LoadScenario(file, {"vehicle.stages[1].thrust_scale=1.02"}, no_design);
   EXPECT_DOUBLE_EQ(scaled.scenario.guidance.ltg.stages[0].burn_time_s, 9552.0 / (189.1 * 1.02));
   const scenario::LoadedScenario given =
-      scenario::LoadScenario(file, {"guidance.stages[0].burn_time_s=50"});
+      scenario::LoadScenario(file, {"guidance.stages[0].burn_time_s=50"}, no_design);
   EXPECT_EQ(given.scenario.guidance.ltg.stages[0].burn_time_s, 50.0);
   const scenario::LoadedScenario original =
-      scenario::LoadScenario(file, {"compatibility.profile=rocket6g"});
+      scenario::LoadScenario(file, {"compatibility.profile=rocket6g"}, no_design);
   EXPECT_TRUE(original.scenario.guidance.ltg.ltg_coast_as_burn);
   EXPECT_EQ(original.scenario.guidance.ltg.stages[0].burn_time_s, 0.0);
   EXPECT_EQ(original.effective["guidance"]["stages"][0]["burn_time_s"].as<double>(), 0.0);
@@ -247,7 +250,8 @@ TEST(LtgCoast, MissionGivesTheGuidedStagesTheSlvsBurns) {
 TEST(LtgCoast, RunReportsConvergenceAndSaturation) {
   const char* file = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml";
   const auto fly = [&](const std::vector<std::string>& sets) {
-    const scenario::LoadedScenario l = scenario::LoadScenario(file, sets);
+    const scenario::LoadedScenario l =
+        scenario::LoadScenario(file, testing_support::FastUnderSanitizers(sets));
     sim::VehicleSim sim(l.scenario, nullptr);
     sim.RunToEnd();
     EXPECT_TRUE(sim.insertion().has_value());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "runner/runner.hpp"
+#include "sanitized.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scratch_dir.hpp"
 
@@ -56,7 +57,9 @@ fs::path CopyMcScenario(const testing_support::ScratchDir& scratch) {
 TEST(ScenarioTemplate, SamplesWithoutReadingItsFilesAgain) {
   const testing_support::ScratchDir scratch;
   const fs::path dir = CopyMcScenario(scratch);
-  const auto t = scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {});
+  // Samples, not flights: no ascent design.
+  const auto t = scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {},
+                                                      {.tables = {}, .design_ascent = false});
   const std::string before = Describe(t.Sample(RunSeed(1234, 7)));
   ASSERT_FALSE(t.dispersions().empty());
   // The scenario and every data file it names are gone: a sample needs none of them...
@@ -73,7 +76,8 @@ TEST(ScenarioTemplate, SamplesWithoutReadingItsFilesAgain) {
 
 TEST(ScenarioTemplate, SamplesFromTwoThreadsEqualSerialOnes) {
   const auto t = scenario::ScenarioTemplate::FromFile(kSource + "/scenarios/slv_insertion_mc.yaml",
-                                                      {"simulation.end_time_s=1"});
+                                                      {"simulation.end_time_s=1"},
+                                                      {.tables = {}, .design_ascent = false});
   constexpr int kRuns = 12;
   std::vector<std::string> serial(kRuns), threaded(kRuns);
   for (int k = 0; k < kRuns; ++k) serial[k] = Describe(t.Sample(RunSeed(99, k)));
@@ -89,7 +93,8 @@ TEST(ScenarioTemplate, SamplesFromTwoThreadsEqualSerialOnes) {
 
 TEST(ScenarioTemplate, NominalIsTheMeansAndTheSimulationSeed) {
   const auto t = scenario::ScenarioTemplate::FromFile(kSource + "/scenarios/slv_insertion_mc.yaml",
-                                                      {"simulation.seed=77"});
+                                                      {"simulation.seed=77"},
+                                                      {.tables = {}, .design_ascent = false});
   const scenario::LoadedScenario nominal = t.Sample(std::nullopt);
   EXPECT_EQ(nominal.scenario.run.seed, 77u);
   ASSERT_EQ(nominal.dispersed.size(), t.dispersions().size());
@@ -102,7 +107,8 @@ TEST(ScenarioTemplate, NominalIsTheMeansAndTheSimulationSeed) {
 TEST(Runner, CampaignRunIsItsReplay) {
   const auto t = scenario::ScenarioTemplate::FromFile(
       kSource + "/scenarios/slv_insertion_mc.yaml",
-      {"simulation.step_s=0.005", "control.period_s=0.005", "simulation.integrator=heun"});
+      testing_support::FastUnderSanitizers(
+          {"simulation.step_s=0.005", "control.period_s=0.005", "simulation.integrator=heun"}));
   const output::RunRecord campaign_run = FlyCampaignRun(t, 1234, 3, "");
   const Flight replay = Fly(t.Sample(RunSeed(1234, 3)), nullptr);
   ASSERT_EQ(campaign_run.outcome, output::RunOutcome::kCompleted) << campaign_run.reason;

@@ -180,7 +180,9 @@ TEST(ScenarioDocs, EveryKnownKeyOfTheShippedScenariosIsDocumented) {
   for (const auto& entry : fs::recursive_directory_iterator(root / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     ++scenarios;
-    const LoadedScenario l = LoadScenario(entry.path().string(), {});
+    // The keys read, not a flight: no ascent design.
+    const LoadedScenario l =
+        LoadScenario(entry.path().string(), {}, {.run_seed = {}, .design_ascent = false});
     for (const auto& indexed : l.known_keys) {
       // List entries are documented once, as "stages[].key".
       const std::string key = std::regex_replace(indexed, std::regex("\\[[0-9]+\\]"), "[]");

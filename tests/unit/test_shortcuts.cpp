@@ -31,7 +31,9 @@ const char* kFull = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion.yaml";
       << #a " = " << (a) << ", " #b " = " << (b) << " (difference " << (a) - (b) << ")"
 
 TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {});
+  // Tables, not a flight: no ascent design.
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kFull, {}, {.run_seed = {}, .design_ascent = false});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const auto& stage : std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.stages) {
@@ -57,7 +59,9 @@ TEST(Shortcuts, SharedAxisLookupIsTheSearchPerTable) {
 }
 
 TEST(Shortcuts, AirframeDerivativesWithSharedAxesAreThoseOfASearchPerTable) {
-  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {});
+  // Tables, not a flight: no ascent design.
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kFull, {}, {.run_seed = {}, .design_ascent = false});
   const auto& slv = std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "runner/commands.hpp"
+#include "sanitized.hpp"
 #include "scratch_dir.hpp"
 #include "sweep/sweep.hpp"
 
@@ -94,8 +95,9 @@ TEST(SweepGrid, TheLimitIsInTheMessage) {
 // A sweep of the ideal scenario's payload at 0 and 100 kg into `out`, resumed.
 sweep::SweepOptions Payload(const std::string& out) {
   sweep::SweepOptions o;
-  o.spec.source = runner::SourceOf(kIdeal, runner::WithStep({}, 0.005, "heun"), false, "original",
-                                   kSource + "/data");
+  o.spec.source = runner::SourceOf(
+      kIdeal, runner::WithStep(testing_support::KickGivenUnderSanitizers({}), 0.005, "heun"), false,
+      "original", kSource + "/data");
   o.spec.axes = {sweep::ParseAxis("vehicle.payload_mass_kg=0:100:2")};
   o.out_dir = out;
   o.threads = 1;
