@@ -92,6 +92,7 @@ vehicle:
       isp_s: 285
       fuel_flow_kgps: 189.1
       xcg_full_m: 5.91
+      nozzle_station_m: 9.45  # estimated: at 16.84 / 10.53 of its full centre of mass, as stage 1
       xcg_empty_m: 4.17
       roll_moi_full_kgm2: 5.043e3
       roll_moi_empty_kgm2: 2.047e3
@@ -106,6 +107,7 @@ vehicle:
       isp_s: 284
       fuel_flow_kgps: 44.77
       xcg_full_m: 3.65
+      nozzle_station_m: 5.84  # estimated likewise (docs/scenarios.md)
       xcg_empty_m: 2.85
       roll_moi_full_kgm2: 1.519e3
       roll_moi_empty_kgm2: 0.486e3

@@ -21,10 +21,25 @@ void SlvModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& 
   e.aero_loads.f_B_N = qs * Eigen::Vector3d(c.cx, c.cy, c.cz);
   e.aero_loads.m_B_Nm = qsd * Eigen::Vector3d(c.cl, c.cm, c.cn_yaw);
   // Only the first stage has a movable nozzle; the others' nozzle angles stay zero.
+  if (!stage.Disturbed()) {
+    const vehicle::Loads thrust =
+        vehicle::NozzleLoads(me.thrust_n, EtaRad(s), ZetaRad(s),
+                             stage.NozzleStation(slv.nozzle_station_m), e.mass.xcg_m);
+    e.loads.f_B_N = e.aero_loads.f_B_N + thrust.f_B_N;
+    e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + thrust.m_B_Nm;
+    return;
+  }
+  // The motor as built: its thrust line turned by the misalignment, its swirl's roll moment,
+  // and the arm of every force on the axis about a centre of mass d off it: a force F at p has
+  // the moment (p - c - d) x F about c + d, its moment about c less d x F.
   const vehicle::Loads thrust =
-      vehicle::NozzleLoads(me.thrust_n, EtaRad(s), ZetaRad(s), slv.nozzle_station_m, e.mass.xcg_m);
+      vehicle::NozzleLoads(me.thrust_n, EtaRad(s) + stage.thrust_misalignment_pitch_rad,
+                           ZetaRad(s) + stage.thrust_misalignment_yaw_rad,
+                           stage.NozzleStation(slv.nozzle_station_m), e.mass.xcg_m);
   e.loads.f_B_N = e.aero_loads.f_B_N + thrust.f_B_N;
-  e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + thrust.m_B_Nm;
+  const Eigen::Vector3d d_B(0.0, stage.cg_offset_y_m, stage.cg_offset_z_m);
+  e.m_without_rcs_B_Nm = e.aero_loads.m_B_Nm + thrust.m_B_Nm - d_B.cross(e.loads.f_B_N);
+  if (burning) e.m_without_rcs_B_Nm.x() += stage.roll_torque_nm;
 }
 
 void SlvModel::Derivatives(const PlantEval& e, const ContinuousState& s, const PlantInputs& u,

@@ -351,6 +351,9 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files, sim::Missi
               "nozzle_exit_area_m2", "xcg_full_m", "xcg_empty_m", "roll_moi_full_kgm2",
               "roll_moi_empty_kgm2", "trans_moi_full_kgm2", "trans_moi_empty_kgm2", "xcg_ref_m",
               "rcs_roll_moment_max_nm", "rcs_pitch_yaw_moment_max_nm"});
+    // The motor as built (docs/scenarios.md).
+    st.Known({"nozzle_station_m", "thrust_misalignment_pitch_deg", "thrust_misalignment_yaw_deg"});
+    st.Known({"cg_offset_y_m", "cg_offset_z_m", "roll_torque_nm"});
     const std::string config = st.RequiredString("aero_config");
     p.aero = ReadAeroConfig(aero, config);
     p.gross_mass_kg = st.RequiredNumber("gross_mass_kg", Range{0.0, 1e7, true, false, "kg"});
@@ -398,6 +401,17 @@ void ReadSlv(MapReader& r, vehicle::SlvParams& slv, DataFiles& files, sim::Missi
         st.Number("rcs_roll_moment_max_nm", p.rcs_roll_moment_max_nm, Between(0, 1e8, "N m"));
     p.rcs_pitch_yaw_moment_max_nm = st.Number(
         "rcs_pitch_yaw_moment_max_nm", p.rcs_pitch_yaw_moment_max_nm, Between(0, 1e8, "N m"));
+    if (st.Has("nozzle_station_m")) {
+      p.nozzle_station_m = st.Number("nozzle_station_m", 0.0, station);
+    }
+    // The motor as built (docs/scenarios.md): a few tenths of a degree, millimetres, tens of N m.
+    p.thrust_misalignment_pitch_rad =
+        st.Number("thrust_misalignment_pitch_deg", 0.0, Between(-5.0, 5.0, "deg")) * kDegToRad;
+    p.thrust_misalignment_yaw_rad =
+        st.Number("thrust_misalignment_yaw_deg", 0.0, Between(-5.0, 5.0, "deg")) * kDegToRad;
+    p.cg_offset_y_m = st.Number("cg_offset_y_m", 0.0, Between(-1.0, 1.0, "m"));
+    p.cg_offset_z_m = st.Number("cg_offset_z_m", 0.0, Between(-1.0, 1.0, "m"));
+    p.roll_torque_nm = st.Number("roll_torque_nm", 0.0, Between(-1e6, 1e6, "N m"));
     st.Finish();
     slv.stages.push_back(std::move(p));
   }

@@ -148,7 +148,7 @@ AirframeDerivatives ComputeAirframeDerivatives(const SlvParams& slv, const Stage
   d.dla = qs / mass.mass_kg * d.cla_per_deg * kRadToDeg;
   d.dma = qsd / iyy * d.cma_per_deg * kRadToDeg;
   d.dmq = speed > 0 ? qsd / iyy * slv.ref_length_m / (2 * speed) * clmq : 0.0;
-  const double arm = slv.nozzle_station_m - mass.xcg_m;
+  const double arm = stage.NozzleStation(slv.nozzle_station_m) - mass.xcg_m;
   d.dmde = -arm * slv.tvc_gain * thrust_n / iyy;
   // Axisymmetric body: the yaw plane mirrors the pitch plane (cyb = -cla, cnb = -cma).
   d.dyb = -d.dla;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -48,6 +49,29 @@ struct StageParams {
   AeroTables aero;
   double rcs_roll_moment_max_nm = 0.0;
   double rcs_pitch_yaw_moment_max_nm = 0.0;
+  /// The stage's nozzle from the nose, where it is not the vehicle's (an upper stage's nozzle
+  /// is at its own aft end): the arm of its thrust's moment (and of stage 1's TVC derivatives).
+  std::optional<double> nozzle_station_m;
+  /// The motor as built, off its ideal (docs/scenarios.md, "The motor as built"; all zero:
+  /// the paper's vehicle). The thrust line's angle from the body axis, as a fixed nozzle
+  /// deflection in pitch (eta) and yaw (zeta) added to the nozzle's own.
+  double thrust_misalignment_pitch_rad = 0.0;
+  double thrust_misalignment_yaw_rad = 0.0;
+  /// The centre of mass off the body axis (body y and z), at every fill: every force that acts
+  /// on the axis (thrust, aerodynamics) has the arm.
+  double cg_offset_y_m = 0.0;
+  double cg_offset_z_m = 0.0;
+  /// The roll moment of the burning motor (swirl of its gas, body x).
+  double roll_torque_nm = 0.0;
+
+  bool Disturbed() const {
+    return thrust_misalignment_pitch_rad != 0.0 || thrust_misalignment_yaw_rad != 0.0 ||
+           cg_offset_y_m != 0.0 || cg_offset_z_m != 0.0 || roll_torque_nm != 0.0;
+  }
+
+  double NozzleStation(double vehicle_station_m) const {
+    return nozzle_station_m.value_or(vehicle_station_m);
+  }
 
   double BurnTime() const { return fuel_mass_kg / fuel_flow_kgps; }
 };
@@ -75,8 +99,9 @@ struct SlvParams {
   /// thrust scale in its flow, both put there by the mission step (sim/mission.hpp).
   std::vector<StageParams> stages;
   double ref_area_m2 = 0.0;
-  double ref_length_m = 0.0;      ///< reference diameter
-  double nozzle_station_m = 0.0;  ///< first-stage nozzle gimbal from the nose (parm)
+  double ref_length_m = 0.0;  ///< reference diameter
+  double nozzle_station_m =
+      0.0;  ///< nozzle gimbal from the nose (parm), unless a stage has its own
   double sea_level_pressure_pa = 101325.0;
   /// Default of alpha_limit_rad in the scenario's unit (vehicle.alpha_limit_deg).
   static constexpr double kDefaultAlphaLimitDeg = 20.0;

@@ -94,6 +94,60 @@ TEST(Slv, RocketEquationStage1) { RocketEquation(1); }
 TEST(Slv, RocketEquationStage2) { RocketEquation(2); }
 TEST(Slv, RocketEquationStage3) { RocketEquation(3); }
 
+// The motor as built (vehicle.stages[].thrust_misalignment_*, cg_offset_*, roll_torque_nm):
+// stage 3 burning in vacuum, nozzle at rest, against the loads by hand. A misalignment e in
+// pitch turns the thrust to T (cos e, 0, -sin e) with the moment arm T sin e about pitch; an
+// offset z of the centre of mass gives the axial thrust the arm -z T about pitch; the swirl's
+// roll moment acts while the stage burns.
+dynamics::PlantEval StageThreeAtIgnition(std::vector<std::string> sets) {
+  std::vector<std::string> base = {"atmosphere.model=none",   "earth.gravity=point_mass",
+                                   "earth.gm_m3ps2=1e-9",     "earth.rotating=false",
+                                   "initial.alt_m=1e8",       "flight.control=none",
+                                   "flight.ignite_stage=3",   "sequence=[]",
+                                   "simulation.end_time_s=1", "simulation.stop_at_ground=false"};
+  base.insert(base.end(), sets.begin(), sets.end());
+  const sim::VehicleSim sim(scenario::LoadScenario(kBallistic, base).scenario, nullptr);
+  return sim.EvaluatePlant();
+}
+
+TEST(Slv, MisalignedThrustOffsetCentreOfMassAndSwirl) {
+  const dynamics::PlantEval ideal = StageThreeAtIgnition({});
+  const auto& f0 = ideal.loads.f_B_N;
+  const double thrust = f0.x();
+  ASSERT_GT(thrust, 1e4);
+  EXPECT_EQ(f0.y(), 0.0);
+  EXPECT_EQ(f0.z(), 0.0);
+  EXPECT_EQ(ideal.m_without_rcs_B_Nm.norm(), 0.0);
+
+  const double e = 0.25 * core::kDegToRad;
+  const dynamics::PlantEval mis =
+      StageThreeAtIgnition({"vehicle.stages[2].thrust_misalignment_pitch_deg=0.25"});
+  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, {});
+  const double nozzle_station_m =
+      std::get<dynamics::SlvModel>(l.scenario.plant.vehicle).params.nozzle_station_m;
+  const double arm_m = nozzle_station_m - mis.mass.xcg_m;  // the nozzle behind the centre of mass
+  EXPECT_NEAR(mis.loads.f_B_N.x(), thrust * std::cos(e), 1e-9 * thrust);
+  EXPECT_NEAR(mis.loads.f_B_N.z(), -thrust * std::sin(e), 1e-9 * thrust);
+  EXPECT_NEAR(mis.m_without_rcs_B_Nm.y(), -arm_m * thrust * std::sin(e), 1e-9 * thrust);
+  EXPECT_EQ(mis.m_without_rcs_B_Nm.x(), 0.0);
+  // The stage's own nozzle station gives the arm.
+  const dynamics::PlantEval own =
+      StageThreeAtIgnition({"vehicle.stages[2].thrust_misalignment_pitch_deg=0.25",
+                            "vehicle.stages[2].nozzle_station_m=5.84"});
+  EXPECT_NEAR(own.m_without_rcs_B_Nm.y(), -(5.84 - own.mass.xcg_m) * thrust * std::sin(e),
+              1e-9 * thrust);
+
+  const dynamics::PlantEval off = StageThreeAtIgnition({"vehicle.stages[2].cg_offset_z_m=0.002"});
+  EXPECT_NEAR(off.m_without_rcs_B_Nm.y(), -0.002 * thrust, 1e-9 * thrust);
+  EXPECT_NEAR(off.m_without_rcs_B_Nm.z(), 0.0, 1e-9 * thrust);
+  const dynamics::PlantEval off_y = StageThreeAtIgnition({"vehicle.stages[2].cg_offset_y_m=0.002"});
+  EXPECT_NEAR(off_y.m_without_rcs_B_Nm.z(), 0.002 * thrust, 1e-9 * thrust);
+
+  const dynamics::PlantEval swirl = StageThreeAtIgnition({"vehicle.stages[2].roll_torque_nm=40"});
+  EXPECT_EQ(swirl.m_without_rcs_B_Nm.x(), 40.0);
+  EXPECT_EQ(swirl.loads.f_B_N, ideal.loads.f_B_N);
+}
+
 TEST(Slv, BurnTimesFromTheDeck) {
   const scenario::LoadedScenario l =
       scenario::LoadScenario(kBallistic, testing_support::FastUnderSanitizers({}));
