@@ -106,7 +106,9 @@ dynamics::PlantEval StageThreeAtIgnition(std::vector<std::string> sets) {
                                    "flight.ignite_stage=3",   "sequence=[]",
                                    "simulation.end_time_s=1", "simulation.stop_at_ground=false"};
   base.insert(base.end(), sets.begin(), sets.end());
-  const sim::VehicleSim sim(scenario::LoadScenario(kBallistic, base).scenario, nullptr);
+  // The simulation holds the scenario by reference: it must outlive the simulation.
+  const scenario::LoadedScenario l = scenario::LoadScenario(kBallistic, base);
+  const sim::VehicleSim sim(l.scenario, nullptr);
   return sim.EvaluatePlant();
 }
 
