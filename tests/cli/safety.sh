@@ -122,7 +122,12 @@ set -m
 "$bin" mc "$mc_scenario" --runs 200 --traces 2 --out "$work/int" --threads 1 "${fast[@]}" \
   2>"$work/int.txt" &
 pid=$!
-sleep 1
+# Interrupted once a run is on disk: a fixed sleep could land in the load (the ascent design's
+# 19 flights take longer on a loaded machine), where the message is another.
+for _ in $(seq 600); do
+  [ -f "$work/int/runs.csv" ] && [ "$(wc -l <"$work/int/runs.csv")" -ge 2 ] && break
+  sleep 0.1
+done
 kill -s INT "$pid"
 wait "$pid"
 status=$?
