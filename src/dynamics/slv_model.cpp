@@ -21,6 +21,8 @@ void SlvModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& 
   e.aero_loads.f_B_N = qs * Eigen::Vector3d(c.cx, c.cy, c.cz);
   e.aero_loads.m_B_Nm = qsd * Eigen::Vector3d(c.cl, c.cm, c.cn_yaw);
   // Only the first stage has a movable nozzle; the others' nozzle angles stay zero.
+  // The ideal motor apart: the paper's arithmetic bit for bit (eta + 0.0 would turn a -0 into
+  // +0) and no cross product on the hot path.
   if (!stage.Disturbed()) {
     const vehicle::Loads thrust =
         vehicle::NozzleLoads(me.thrust_n, EtaRad(s), ZetaRad(s),
