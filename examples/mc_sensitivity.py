@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Monte Carlo sensitivity in pandas: how much of the radius error at insertion each dispersed
 parameter of scenarios/slv_insertion_mc.yaml explains (wind speed scale, density scale, the
-three stage gross masses), the rest being the sensors' noise and the turbulence.
+stage gross masses, the motors' misalignment, offsets and swirl, stage 3's termination), the
+rest being the sensors' noise and the turbulence. The figure shows the eight parameters that
+explain most.
 
 For each parameter: the correlation with the radius error, the slope of the radius error
 against it (m per one sigma of the parameter, from a linear least-squares fit of all of them
@@ -67,27 +69,29 @@ def main():
           f"radius error {y.mean():.3f} +- {y.std(ddof=1):.3f} m")
     with pd.option_context("display.width", 120, "display.float_format", "{:.4f}".format):
         print(table.to_string(index=False))
-    print(f"  linear model of the five parameters: R^2 = {r2:.3f} (the rest: sensors, "
+    print(f"  linear model of the {len(params)} parameters: R^2 = {r2:.3f} (the rest: sensors, "
           "turbulence)")
 
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
-    for ax, p in zip(axes.flat, params):
+    shown = list(table["parameter"])[:8]  # the largest shares
+    fig, axes = plt.subplots(3, 3, figsize=(14, 10))
+    for ax, p in zip(axes.flat, shown):
         ax.plot(x[p], y, ".", markersize=4)
         xs = np.linspace(x[p].min(), x[p].max(), 2)
         k = params.index(p) + 1
         ax.plot(xs, y.mean() + coef[k] * (xs - x[p].mean()) / x[p].std(ddof=1), "r-",
                 linewidth=1.0, label=f"{coef[k]:+.3f} m/sigma")
-        ax.set_title(p, fontsize=9)
+        ax.set_title(p.replace("vehicle.", ""), fontsize=9)
         ax.set_ylabel("radius error (m)")
         ax.legend(fontsize=8)
         ax.grid(True, linewidth=0.3)
-    ax = axes.flat[len(params)]
+    ax = axes.flat[len(shown)]
     ax.barh([p.replace("vehicle.", "").replace(".gross_mass_kg", " gross") for p in
              table["parameter"]], table["variance_share"])
+    ax.tick_params(axis="y", labelsize=6)
     ax.set_xlabel("share of the radius error's variance")
     ax.set_title(f"standardized regression (R^2 = {r2:.2f})", fontsize=9)
     ax.grid(True, linewidth=0.3)
-    for ax in axes.flat[len(params) + 1:]:
+    for ax in axes.flat[len(shown) + 1:]:
         ax.axis("off")
     fig.suptitle(f"Radius error at insertion against each dispersed parameter ({len(ok)} runs, "
                  f"seed {a.seed}, 5 ms Heun)", fontsize=11)

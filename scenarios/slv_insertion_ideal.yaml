@@ -1,8 +1,8 @@
 # The paper's test case (Zipfel 2014, sec. 5): the Small Launch Vehicle from Vandenberg AFB into
 # a 6 470 000 m radius at 6600 m/s inertial speed and 1 deg flight path angle, with no system
-# errors, no wind and no turbulence. Stage 1 flies the pitch program on its TVC nozzle; linear
-# tangent guidance steers stages 2 and 3 by turning the vehicle with RCS, and cuts the engine
-# off. Numbers from ../shared/reference/rocket6g/input_insertion.asc.
+# errors, no wind and no turbulence. Stage 1 flies its gravity turn on its TVC nozzle; linear
+# tangent guidance steers stages 2 and 3, which their nozzles point (the RCS keeps roll and
+# the coasts), and cuts the engine off. Numbers from ../shared/reference/rocket6g/input_insertion.asc.
 name: slv_insertion_ideal
 description: "SLV insertion from Vandenberg under LTG, ideal: no sensor errors, no wind"
 
@@ -60,7 +60,9 @@ vehicle:
       trans_moi_empty_kgm2: 158.83e3
       xcg_ref_m: 8.6435
       rcs_roll_moment_max_nm: 100
-      rcs_pitch_yaw_moment_max_nm: 200000
+      # Two 500 N thrusters at 2 m, as stage 3 (the deck's 200 kN m is no RCS; the nozzle steers
+      # the burning stages, docs/scenarios.md "Nozzle steering").
+      rcs_pitch_yaw_moment_max_nm: 2000
     - aero_config: slv2
       gross_mass_kg: 15490
       fuel_mass_kg: 9552
@@ -75,7 +77,7 @@ vehicle:
       trans_moi_empty_kgm2: 15.53e3
       xcg_ref_m: 5.0384
       rcs_roll_moment_max_nm: 100
-      rcs_pitch_yaw_moment_max_nm: 200000   # the deck keeps stage 1's value for stage 2
+      rcs_pitch_yaw_moment_max_nm: 2000     # the deck's 200 kN m for stage 2, likewise
     - aero_config: slv1     # the original read slv2's axial tables here (MODELS.md 12 item 8)
       gross_mass_kg: 5024
       fuel_mass_kg: 3291
@@ -106,9 +108,19 @@ control:                    # period_s: the integration step (simulation.step_s)
     dead_zone_deg: 0.4
     hysteresis_deg: 0.1
     lead_time_s: 1.0        # rcs_tau
+    thrusters:              # hydrazine thrusters as hardware (docs/scenarios.md, "RCS thrusters")
+      min_on_time_s: 0.02   # a solenoid thruster's minimum on-time
+      valve_delay_s: 0.01   # its valve's opening and closing response
+      isp_s: 220            # hydrazine monopropellant, pulsing
+      roll_arm_m: 1.0       # at the skin (reference diameter 2.032 m)
+      pitch_yaw_arm_m: 2.0
+  nozzle_steering:          # the burning stages are pointed by their nozzles in pitch and yaw
+    bandwidth_radps: 10     # (the kick and guidance's thrust direction); the RCS keeps roll and
+    damping: 0.7            # flies the coasts (docs/scenarios.md, "Nozzle steering")
+    integral_time_s: 5
 
-flight:                     # at lift-off: stage 1 burns and flies its gravity turn: the RCS
-  ignite_stage: 1           # kicks it over, then the nozzle flies zero lift in the launch plane;
+flight:                     # at lift-off: stage 1 burns and flies its gravity turn: the nozzle
+  ignite_stage: 1           # kicks it over, then flies zero lift in the launch plane;
   control: gravity_turn     # the kick's pitch is designed before flight (docs/ascent.md)
 
 guidance:                   # linear tangent guidance of stages 2 and 3 (mguide 5)
@@ -136,8 +148,9 @@ sequence:
   - name: stage1_burnout    # the RCS holds the attitude through the coast (deviation 34)
     when: {burnout: true}
     set: {control: rcs_attitude, hold_attitude: true}
-  - name: stage2_ignition   # spent stage dropped; LTG steers, RCS turns the vehicle
-    when: {after_previous_s: 1.0}
+  - name: stage2_ignition   # spent stage dropped; LTG steers, the nozzle turns the vehicle. A
+    when: {after_previous_s: 0.2}   # short coast: the unstable stack at 50-100 kPa diverges
+                                    # faster than a 2 kN m RCS holds it (docs/scenarios.md)
     set: {ignite_stage: 2, control: rcs_thrust_direction, hold_attitude: true,
           start_guidance: true, rcs_dead_zone_deg: 0.05, rcs_hysteresis_deg: 0.02}
   - name: stage3_ignition   # 51.5 s after stage 2 ignition (stage 2 burns 50.5 s)

@@ -2,9 +2,9 @@
 # Vandenberg AFB into a 6 470 000 m radius at 6600 m/s inertial speed and 1 deg flight path
 # angle, through the Wallops January weather deck (tabular atmosphere and mean wind, seen
 # through the deck's 1 s lag) with the original's Dryden turbulence (sigma 0.5 m/s, L 100 m).
-# Sensor errors come with the navigation issue. Stage 1 flies the pitch program on its TVC nozzle; linear
-# tangent guidance steers stages 2 and 3 by turning the vehicle with RCS, and cuts the engine
-# off. Numbers from ../shared/reference/rocket6g/input_insertion.asc.
+# Sensor errors come with the navigation issue. Stage 1 flies its gravity turn on its TVC nozzle; linear
+# tangent guidance steers stages 2 and 3, which their nozzles point (the RCS keeps roll and
+# the coasts), and cuts the engine off. Numbers from ../shared/reference/rocket6g/input_insertion.asc.
 #
 # Monte Carlo version (rocket6 mc scenarios/slv_insertion_mc.yaml --runs 100): slv_insertion.yaml
 # with dispersions of wind, atmosphere and mass, drawn anew for each run (docs/scenarios.md,
@@ -17,8 +17,11 @@
 #    day-to-day density spread at low altitude (neither the paper nor the deck disperses it).
 #  - mass: stage gross masses gauss with sigma 50, 20, 10 kg (0.1 %, 0.13 %, 0.2 %), an
 #    engineering estimate of inert-mass knowledge (not dispersed by the deck).
+#  - the motors as built: per stage a thrust misalignment of 0.1 deg in pitch and in yaw, a
+#    centre of mass 1 mm off the axis in y and z and a roll torque of 20 N m (one sigma each);
+#    stage 3's thrust termination 10 % in time constant and impulse (docs/scenarios.md).
 name: slv_insertion_mc
-description: "Monte Carlo of the SLV insertion: weather deck, turbulence, sensor errors, wind, density and mass dispersions"
+description: "Monte Carlo of the SLV insertion: weather deck, turbulence, sensor errors, wind, density, mass and motor dispersions"
 
 earth:
   shape: ellipsoid          # WGS84 (the original's flattening typo is not reproduced)
@@ -84,8 +87,17 @@ vehicle:
       trans_moi_full_kgm2: 671.62e3
       trans_moi_empty_kgm2: 158.83e3
       xcg_ref_m: 8.6435
+      # The motor as built (docs/scenarios.md, "The motor as built"): thrust line 0.1 deg, centre
+      # of mass 1 mm off the axis, 20 N m of swirl, one sigma each.
+      thrust_misalignment_pitch_deg: {gauss: {mean: 0, sigma: 0.1}}
+      thrust_misalignment_yaw_deg: {gauss: {mean: 0, sigma: 0.1}}
+      cg_offset_y_m: {gauss: {mean: 0, sigma: 0.001}}
+      cg_offset_z_m: {gauss: {mean: 0, sigma: 0.001}}
+      roll_torque_nm: {gauss: {mean: 0, sigma: 20}}
       rcs_roll_moment_max_nm: 100
-      rcs_pitch_yaw_moment_max_nm: 200000
+      # Two 500 N thrusters at 2 m, as stage 3 (the deck's 200 kN m is no RCS; the nozzle steers
+      # the burning stages, docs/scenarios.md "Nozzle steering").
+      rcs_pitch_yaw_moment_max_nm: 2000
     - aero_config: slv2
       gross_mass_kg: {gauss: {mean: 15490, sigma: 20}}
       fuel_mass_kg: 9552
@@ -99,8 +111,15 @@ vehicle:
       trans_moi_full_kgm2: 51.91e3
       trans_moi_empty_kgm2: 15.53e3
       xcg_ref_m: 5.0384
+      # The motor as built (docs/scenarios.md, "The motor as built"): thrust line 0.1 deg, centre
+      # of mass 1 mm off the axis, 20 N m of swirl, one sigma each.
+      thrust_misalignment_pitch_deg: {gauss: {mean: 0, sigma: 0.1}}
+      thrust_misalignment_yaw_deg: {gauss: {mean: 0, sigma: 0.1}}
+      cg_offset_y_m: {gauss: {mean: 0, sigma: 0.001}}
+      cg_offset_z_m: {gauss: {mean: 0, sigma: 0.001}}
+      roll_torque_nm: {gauss: {mean: 0, sigma: 20}}
       rcs_roll_moment_max_nm: 100
-      rcs_pitch_yaw_moment_max_nm: 200000   # the deck keeps stage 1's value for stage 2
+      rcs_pitch_yaw_moment_max_nm: 2000     # the deck's 200 kN m for stage 2, likewise
     - aero_config: slv1     # the original read slv2's axial tables here (MODELS.md 12 item 8)
       gross_mass_kg: {gauss: {mean: 5024, sigma: 10}}
       fuel_mass_kg: 3291
@@ -109,16 +128,23 @@ vehicle:
       xcg_full_m: 3.65
       nozzle_station_m: 5.84  # estimated likewise (docs/scenarios.md)
       # Thrust termination at cut-off: the chamber vented, the thrust decays (docs/scenarios.md,
-      # "Thrust termination": 0.03 s, a residual of about 1.9 m/s, an estimate). Not dispersed
-      # here yet: 10 % in impulse and time constant gives a speed sigma of 0.27 m/s
-      # (docs/scenarios.md); the full dispersion set is issue 31's.
-      termination_time_constant_s: 0.03
+      # "Thrust termination": 0.03 s, a residual of about 1.9 m/s, an estimate), its time
+      # constant and impulse dispersed 10 % (one sigma).
+      termination_time_constant_s: {gauss: {mean: 0.03, sigma: 0.003}}
+      termination_impulse_scale: {gauss: {mean: 1.0, sigma: 0.1}}
       xcg_empty_m: 2.85
       roll_moi_full_kgm2: 1.519e3
       roll_moi_empty_kgm2: 0.486e3
       trans_moi_full_kgm2: 5.158e3
       trans_moi_empty_kgm2: 2.394e3
       xcg_ref_m: 3.2489
+      # The motor as built (docs/scenarios.md, "The motor as built"): thrust line 0.1 deg, centre
+      # of mass 1 mm off the axis, 20 N m of swirl, one sigma each.
+      thrust_misalignment_pitch_deg: {gauss: {mean: 0, sigma: 0.1}}
+      thrust_misalignment_yaw_deg: {gauss: {mean: 0, sigma: 0.1}}
+      cg_offset_y_m: {gauss: {mean: 0, sigma: 0.001}}
+      cg_offset_z_m: {gauss: {mean: 0, sigma: 0.001}}
+      roll_torque_nm: {gauss: {mean: 0, sigma: 20}}
       rcs_roll_moment_max_nm: 100
       rcs_pitch_yaw_moment_max_nm: 2000
 
@@ -133,9 +159,19 @@ control:                    # period_s: the integration step (simulation.step_s)
     dead_zone_deg: 0.4
     hysteresis_deg: 0.1
     lead_time_s: 1.0        # rcs_tau
+    thrusters:              # hydrazine thrusters as hardware (docs/scenarios.md, "RCS thrusters")
+      min_on_time_s: 0.02   # a solenoid thruster's minimum on-time
+      valve_delay_s: 0.01   # its valve's opening and closing response
+      isp_s: 220            # hydrazine monopropellant, pulsing
+      roll_arm_m: 1.0       # at the skin (reference diameter 2.032 m)
+      pitch_yaw_arm_m: 2.0
+  nozzle_steering:          # the burning stages are pointed by their nozzles in pitch and yaw
+    bandwidth_radps: 10     # (the kick and guidance's thrust direction); the RCS keeps roll and
+    damping: 0.7            # flies the coasts (docs/scenarios.md, "Nozzle steering")
+    integral_time_s: 5
 
-flight:                     # at lift-off: stage 1 burns and flies its gravity turn: the RCS
-  ignite_stage: 1           # kicks it over, then the nozzle flies zero lift in the launch plane;
+flight:                     # at lift-off: stage 1 burns and flies its gravity turn: the nozzle
+  ignite_stage: 1           # kicks it over, then flies zero lift in the launch plane;
   control: gravity_turn     # the kick's pitch is designed before flight (docs/ascent.md)
 
 guidance:                   # linear tangent guidance of stages 2 and 3 (mguide 5)
@@ -219,8 +255,9 @@ sequence:
   - name: stage1_burnout    # the RCS holds the attitude through the coast (deviation 34)
     when: {burnout: true}
     set: {control: rcs_attitude, hold_attitude: true}
-  - name: stage2_ignition   # spent stage dropped; LTG steers, RCS turns the vehicle
-    when: {after_previous_s: 1.0}
+  - name: stage2_ignition   # spent stage dropped; LTG steers, the nozzle turns the vehicle. A
+    when: {after_previous_s: 0.2}   # short coast: the unstable stack at 50-100 kPa diverges
+                                    # faster than a 2 kN m RCS holds it (docs/scenarios.md)
     set: {ignite_stage: 2, control: rcs_thrust_direction, hold_attitude: true,
           start_guidance: true, rcs_dead_zone_deg: 0.05, rcs_hysteresis_deg: 0.02}
   - name: stage3_ignition   # 51.5 s after stage 2 ignition (stage 2 burns 50.5 s)

@@ -15,6 +15,7 @@ add_executable(rocket6_unit_tests
   unit/test_ltg_coast.cpp
   unit/test_navigation.cpp
   unit/test_termination.cpp
+  unit/test_actuators.cpp
   env/test_atmosphere_us76.cpp
   unit/test_random.cpp
   unit/test_weather_atmosphere.cpp

@@ -166,4 +166,17 @@ VehicleTelemetry Telemetry(const PlantParams& p, const PlantEval& e, const Conti
   return std::visit([&](const auto& model) { return model.Telemetry(e, s, u); }, p.vehicle);
 }
 
+std::optional<NozzleGeometry> NozzleOf(const VehicleModel& m, const PlantEval& e, int stage) {
+  const auto* slv = std::get_if<SlvModel>(&m);
+  if (slv == nullptr) return std::nullopt;
+  const vehicle::SlvParams& p = slv->params;
+  NozzleGeometry g;
+  g.thrust_n = std::get<SlvModel::Eval>(e.model).thrust_n;
+  g.arm_m =
+      p.stages[static_cast<std::size_t>(stage)].NozzleStation(p.nozzle_station_m) - e.mass.xcg_m;
+  g.limit_rad = p.tvc.position_limit_rad;
+  g.gain = p.tvc_gain;
+  return g;
+}
+
 }  // namespace rocket6::dynamics

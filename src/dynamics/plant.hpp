@@ -125,6 +125,18 @@ std::optional<vehicle::AirframeDerivatives> ControlDerivatives(
     const PlantParams& p, const PlantEval& e, const PlantInputs& u,
     const vehicle::AirframeDerivatives* held);
 
+/// What the nozzle steering needs of a model with a movable nozzle.
+struct NozzleGeometry {
+  double thrust_n = 0.0;   ///< the motor's thrust now
+  double arm_m = 0.0;      ///< nozzle behind the centre of mass
+  double limit_rad = 0.0;  ///< deflection limit
+  double gain = 1.0;       ///< nozzle angle per unit command (the TVC gain)
+};
+
+/// The nozzle of stage `stage` at the evaluation e (of this model); nullopt for a model without
+/// one (only the SLV's stages have one).
+std::optional<NozzleGeometry> NozzleOf(const VehicleModel& m, const PlantEval& e, int stage);
+
 /// The model-dependent recorded columns of an evaluation e = Evaluate(t_s, s, p, u).
 VehicleTelemetry Telemetry(const PlantParams& p, const PlantEval& e, const ContinuousState& s,
                            const PlantInputs& u);

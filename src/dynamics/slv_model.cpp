@@ -19,6 +19,7 @@ void SlvModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& 
   const bool burning = u.vehicle.burning;
   Eval& me = e.model.emplace<Eval>();
   e.mass = vehicle::StageMassProperties(stage, FuelExpended(s));
+  if (u.vehicle.rcs_propellant_kg > 0.0) e.mass.mass_kg -= u.vehicle.rcs_propellant_kg;
   me.thrust_n =
       burning ? vehicle::StageThrust(stage, e.air.pressure_pa, slv.sea_level_pressure_pa) : 0.0;
   // The tail-off of a terminated motor, while it has fuel (a cut-off at the end of its fuel

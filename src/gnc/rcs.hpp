@@ -73,6 +73,10 @@ struct RcsParams {
   /// Moment of one axis' thrusters when on [N m], body axes (roll, pitch, yaw): the deck's
   /// roll_mom_max 100, pitch_mom_max = yaw_mom_max 200000 (2000 from event 4).
   Eigen::Vector3d max_moment_Nm{100.0, 2.0e5, 2.0e5};
+  /// Per axis, the least dead zone the trigger flies with (rad; 0: the trigger's own): the
+  /// band sized to the thrusters' minimum impulse bit (MinimumImpulseBand). The hysteresis is
+  /// at least half of it.
+  Eigen::Vector3d min_band_rad = Eigen::Vector3d::Zero();
 };
 
 /// Discrete state of the RCS task: the three latches and their switch counters.
@@ -96,5 +100,57 @@ struct RcsOutput {
 /// [rad], see SwitchingError; pass 0 for an axis not controlled in the current mode) and counts
 /// output changes. Output moment = latch output times max_moment_Nm, per axis. No allocation.
 RcsOutput RcsUpdate(const RcsParams& p, const Eigen::Vector3d& error_rad, RcsState& state);
+
+/// The thrusters behind the moments as hardware (control.rcs.thrusters; docs/scenarios.md,
+/// "RCS thrusters"). Each axis' moment is a couple of two thrusters at arm_m from the axis. The
+/// driver holds every firing it starts for at least min_on_time_s (the thruster's minimum
+/// impulse bit: a shorter request is stretched to it, a reversal waits for it), and the valves
+/// follow the driver valve_delay_s later, opening and closing. The propellant flow of an axis
+/// firing is M / (arm Isp g0).
+struct RcsThrusterParams {
+  /// The longest valve delay, in control ticks, the valves' history holds.
+  static constexpr int kMaxDelayTicks = 255;
+
+  bool enabled = false;
+  double min_on_time_s = 0.0;
+  double valve_delay_s = 0.0;
+  double isp_s = 0.0;
+  Eigen::Vector3d arm_m = Eigen::Vector3d::Ones();  ///< roll, pitch, yaw couples' arms
+};
+
+/// The driver's and the valves' state, per axis.
+struct RcsValveState {
+  std::array<int, 3> driver{0, 0, 0};             ///< in {-1, 0, +1}: what the driver commands
+  std::array<int64_t, 3> driver_on_us{0, 0, 0};   ///< when its firing began
+  std::array<int, 3> valve{0, 0, 0};              ///< in {-1, 0, +1}: what the thrusters do
+  std::array<int64_t, 3> valve_open_us{0, 0, 0};  ///< when the open valve opened
+  /// The driver's last outputs, one per tick, for the delay (a ring).
+  std::array<std::array<int8_t, RcsThrusterParams::kMaxDelayTicks + 1>, 3> history{};
+  int64_t ticks = 0;  ///< ticks taken so far
+};
+
+/// What the valves did at one tick, per axis.
+struct RcsValveOutput {
+  std::array<int, 3> valve{0, 0, 0};
+  std::array<bool, 3> opened{false, false, false};  ///< a pulse began (0 -> +-1 or a reversal)
+  /// The length of a pulse that ended at this tick (us; 0: none ended).
+  std::array<int64_t, 3> ended_pulse_us{0, 0, 0};
+};
+
+/// One control tick at t_us (integer microseconds, so that the minimum on-time is exact) of a
+/// task whose period is period_us: the driver takes the trigger's outputs `command`, the valves
+/// follow it round(valve_delay / period) ticks later (at most kMaxDelayTicks).
+RcsValveOutput RcsValves(const RcsThrusterParams& p, int64_t t_us, int64_t period_us,
+                         const std::array<int, 3>& command, RcsValveState& state);
+
+/// The least dead zone (rad) for a trigger with rate lead lead_time_s whose axis gets the
+/// angular acceleration accel_radps2 while firing, for thrusters with a minimum on-time: one
+/// minimum pulse moves the switching error by lead x accel x min_on_time, and a band narrower
+/// than twice that throws the error across the band, so that every pulse is answered by the
+/// opposite one (a limit cycle at the control rate). 2 lead accel min_on_time.
+double MinimumImpulseBand(double lead_time_s, double accel_radps2, double min_on_time_s);
+
+/// Propellant flow (kg/s) of an axis firing moment_nm with the thrusters of p.
+double RcsPropellantFlow(const RcsThrusterParams& p, int axis, double moment_nm);
 
 }  // namespace rocket6::gnc

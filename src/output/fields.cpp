@@ -200,7 +200,7 @@ std::vector<std::size_t> SelectColumns(const sim::RecordParams& record) {
   return out;
 }
 
-const std::array<ResultField, 40> kResultFields = {{
+const std::array<ResultField, 45> kResultFields = {{
     {"beco_time_s", "beco_time_s", Insertion<&In::time_s>},
     {nullptr, "radius_m", Insertion<&In::radius_m>},
     {nullptr, "inertial_speed_mps", Insertion<&In::inertial_speed_mps>},
@@ -254,6 +254,12 @@ const std::array<ResultField, 40> kResultFields = {{
     {"max_body_rate_degps", nullptr, Peak<&Env::body_rate_degps>},
     {"max_qbar_pa", nullptr, Peak<&Env::qbar_pa>},
     {"alpha_outside_tables_s", nullptr, AlphaOutsideTables},
+    // The RCS and the nozzle (summary.json's "rcs" and "pointing" have them per stage).
+    {"rcs_pulses_max", nullptr, Final<&RunRecord::rcs_pulses_max>},
+    {"rcs_propellant_kg", nullptr, Final<&RunRecord::rcs_propellant_kg>},
+    {"rcs_min_pulse_s", nullptr, Final<&RunRecord::rcs_min_pulse_s>},
+    {"max_nozzle_deflection_deg", nullptr, Final<&RunRecord::max_nozzle_deflection_deg>},
+    {"pointing_error_rms_deg", nullptr, Final<&RunRecord::pointing_error_rms_deg>},
 }};
 
 }  // namespace rocket6::output

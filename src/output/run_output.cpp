@@ -418,10 +418,34 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
       st[kAxes[a]] = {{"pulses", tally[k].pulses[a]},
                       {"on_time_s", tally[k].on_time_s[a]},
                       {"impulse_Nms", tally[k].impulse_Nms[a]}};
+      if (scenario.control.rcs_thrusters.enabled) {
+        st[kAxes[a]]["propellant_kg"] = tally[k].propellant_kg[a];
+        st[kAxes[a]]["min_pulse_s"] = tally[k].min_pulse_s[a];
+      }
     }
+    if (scenario.control.rcs_thrusters.enabled) st["propellant_kg"] = tally[k].PropellantKg();
     rcs["stages"].push_back(st);
   }
   j["rcs"] = rcs;
+  // How each stage was pointed while it burned: the nozzle's peaks and the pointing error.
+  nlohmann::json pointing = nlohmann::json::array();
+  const auto& pt = sim.pointing_tally();
+  for (std::size_t k = 0; k < pt.size(); ++k) {
+    const auto& p = pt[k];
+    nlohmann::json st = {{"stage", k + 1},
+                         {"nozzle_steering", scenario.control.nozzle_steering.enabled},
+                         {"max_nozzle_deflection_deg", p.max_deflection_rad * core::kRadToDeg},
+                         {"max_nozzle_rate_degps", p.max_deflection_rate_radps * core::kRadToDeg},
+                         {"pointing_samples", p.samples}};
+    if (p.samples > 0) {
+      st["pointing_error_rms_deg"] =
+          std::sqrt(p.pointing_error_sq_sum_rad2 / static_cast<double>(p.samples)) *
+          core::kRadToDeg;
+      st["max_pointing_error_deg"] = p.max_pointing_error_rad * core::kRadToDeg;
+    }
+    pointing.push_back(st);
+  }
+  j["pointing"] = pointing;
   if (scenario.guidance.configured) j["guidance"] = GuidanceJson(scenario, sim.guidance_report());
   // The gravity turn's pre-flight design (sim/ascent_design.hpp), when the mission step made it.
   if (const auto& d = scenario.ascent_design) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -96,6 +97,32 @@ void RecordOutcome(const sim::Scenario& scenario, const sim::VehicleSim& sim, Ru
   r.final_radius_m = o.dbi_m;
   r.final_speed_mps = o.dvbi_mps;
   r.final_fpa_deg = o.fpa_inertial_deg;
+  {
+    double pulses = 0.0, propellant = 0.0, deflection = 0.0, rms = 0.0;
+    std::optional<double> shortest;
+    for (const auto& t : sim.rcs_tally()) {
+      for (const auto n : t.pulses) pulses = std::max(pulses, static_cast<double>(n));
+      for (const double w : t.min_pulse_s) {
+        if (w > 0.0) shortest = shortest ? std::min(*shortest, w) : w;
+      }
+      propellant += t.PropellantKg();
+    }
+    for (const auto& p : sim.pointing_tally()) {
+      deflection = std::max(deflection, p.max_deflection_rad * core::kRadToDeg);
+      if (p.samples > 0) {
+        rms =
+            std::max(rms, std::sqrt(p.pointing_error_sq_sum_rad2 / static_cast<double>(p.samples)) *
+                              core::kRadToDeg);
+      }
+    }
+    r.rcs_pulses_max = pulses;
+    if (scenario.control.rcs_thrusters.enabled) {
+      r.rcs_propellant_kg = propellant;
+      r.rcs_min_pulse_s = shortest;
+    }
+    r.max_nozzle_deflection_deg = deflection;
+    r.pointing_error_rms_deg = rms;
+  }
   if (sim.status() == sim::RunStatus::kFailed) {
     r.outcome = RunOutcome::kFailed;
     r.reason = sim.failure_reason();

@@ -41,6 +41,12 @@ struct RunRecord {
   std::optional<sim::EnvelopeReport> envelope;
   /// The end state: at BECO when there is one, else at the end of the run (inertial).
   std::optional<double> final_radius_m, final_speed_mps, final_fpa_deg;
+  /// The RCS and the nozzle over the run: the most pulses of any stage's axis, the propellant
+  /// used by every stage (kg) and the shortest finished pulse (s; both with
+  /// control.rcs.thrusters only, the pulse also empty when none finished), the nozzle's largest
+  /// deflection (deg) and the largest of the stages' RMS pointing errors while burning (deg).
+  std::optional<double> rcs_pulses_max, rcs_propellant_kg, rcs_min_pulse_s,
+      max_nozzle_deflection_deg, pointing_error_rms_deg;
   std::vector<scenario::DispersedValue> dispersed;
 };
 

@@ -575,7 +575,39 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
       q.Fail("hysteresis_deg", "must not exceed dead_zone_deg");
     }
     c.rcs_lead_time_s = q.Number("lead_time_s", c.rcs_lead_time_s, Between(0.0, 100.0, "s"));
+    if (q.Has("thrusters")) {
+      // The thrusters as hardware (gnc/rcs.hpp, RcsThrusterParams).
+      MapReader t = q.Map("thrusters");
+      auto& h = c.rcs_thrusters;
+      h.enabled = t.Bool("enabled", true);
+      h.min_on_time_s = t.Number("min_on_time_s", 0.0, Between(0.0, 10.0, "s"));
+      h.valve_delay_s = t.Number("valve_delay_s", 0.0, Between(0.0, 10.0, "s"));
+      if (std::llround(h.valve_delay_s / c.period.Seconds()) >
+          gnc::RcsThrusterParams::kMaxDelayTicks) {
+        t.Fail("valve_delay_s",
+               fmt::format("{} s is more than {} control periods of {} s", h.valve_delay_s,
+                           gnc::RcsThrusterParams::kMaxDelayTicks, SecondsText(c.period)));
+      }
+      h.isp_s = t.RequiredNumber("isp_s", Range{1.0, 1e4, false, false, "s"});
+      h.arm_m[0] = t.RequiredNumber("roll_arm_m", Range{0.0, 100.0, true, false, "m"});
+      h.arm_m[1] = h.arm_m[2] =
+          t.RequiredNumber("pitch_yaw_arm_m", Range{0.0, 100.0, true, false, "m"});
+      t.Finish();
+    }
     q.Finish();
+  }
+  if (r.Has("nozzle_steering")) {
+    // The nozzle steers the burning stages in pitch and yaw (gnc/nozzle_steering.hpp).
+    using N = gnc::NozzleSteeringParams;
+    MapReader n = r.Map("nozzle_steering");
+    auto& p = c.nozzle_steering;
+    p.enabled = n.Bool("enabled", true);
+    p.bandwidth_radps = n.Number("bandwidth_radps", N::kDefaultBandwidthRadps,
+                                 Range{0.0, 100.0, true, false, "rad/s"});
+    p.damping = n.Number("damping", N::kDefaultDamping, Range{0.0, 10.0, true, false, "-"});
+    p.integral_time_s =
+        n.Number("integral_time_s", N::kDefaultIntegralTimeS, Range{0.0, 1e4, true, false, "s"});
+    n.Finish();
   }
   {
     // Stage 1's gravity turn (control: gravity_turn); read whether or not a mode flies it.

@@ -17,6 +17,7 @@
 #include "gnc/gps.hpp"
 #include "gnc/ins.hpp"
 #include "gnc/ltg.hpp"
+#include "gnc/nozzle_steering.hpp"
 #include "gnc/rcs.hpp"
 #include "gnc/star_tracker.hpp"
 #include "sim/envelope.hpp"
@@ -73,6 +74,12 @@ struct ControlParams {
   double rcs_lead_time_s = 1.0;  ///< rate lead of the switching function (rcs_tau)
   /// The attitude hold on Euler-angle differences, as the original (docs/deviations.md 11).
   bool rcs_euler_angle_errors = false;
+  /// The RCS thrusters as hardware (control.rcs.thrusters); off: moments switched in no time,
+  /// as the original.
+  gnc::RcsThrusterParams rcs_thrusters;
+  /// The nozzle steers the burning stages in pitch and yaw where the RCS would
+  /// (control.nozzle_steering); off: the paper's RCS-steered upper stages.
+  gnc::NozzleSteeringParams nozzle_steering;
 
   /// Stage 1's gravity turn (control: gravity_turn; control.gravity_turn.*, docs/ascent.md).
   struct GravityTurn {

@@ -82,6 +82,7 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
   // allocates.
   events_.reserve(scenario.sequence.size() + dynamics::StageCount(scenario.plant.vehicle) + 8);
   rcs_tally_.resize(std::max(1, dynamics::StageCount(scenario.plant.vehicle)));
+  pointing_tally_.resize(rcs_tally_.size());
   {
     // The launch plane: the vertical plane through the site along the launch heading, which
     // passes through the Earth's centre (a great circle), Earth-fixed.
@@ -109,6 +110,10 @@ dynamics::VehicleCommands VehicleSim::Commands() const {
   c.pitch_cmd_rad = control_.autopilot.delta_pitch_rad;
   c.yaw_cmd_rad = control_.autopilot.delta_yaw_rad;
   c.cutoff_time_s = tail_off_end_s_ ? tail_off_cutoff_s_ : -1.0;
+  if (scenario_.control.rcs_thrusters.enabled && !rcs_tally_.empty()) {
+    c.rcs_propellant_kg =
+        rcs_tally_[std::min<std::size_t>(mode_.stage, rcs_tally_.size() - 1)].PropellantKg();
+  }
   return c;
 }
 
@@ -138,6 +143,10 @@ void VehicleSim::TallyRcs(double dt_s) {
     if (control_.rcs.output[k] == 0) continue;
     t.on_time_s[k] += dt_s;
     t.impulse_Nms[k] += std::abs(control_.rcs.m_B_Nm[k]) * dt_s;
+    if (scenario_.control.rcs_thrusters.enabled) {
+      t.propellant_kg[k] +=
+          gnc::RcsPropellantFlow(scenario_.control.rcs_thrusters, k, control_.rcs.m_B_Nm[k]) * dt_s;
+    }
   }
 }
 
@@ -678,22 +687,121 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
     } else if (law == gnc::RcsErrorLaw::kAttitudeHold) {
       u_B = (frames::DcmFromEuler321(mode_.attitude_cmd) * in.T_BD.transpose()).row(0).transpose();
     }
+    pointing_u_B_.reset();
+    if (law == gnc::RcsErrorLaw::kThrustDirection || law == gnc::RcsErrorLaw::kAttitudeHold) {
+      if (u_B.squaredNorm() > 0.0) pointing_u_B_ = u_B.normalized();
+    }
     const Eigen::Vector3d& v = e.air_data.v_BA_B;
     steer_angle_rad_ = v.squaredNorm() > 0.0 && u_B.squaredNorm() > 0.0
                            ? std::atan2(u_B.cross(v).norm(), u_B.dot(v))
                            : 0.0;
+  }
+  Eigen::Vector3d error_rad = gnc::RcsSwitchingErrors(law, in);
+  const std::size_t stage = std::min<std::size_t>(mode_.stage, rcs_tally_.size() - 1);
+  const bool burning = mode_.engine_on && !mode_.burned_out;
+  if (burning && SteerByNozzle(e, law, in, stage)) {
+    error_rad.y() = error_rad.z() = 0.0;  // the RCS keeps roll
+  } else {
+    nozzle_steering_ = false;
+    nozzle_state_ = {};
+  }
+  if (burning) {
+    PointingStageTally& p = pointing_tally_[stage];
+    if (pointing_u_B_) {
+      const Eigen::Vector3d& u = *pointing_u_B_;
+      const double angle = std::atan2(Eigen::Vector3d::UnitX().cross(u).norm(), u.x());
+      p.pointing_error_sq_sum_rad2 += angle * angle;
+      p.max_pointing_error_rad = std::max(p.max_pointing_error_rad, angle);
+      ++p.samples;
+    }
+    if (std::holds_alternative<dynamics::SlvModel>(scenario_.plant.vehicle)) {
+      const auto& x = state_.x;
+      constexpr int kN = dynamics::SlvModel::kNozzle;  // eta, eta', zeta, zeta'
+      p.max_deflection_rad = std::max({p.max_deflection_rad, std::abs(x[kN]), std::abs(x[kN + 2])});
+      p.max_deflection_rate_radps =
+          std::max({p.max_deflection_rate_radps, std::abs(x[kN + 1]), std::abs(x[kN + 3])});
+    }
   }
   gnc::RcsParams rcs;
   rcs.trigger = mode_.rcs_trigger;
   rcs.max_moment_Nm =
       Eigen::Vector3d(mode_.rcs_roll_moment_max_nm, mode_.rcs_pitch_yaw_moment_max_nm,
                       mode_.rcs_pitch_yaw_moment_max_nm);
+  const gnc::RcsThrusterParams& thrusters = scenario_.control.rcs_thrusters;
+  if (thrusters.enabled && thrusters.min_on_time_s > 0.0) {
+    // The dead zone sized to the minimum impulse bit of each axis (gnc::MinimumImpulseBand).
+    const Eigen::Vector3d j(e.mass.roll_moi_kgm2, e.mass.trans_moi_kgm2, e.mass.trans_moi_kgm2);
+    for (int k = 0; k < 3; ++k) {
+      if (j[k] > 0.0) {
+        rcs.min_band_rad[k] = gnc::MinimumImpulseBand(
+            mode_.rcs_lead_time_s, rcs.max_moment_Nm[k] / j[k], thrusters.min_on_time_s);
+      }
+    }
+  }
   const std::array<int, 3> before = control_.rcs.output;
-  control_.rcs = gnc::RcsUpdate(rcs, gnc::RcsSwitchingErrors(law, in), rcs_state_);
-  RcsStageTally& tally = rcs_tally_[std::min<std::size_t>(mode_.stage, rcs_tally_.size() - 1)];
+  control_.rcs = gnc::RcsUpdate(rcs, error_rad, rcs_state_);
+  RcsStageTally& tally = rcs_tally_[stage];
+  if (thrusters.enabled) {
+    const gnc::RcsValveOutput v = gnc::RcsValves(thrusters, time_.us, scenario_.control.period.us,
+                                                 control_.rcs.output, valve_state_);
+    for (int k = 0; k < 3; ++k) {
+      control_.rcs.output[k] = v.valve[k];
+      control_.rcs.m_B_Nm[k] = v.valve[k] * rcs.max_moment_Nm[k];
+      if (v.opened[k]) ++tally.pulses[k];
+      if (v.ended_pulse_us[k] > 0) {
+        const double w = 1e-6 * static_cast<double>(v.ended_pulse_us[k]);
+        tally.min_pulse_s[k] = tally.min_pulse_s[k] > 0.0 ? std::min(tally.min_pulse_s[k], w) : w;
+      }
+    }
+    return;
+  }
   for (int k = 0; k < 3; ++k) {
     if (control_.rcs.output[k] != 0 && control_.rcs.output[k] != before[k]) ++tally.pulses[k];
   }
+}
+
+bool VehicleSim::SteerByNozzle(const dynamics::PlantEval& e, gnc::RcsErrorLaw law,
+                               const gnc::RcsErrorInputs& in, std::size_t stage) {
+  const gnc::NozzleSteeringParams& p = scenario_.control.nozzle_steering;
+  if (!p.enabled) return false;
+  if (law != gnc::RcsErrorLaw::kAttitudeHold && law != gnc::RcsErrorLaw::kThrustDirection) {
+    return false;
+  }
+  const auto nozzle = dynamics::NozzleOf(scenario_.plant.vehicle, e, mode_.stage);
+  if (!nozzle || !(nozzle->thrust_n > 0.0) || !(nozzle->arm_m > 0.0)) return false;
+  // The attitude error itself: the law's switching error without its rate lead.
+  gnc::RcsErrorInputs at = in;
+  at.lead_time_s = 0.0;
+  at.euler_angle_errors = false;
+  gnc::NozzleSteeringInputs n;
+  n.error_B_rad = gnc::RcsSwitchingErrors(law, at);
+  n.w_BI_B_radps = nav_.w_BI_B;
+  n.thrust_n = nozzle->thrust_n;
+  n.arm_m = nozzle->arm_m;
+  n.trans_moi_kgm2 = e.mass.trans_moi_kgm2;
+  n.limit_rad = nozzle->limit_rad;
+  n.period_s = scenario_.control.period.Seconds();
+  // The aerodynamic moment from the air data and the tables (the truth, as the autopilot's
+  // derivatives are).
+  n.m_aero_B_Nm = e.aero_loads.m_B_Nm;
+  if (!nozzle_steering_ || nozzle_stage_ != stage) {
+    nozzle_state_ = {};
+    nozzle_u_cmd_I_.reset();
+  }
+  if (law == gnc::RcsErrorLaw::kThrustDirection && in.u_B.squaredNorm() > 0.0) {
+    // Guidance's direction as flown turns smoothly (slewed): its rate is fed forward.
+    const Eigen::Vector3d u_I = (nav_.T_BI.transpose() * in.u_B).normalized();
+    if (nozzle_u_cmd_I_) n.w_cmd_B_radps = nav_.T_BI * (nozzle_u_cmd_I_->cross(u_I) / n.period_s);
+    nozzle_u_cmd_I_ = u_I;
+  } else {
+    nozzle_u_cmd_I_.reset();
+  }
+  const gnc::NozzleSteeringOutput out = gnc::NozzleSteeringStep(p, n, nozzle_state_);
+  control_.autopilot.delta_pitch_rad = out.eta_cmd_rad / nozzle->gain;
+  control_.autopilot.delta_yaw_rad = out.zeta_cmd_rad / nozzle->gain;
+  nozzle_steering_ = true;
+  nozzle_stage_ = stage;
+  return true;
 }
 
 const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage() {
@@ -704,6 +812,7 @@ const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage() {
   if (u.vehicle.stage != task_inputs_.vehicle.stage ||
       u.vehicle.burning != task_inputs_.vehicle.burning ||
       u.vehicle.cutoff_time_s != task_inputs_.vehicle.cutoff_time_s ||
+      u.vehicle.rcs_propellant_kg != task_inputs_.vehicle.rcs_propellant_kg ||
       u.v_gust_B_mps != task_inputs_.v_gust_B_mps) {
     return nullptr;
   }

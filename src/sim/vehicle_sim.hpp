@@ -104,6 +104,22 @@ struct RcsStageTally {
   std::array<double, 3> on_time_s{0.0, 0.0, 0.0};  ///< time with the axis' thrusters on
   /// Angular impulse |M| dt of the axis' moment (N m s): the model gives moments, not forces.
   std::array<double, 3> impulse_Nms{0.0, 0.0, 0.0};
+  /// With thrusters as hardware (control.rcs.thrusters): the propellant each axis used (kg)
+  /// and its shortest finished pulse (s; 0: none finished).
+  std::array<double, 3> propellant_kg{0.0, 0.0, 0.0};
+  std::array<double, 3> min_pulse_s{0.0, 0.0, 0.0};
+  double PropellantKg() const { return propellant_kg[0] + propellant_kg[1] + propellant_kg[2]; }
+};
+
+/// How one stage was pointed while it burned, sampled each control tick: the nozzle's largest
+/// deflection and rate (either axis), and the angle between the body axis and the thrust
+/// direction commanded (guidance's, or the attitude hold's body axis).
+struct PointingStageTally {
+  double max_deflection_rad = 0.0;
+  double max_deflection_rate_radps = 0.0;
+  double pointing_error_sq_sum_rad2 = 0.0;
+  double max_pointing_error_rad = 0.0;
+  int64_t samples = 0;
 };
 
 /// Receives every recorded sample (trajectory file, in-memory buffer, ...).
@@ -179,6 +195,7 @@ class VehicleSim {
   const std::array<int64_t, 3>& rcs_switch_count() const { return rcs_state_.switch_count; }
   /// The RCS work per stage (index = stage, 0 first), for the stages flown so far.
   const std::vector<RcsStageTally>& rcs_tally() const { return rcs_tally_; }
+  const std::vector<PointingStageTally>& pointing_tally() const { return pointing_tally_; }
   Observation Observe() const;
   /// The plant evaluated at the current time and state under the inputs held now (commands,
   /// RCS moment, gust): what Observe shows, whole. For front ends that look inside a run; the
@@ -236,6 +253,11 @@ class VehicleSim {
   /// Adds one step of the RCS moment held (dt_s) to the current stage's tally.
   void TallyRcs(double dt_s);
   void WatchEnvelope();
+  /// Under control.nozzle_steering, while the motor burns and the law points the vehicle in
+  /// pitch and yaw: the nozzle's commands from the law's attitude error (control_.autopilot);
+  /// false where the nozzle does not steer.
+  bool SteerByNozzle(const dynamics::PlantEval& e, gnc::RcsErrorLaw law,
+                     const gnc::RcsErrorInputs& in, std::size_t stage);
   /// The state against the guidance target at t_s (an insertion when at cut-off).
   Insertion StateAgainstTarget(double t_s) const { return StateAgainstTarget(t_s, state_); }
   Insertion StateAgainstTarget(double t_s, const dynamics::ContinuousState& s) const;
@@ -255,6 +277,15 @@ class VehicleSim {
   gnc::AccelAutopilotState autopilot_state_;
   gnc::RcsState rcs_state_;
   std::vector<RcsStageTally> rcs_tally_;
+  std::vector<PointingStageTally> pointing_tally_;
+  gnc::RcsValveState valve_state_;  ///< the thrusters' valves (control.rcs.thrusters)
+  gnc::NozzleSteeringState nozzle_state_;
+  bool nozzle_steering_ = false;                   ///< the nozzle steered at the last control tick
+  std::size_t nozzle_stage_ = 0;                   ///< the stage it steered
+  std::optional<Eigen::Vector3d> nozzle_u_cmd_I_;  ///< guidance's direction it last flew to
+  /// The thrust direction commanded at the last control tick (body axes), for the pointing
+  /// tally; empty under a law without one.
+  std::optional<Eigen::Vector3d> pointing_u_B_;
   ControlOutputs control_;
   bool have_derivatives_ = false;
   /// The original's lagging air data (PlantParams::air_data_lag_one_step).

@@ -26,7 +26,7 @@ case "\$1" in
   run | mc | sweep)
     case " \$* " in
       *kick_pitch_deg*) ;;
-      *) exec "$real_bin" "\$@" --set control.gravity_turn.kick_pitch_deg=52 ;;
+      *) exec "$real_bin" "\$@" --set control.gravity_turn.kick_pitch_deg=62.2 ;;
     esac
     ;;
 esac

@@ -31,18 +31,18 @@ one_limit() {  # one_limit NAME --set KEY=VALUE
   check "$name exceeded: one console line" grep -q "^rocket6: envelope_exceeded: left the flight envelope: $name " "$work/$name.err"
   check "$name exceeded: worst above the limit" test "$(json "$work/$name/summary.json" 'int(j["envelope"]["exceeded"][0]["worst"] > j["envelope"]["exceeded"][0]["limit_value"])')" = 1
 }
-# The shipped ideal ascent (its designed gravity turn, docs/ascent.md) peaks at 15.9 deg while
-# q-bar >= 1 kPa, 132 kPa deg, 0.17 g and 9.0 deg/s, and stays inside the aero tables' 30 deg;
-# a kick to 60 deg lofts it, and guidance's dive after the bound's release goes beyond them
-# (docs/ascent.md's table of kick pitches). The design's
+# The shipped ideal ascent (its designed gravity turn, docs/ascent.md) peaks at 16.3 deg while
+# q-bar >= 1 kPa, 163 kPa deg, 0.29 g and 9.7 deg/s, and stays inside the aero tables' 30 deg;
+# a kick to 70 deg lofts it, and guidance's dive after the bound's release goes beyond them
+# (49 deg at 84.7 s, q-bar above 100 Pa). The design's
 # limits are its own: tightening the envelope changes what is reported, not the ascent.
 one_limit alpha_total --set envelope.alpha_limit_deg=15
 one_limit qbar_alpha --set envelope.qbar_alpha_limit_kpa_deg=100
 one_limit normal_load_factor --set envelope.load_limit_g=0.1
 one_limit body_rate --set envelope.body_rate_limit_degps=5
 one_limit aero_table_alpha_range --set envelope.table_range_min_qbar_pa=100 \
-  --set control.gravity_turn.kick_pitch_deg=60
-# The lateral load factor of the ideal ascent peaks at 0.0085 g, its normal one at 0.45 g.
+  --set control.gravity_turn.kick_pitch_deg=70
+# The lateral load factor of the ideal ascent peaks at 0.030 g, its normal one at 0.29 g.
 "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/lateral" --quiet "${relax[@]}" --set envelope.load_limit_g=0.005 \
   2> /dev/null
 check "lateral load factor listed" grep -q '"lateral_load_factor"' "$work/lateral/summary.json"
@@ -68,15 +68,16 @@ unreachable speed_8000 guidance.target.inertial_speed_mps=8000 inertial_speed_mp
 unreachable fpa_30 guidance.target.flight_path_angle_deg=30 flight_path_angle_deg
 # At 8000 m/s the vehicle stays inside the envelope all the same.
 check "speed 8000: envelope not exceeded" test "$(json "$work/speed_8000/summary.json" 'len(j["envelope"]["exceeded"])')" = 0
-# A cut-off outside the guidance tolerance is no insertion either: the ideal ascent's (0.07 m
-# from the radius) against a tolerance of 1 mm; within the default one it is.
-"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/radius" --quiet \
-  --set guidance.tolerance.radius_m=0.001 2> "$work/radius.err"
-check "radius 1 mm tolerance: exit 4" test $? -eq 4
-check "... status" test "$(json "$work/radius/summary.json" 'j["status"]')" = target_not_reached
-check "... the cut-off's errors kept" test "$(json "$work/radius/summary.json" 'int(abs(j["insertion"]["radius_error_m"]) > 0.001)')" = 1
-check "... one console line" grep -q '^rocket6: target_not_reached: cut-off at t = .* outside the guidance tolerance' "$work/radius.err"
-"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/tol" --quiet --set guidance.tolerance.radius_m=1 2> /dev/null
+# A cut-off outside the guidance tolerance is no insertion either: the ideal ascent's (0.0017
+# m/s from the speed at the fast setting, 0.0059 at 1 ms) against a tolerance of 0.5 mm/s;
+# within the default one it is.
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/speed_tol" --quiet \
+  --set guidance.tolerance.speed_mps=0.0005 2> "$work/speed_tol.err"
+check "speed 0.5 mm/s tolerance: exit 4" test $? -eq 4
+check "... status" test "$(json "$work/speed_tol/summary.json" 'j["status"]')" = target_not_reached
+check "... the cut-off's errors kept" test "$(json "$work/speed_tol/summary.json" 'int(abs(j["insertion"]["speed_error_mps"]) > 0.0005)')" = 1
+check "... one console line" grep -q '^rocket6: target_not_reached: cut-off at t = .* outside the guidance tolerance' "$work/speed_tol.err"
+"$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/tol" --quiet --set guidance.tolerance.speed_mps=1 2> /dev/null
 check "... within a wider tolerance: exit 0" test $? -eq 0
 check "speed 8000: > 900 m/s missing" test "$(json "$work/speed_8000/summary.json" 'int(j["shortfall"]["inertial_speed_mps"] > 900)')" = 1
 

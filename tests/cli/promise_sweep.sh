@@ -11,7 +11,7 @@ ideal="$src/scenarios/slv_insertion_ideal.yaml"
 # The sweep's promises concern its files, not the ascent: a kick pitch given (the design's for
 # this scenario, docs/ascent.md) skips the pre-flight design that each point's load would make
 # (0.65 s a point, ten times that under the sanitizers).
-fast=(--step 0.005 --integrator heun --set control.gravity_turn.kick_pitch_deg=52.2)
+fast=(--step 0.005 --integrator heun --set control.gravity_turn.kick_pitch_deg=62.2)
 # The figures are tested by python_api; here a script that draws nothing saves ~2 s a sweep.
 : >"$work/no_plot.py"
 export ROCKET6_SWEEP_PLOT_SCRIPT="$work/no_plot.py"

@@ -27,7 +27,7 @@ inline std::vector<std::string> FastUnderSanitizers(std::vector<std::string> set
   if (Sanitized()) {
     sets.insert(sets.begin(),
                 {"simulation.step_s=0.005", "control.period_s=0.005", "simulation.integrator=heun",
-                 "control.gravity_turn.kick_pitch_deg=52"});
+                 "control.gravity_turn.kick_pitch_deg=62.2"});
   }
   return sets;
 }
@@ -35,7 +35,7 @@ inline std::vector<std::string> FastUnderSanitizers(std::vector<std::string> set
 // `sets` with the gravity turn's kick given under the sanitizers (the step as the test sets it);
 // unchanged otherwise.
 inline std::vector<std::string> KickGivenUnderSanitizers(std::vector<std::string> sets) {
-  if (Sanitized()) sets.push_back("control.gravity_turn.kick_pitch_deg=52");
+  if (Sanitized()) sets.push_back("control.gravity_turn.kick_pitch_deg=62.2");
   return sets;
 }
 

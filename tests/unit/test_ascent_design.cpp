@@ -93,8 +93,9 @@ TEST(AscentDesign, IsDeterministicAndRecorded) {
   EXPECT_TRUE(a.scenario.ascent_design->converged) << a.scenario.ascent_design->note;
   EXPECT_EQ(*a.scenario.control.gravity_turn.kick_pitch_rad,
             a.scenario.ascent_design->kick_pitch_rad);
-  EXPECT_EQ(a.effective["control"]["gravity_turn"]["kick_pitch_deg"].as<double>(),
-            a.scenario.ascent_design->kick_pitch_rad * kRadToDeg);
+  // Named so that loading the effective scenario flies the same kick, to the last bit.
+  EXPECT_EQ(a.effective["control"]["gravity_turn"]["kick_pitch_deg"].as<double>() * kDegToRad,
+            a.scenario.ascent_design->kick_pitch_rad);
   // Given, the kick is not designed: the effective scenario reloaded flies without a design.
   const auto given = scenario::LoadScenario(
       kIdeal, {"control.gravity_turn.kick_pitch_deg=60", "simulation.end_time_s=1"});

@@ -107,7 +107,7 @@ class RcsOnSteps : public sim::Recorder {
 
 // The RCS figures of the paper's case at a 5 ms step, recorded at every step: per stage, each
 // axis' angular impulse is its moment (the scenario's per-stage roll 100 N m, pitch and yaw
-// 200 000, 200 000, 2 000 N m) times its on-time, to rounding; the on-time over the stages is
+// 2 000 N m) times its on-time, to rounding; the on-time over the stages is
 // the steps the trajectory shows the axis on, times the step (to the last step, recorded off
 // the clock); the pulses are at most the output changes.
 TEST(Insertion, RcsImpulseIsTheMomentTimesTheOnTimeOfEachStage) {
@@ -120,7 +120,7 @@ TEST(Insertion, RcsImpulseIsTheMomentTimesTheOnTimeOfEachStage) {
   sim.RunToEnd();
   const auto& tally = sim.rcs_tally();
   ASSERT_EQ(tally.size(), 3u);
-  const double moment[3][3] = {{100, 2e5, 2e5}, {100, 2e5, 2e5}, {100, 2e3, 2e3}};
+  const double moment[3][3] = {{100, 2e3, 2e3}, {100, 2e3, 2e3}, {100, 2e3, 2e3}};
   for (int a = 0; a < 3; ++a) {
     double on = 0.0;
     int64_t pulses = 0;

@@ -21,7 +21,7 @@ namespace {
 
 const char* kIdeal = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml";
 // The ideal ascent's designed kick, given: these flights need no design of their own.
-const char* kKick = "control.gravity_turn.kick_pitch_deg=52.08203932499369";
+const char* kKick = "control.gravity_turn.kick_pitch_deg=62.21359549995795";
 
 bool HasEvent(const sim::VehicleSim& s, const std::string& name) {
   for (const auto& e : s.events()) {
