@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "config/text_file.hpp"
 #include "core/error.hpp"
@@ -236,17 +238,26 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     inputs.push_back((s.dir / "campaign.json").string());
     inputs.push_back((s.dir / "runs.csv").string());
   }
-  try {
-    output::CheckResultDirectory(out_dir, output::ResultKind::kCampaign, inputs, false);
-  } catch (const core::InputError&) {
-    // Another merge that has just made the directory (its lock taken, its marker not yet
-    // written) is the reason, not a file of the user's: said so. The probe throws the lock's
-    // message while that merge holds it.
-    std::error_code ec;
-    if (fs::is_regular_file(fs::symlink_status(out / ".rocket6.lock", ec))) {
+  // Another merge that has just made the directory (its lock file made, its marker not yet
+  // written) is the reason a check fails, not a file of the user's: said so. Such a merge
+  // writes its marker within moments, after which the check passes and the lock below refuses
+  // this merge, naming the other; so a check that fails beside a lock file is made once more
+  // after a moment (CI saw the loser of two merges report the other's lock file as the user's).
+  // Then the probe throws the lock's message while another merge holds it.
+  for (int attempt = 0;; ++attempt) {
+    try {
+      output::CheckResultDirectory(out_dir, output::ResultKind::kCampaign, inputs, false);
+      break;
+    } catch (const core::InputError&) {
+      std::error_code ec;
+      if (!fs::is_regular_file(fs::symlink_status(out / ".rocket6.lock", ec))) throw;
+      if (attempt == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        continue;
+      }
       const output::DirectoryLock probe(out_dir, "mc-merge");
+      throw;
     }
-    throw;
   }
   MergeLeftovers leftovers(out);
   std::error_code mkdir_ec;
