@@ -14,8 +14,9 @@ option(ROCKET6_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/f
 option(ROCKET6_BUILD_TESTS "Build the test suite" ON)
 option(ROCKET6_BUILD_BENCH "Build the benchmarks" ON)
 option(ROCKET6_BUILD_PYTHON "Build the Python module rocket6 (python/, pybind11)" ON)
-option(ROCKET6_STATIC "Link the rocket6 executable statically (it starts about 4 ms sooner: no \
-shared libraries to map and relocate); not with sanitizers or fuzzing" ON)
+option(ROCKET6_STATIC "Link the rocket6 executable statically but for the C library and NLopt \
+(it starts about 4 ms sooner: no C++ libraries to map and relocate); not with sanitizers or \
+fuzzing" ON)
 set(ROCKET6_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "The shared reference material (NESC check cases, original decks)")
 
@@ -116,6 +117,12 @@ add_library(rocket6_sim src/sim/scenario.cpp src/sim/sequencer.cpp src/sim/obser
                         src/sim/ascent_design.cpp
                         src/sim/vehicle_sim.cpp)
 target_link_libraries(rocket6_sim PUBLIC rocket6_dynamics rocket6_gnc)
+# NLopt (Debian's libnlopt-dev) for the optimised ascent (sim/ascent_design.hpp): its C
+# interface, a shared library (Debian ships no static one) that needs only libc and libm.
+find_path(ROCKET6_NLOPT_INCLUDE nlopt.h REQUIRED)
+find_library(ROCKET6_NLOPT_LIBRARY nlopt REQUIRED)
+target_include_directories(rocket6_sim PRIVATE ${ROCKET6_NLOPT_INCLUDE})
+target_link_libraries(rocket6_sim PRIVATE ${ROCKET6_NLOPT_LIBRARY})
 
 # Reading and writing files, split by concern: generic strict readers (text, YAML, CSV); the
 # native scenario and table formats; the original's CADAC decks translated; run outputs.
@@ -161,7 +168,11 @@ add_executable(rocket6 apps/rocket6_main.cpp)
 target_link_libraries(rocket6 PRIVATE rocket6_sweep CLI11::CLI11)
 if(ROCKET6_STATIC_EXE)
   set_target_properties(rocket6 PROPERTIES ROCKET6_STATIC_LINK ON)
-  target_link_options(rocket6 PRIVATE -static)
+  # Everything static but the C library and NLopt (shared only in Debian): C++'s runtime,
+  # yaml-cpp, fmt and rocket6's own libraries, whose relocations were the start-up's cost.
+  # 200 starts of `rocket6 --version` alternated with the fully static program took no longer
+  # (4.05-4.23 s against 4.47-5.10 s on a loaded machine, 2026-12-24).
+  target_link_options(rocket6 PRIVATE -static-libstdc++ -static-libgcc)
 endif()
 target_compile_definitions(rocket6 PRIVATE
   ROCKET6_VERSION="${PROJECT_VERSION}"

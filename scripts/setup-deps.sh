@@ -13,6 +13,7 @@ packages=(
   libgtest-dev              # unit tests
   libbenchmark-dev          # benchmarks
   libpugixml-dev            # DAVE-ML (AIAA S-119) model files: XML
+  libnlopt-dev              # the optimised ascent (NLopt, sim/ascent_design.hpp)
   libopenmpi-dev openmpi-bin  # rocket6-mpi: campaigns on MPI ranks (docs/cluster.md)
   python3-matplotlib        # plots (run with /usr/bin/python3)
   python3-pil               # the plot tests read the PNG files' text entries

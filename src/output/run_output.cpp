@@ -515,6 +515,26 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
         {"staging_qbar_pa", d->staging_qbar_pa},
         {"stage1_qbar_alpha_max_kpa_deg", d->stage1_qbar_alpha_max_parad * core::kRadToDeg / 1e3},
         {"stage1_alpha_total_high_qbar_max_deg", d->stage1_alpha_max_rad * core::kRadToDeg}};
+    if (const auto& o = d->optimised) {
+      nlohmann::json coasts = nlohmann::json::array();
+      for (const auto& c : o->coasts) {
+        coasts.push_back({{"ignite_stage", c.ignite_stage},
+                          {"event", scenario.sequence[c.events.back()].name},
+                          {"written_s", c.written_s},
+                          {"coast_s", c.coast_s}});
+      }
+      j["ascent_design"]["optimised"] = {
+          {"kick_start_s", o->kick_start_s},
+          {"kick_rate_degps", o->kick_rate_radps * core::kRadToDeg},
+          {"coasts", coasts},
+          {"flights", o->flights},
+          {"default",
+           {{"kick_pitch_deg", o->default_kick_pitch_rad * core::kRadToDeg},
+            {"fuel_left_kg", o->default_fuel_left_kg},
+            {"converged", o->default_converged},
+            {"flights", o->default_flights}}},
+          {"fuel_gain_kg", d->fuel_left_kg - o->default_fuel_left_kg}};
+    }
   }
   const sim::Observation o = sim.Observe();
   nlohmann::json fin;

@@ -779,6 +779,14 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
       p.pad_clearance_m = g.Number("pad_clearance_m", 0.0, Between(0.0, 1e4, "m"));
     }
     p.hold_launch_plane = g.Bool("hold_launch_plane", p.hold_launch_plane);
+    p.optimise = g.Bool("optimise", false);
+    p.optimise_max_flights = static_cast<int>(
+        g.Integer("optimise_max_flights", G::kDefaultOptimiseMaxFlights, 1, 100'000));
+    if (p.optimise && p.kick_pitch_rad) {
+      g.Fail("optimise",
+             "the optimised ascent chooses the kick pitch: remove kick_pitch_deg, or optimise: "
+             "false to fly the pitch given");
+    }
     p.plane_hold_bandwidth_radps =
         g.Number("plane_hold_bandwidth_radps", G::kDefaultPlaneHoldBandwidthRadps,
                  Range{0.0, 10.0, false, false, "rad/s"});

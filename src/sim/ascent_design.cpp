@@ -1,10 +1,13 @@
 #include "sim/ascent_design.hpp"
 
 #include <fmt/format.h>
+#include <nlopt.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "sim/vehicle_sim.hpp"
@@ -42,9 +45,9 @@ struct Probe {
 // The nominal scenario as the design flies it: the kick pitch given, the navigation ideal, no
 // turbulence (its draws are not known before flight), at the fast setting when the scenario's
 // periods allow it.
-Scenario DesignScenario(const Scenario& base, double kick_pitch_rad) {
+Scenario DesignScenario(const Scenario& base, const DesignPoint& x) {
   Scenario s = base;
-  s.control.gravity_turn.kick_pitch_rad = kick_pitch_rad;
+  ApplyDesignPoint(x, s);
   s.turbulence.model = TurbulenceModel::kNone;
   s.navigation = NavigationParams{};
   s.preflight_warnings.clear();
@@ -74,8 +77,8 @@ double MissRatio(const Insertion& in, const GuidanceParams::Tolerance& tol) {
                    std::abs(in.flight_path_angle_error_deg) / tol.flight_path_angle_deg});
 }
 
-Probe Fly(const Scenario& base, double kick_pitch_rad) {
-  const Scenario s = DesignScenario(base, kick_pitch_rad);
+Probe Fly(const Scenario& base, const DesignPoint& x) {
+  const Scenario s = DesignScenario(base, x);
   VehicleSim sim(s, nullptr);
   Probe p;
   while (!sim.Done()) {
@@ -126,7 +129,180 @@ double Merit(const Probe& p) {
   return -1e6 - std::min(p.miss, 1e5);
 }
 
+// The report's figures of the flight it chose.
+void DescribeBest(const Probe& p, AscentDesignReport& r) {
+  r.converged = p.inserted && p.excess == 0.0;
+  r.fuel_left_kg = p.fuel_left_kg;
+  r.staging_steer_angle_rad = p.staged ? p.steer_angle_rad : 0.0;
+  r.staging_qbar_pa = p.qbar_pa;
+  r.stage1_qbar_alpha_max_parad = p.stage1.qbar_alpha_kpadeg.value * 1e3 * kDegToRad;
+  r.stage1_alpha_max_rad = p.stage1.alpha_total_high_qbar_deg.value * kDegToRad;
+  r.zero_lift_time_s = p.zero_lift_time_s.value_or(0.0);
+}
+
+// The optimiser's variables, each scaled to [0, 1] over its bounds (Subplex's steps are then
+// alike in every direction): kick pitch, kick start, kick rate, then one per coast.
+struct Variables {
+  std::vector<double> lo, hi;
+  double Value(std::size_t i, double x) const { return lo[i] + x * (hi[i] - lo[i]); }
+  double Scaled(std::size_t i, double v) const { return (v - lo[i]) / (hi[i] - lo[i]); }
+};
+
+Variables BoundsOf(const Scenario& s, const std::vector<AscentDesignReport::Coast>& coasts) {
+  const auto& g = s.control.gravity_turn;
+  Variables v;
+  v.lo = {kDesignKickPitchMinDeg * kDegToRad, g.kick_start_s,
+          kOptimiseKickRateMinDegps * kDegToRad};
+  v.hi = {kDesignKickPitchMaxDeg * kDegToRad, g.kick_start_s + kOptimiseKickStartSpanS,
+          kDesignBodyRateMaxDegps * kDegToRad};
+  for (const auto& c : coasts) {
+    v.lo.push_back(c.written_s);
+    v.hi.push_back(c.written_s + kOptimiseCoastSpanS);
+  }
+  return v;
+}
+
+DesignPoint PointAt(const Variables& v, std::vector<AscentDesignReport::Coast> coasts,
+                    const double* x) {
+  DesignPoint p;
+  p.kick_pitch_rad = v.Value(0, x[0]);
+  p.kick_start_s = v.Value(1, x[1]);
+  p.kick_rate_radps = v.Value(2, x[2]);
+  for (std::size_t k = 0; k < coasts.size(); ++k) {
+    auto& c = coasts[k];
+    c.coast_s = v.Value(3 + k, x[3 + k]);
+    // Each entry keeps its share of the written coast (a jettison stays before the ignition).
+    for (double& d : c.delays_s) d *= c.coast_s / c.written_s;
+  }
+  p.coasts = std::move(coasts);
+  return p;
+}
+
+struct OptimiserState {
+  const Scenario* scenario = nullptr;
+  Variables vars;
+  std::vector<AscentDesignReport::Coast> coasts;  ///< as written
+  int flights = 0;
+  double best = -std::numeric_limits<double>::infinity();
+  DesignPoint best_point;
+  Probe best_probe;
+};
+
+// NLopt's objective: one design flight at x.
+double Objective(unsigned /*n*/, const double* x, double* /*grad*/, void* data) {
+  auto& st = *static_cast<OptimiserState*>(data);
+  DesignPoint p = PointAt(st.vars, st.coasts, x);
+  ++st.flights;
+  Probe probe = Fly(*st.scenario, p);
+  const double m = Merit(probe);
+  // Strictly better only: of equal flights the first is kept, so the start (the default
+  // design) wins ties and the result never falls below it.
+  if (m > st.best) st.best = m, st.best_point = std::move(p), st.best_probe = std::move(probe);
+  return m;
+}
+
 }  // namespace
+
+DesignPoint DesignPointOf(const AscentDesignReport& r) {
+  DesignPoint p;
+  p.kick_pitch_rad = r.kick_pitch_rad;
+  if (r.optimised) {
+    p.kick_start_s = r.optimised->kick_start_s;
+    p.kick_rate_radps = r.optimised->kick_rate_radps;
+    p.coasts = r.optimised->coasts;
+  }
+  return p;
+}
+
+void ApplyDesignPoint(const DesignPoint& x, Scenario& s) {
+  auto& g = s.control.gravity_turn;
+  g.kick_pitch_rad = x.kick_pitch_rad;
+  if (x.kick_start_s) g.kick_start_s = *x.kick_start_s;
+  if (x.kick_rate_radps) g.kick_rate_radps = *x.kick_rate_radps;
+  for (const auto& c : x.coasts) {
+    for (std::size_t k = 0; k < c.events.size(); ++k)
+      s.sequence[c.events[k]].value_s = c.delays_s[k];
+  }
+}
+
+std::vector<AscentDesignReport::Coast> FindCoasts(const Scenario& s) {
+  std::vector<AscentDesignReport::Coast> out;
+  const auto& seq = s.sequence;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const EventSpec& ign = seq[i];
+    if (!ign.action.ignite_stage || *ign.action.ignite_stage < 2) continue;
+    // Only coasts between guided stages: the one before guidance's first stage lies in the
+    // air, where the RCS alone holds the SLV's unstable stack only briefly (deviation 45: at
+    // 0.5 s, 65 of 100 dispersed runs beyond 200 kPa deg), which a design flight without
+    // dispersions does not see.
+    if (ign.action.start_guidance || !s.guidance.epochs_from_ignitions) continue;
+    AscentDesignReport::Coast c;
+    c.ignite_stage = *ign.action.ignite_stage;
+    bool from_burnout = false;
+    for (std::size_t j = i + 1; j-- > 0;) {
+      const ConditionKind kind = seq[j].kind;
+      if (kind == ConditionKind::kBurnout && j < i) {
+        from_burnout = true;
+        break;
+      }
+      if (kind != ConditionKind::kAfterPrevious && kind != ConditionKind::kAfterBurnout) break;
+      c.events.insert(c.events.begin(), j);
+      c.delays_s.insert(c.delays_s.begin(), seq[j].value_s);
+      if (kind == ConditionKind::kAfterBurnout) {
+        from_burnout = true;
+        break;
+      }
+    }
+    for (double d : c.delays_s) c.written_s += d;
+    c.coast_s = c.written_s;
+    if (from_burnout && c.written_s > 0.0) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+AscentDesignReport OptimiseAscent(const Scenario& s, const AscentDesignReport& start) {
+  OptimiserState st;
+  st.scenario = &s;
+  st.coasts = FindCoasts(s);
+  st.vars = BoundsOf(s, st.coasts);
+  const auto& g = s.control.gravity_turn;
+  std::vector<double> x = {
+      st.vars.Scaled(0, start.kick_pitch_rad), st.vars.Scaled(1, g.kick_start_s),
+      st.vars.Scaled(2, std::clamp(g.kick_rate_radps, st.vars.lo[2], st.vars.hi[2]))};
+  for (std::size_t k = 0; k < st.coasts.size(); ++k) x.push_back(0.0);  // as written
+  const auto n = static_cast<unsigned>(x.size());
+  std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(NLOPT_LN_SBPLX, n),
+                                                             &nlopt_destroy);
+  const std::vector<double> zeros(n, 0.0), ones(n, 1.0);
+  nlopt_set_lower_bounds(opt.get(), zeros.data());
+  nlopt_set_upper_bounds(opt.get(), ones.data());
+  nlopt_set_max_objective(opt.get(), &Objective, &st);
+  nlopt_set_maxeval(opt.get(), g.optimise_max_flights);
+  // First steps of 5 % of each range (2 deg of kick pitch, 0.5 s of kick start or coast);
+  // stops when a step moves no variable by more than 0.1 % of its range (0.04 deg, 10 ms).
+  nlopt_set_initial_step1(opt.get(), 0.05);
+  nlopt_set_xtol_abs1(opt.get(), 1e-3);
+  double merit = 0.0;
+  nlopt_optimize(opt.get(), x.data(), &merit);  // its result is st's best, whatever it returns
+
+  AscentDesignReport r = start;
+  AscentDesignReport::Optimised o;
+  o.default_kick_pitch_rad = start.kick_pitch_rad;
+  o.default_fuel_left_kg = start.fuel_left_kg;
+  o.default_converged = start.converged;
+  o.default_flights = start.flights;
+  o.flights = st.flights;
+  const DesignPoint& b = st.best_point;
+  r.kick_pitch_rad = b.kick_pitch_rad;
+  o.kick_start_s = b.kick_start_s.value_or(g.kick_start_s);
+  o.kick_rate_radps = b.kick_rate_radps.value_or(g.kick_rate_radps);
+  o.coasts = b.coasts;
+  r.flights = start.flights + st.flights;
+  DescribeBest(st.best_probe, r);
+  if (r.converged) r.note.clear();
+  r.optimised = std::move(o);
+  return r;
+}
 
 bool NeedsGravityTurnDesign(const Scenario& s) {
   if (s.control.gravity_turn.kick_pitch_rad) return false;
@@ -143,7 +319,9 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
   Probe best_probe;
   const auto merit_at = [&](double pitch_deg) {
     ++r.flights;
-    Probe p = Fly(s, pitch_deg * kDegToRad);
+    DesignPoint x;
+    x.kick_pitch_rad = pitch_deg * kDegToRad;
+    Probe p = Fly(s, x);
     const double m = Merit(p);
     if (m > best) best = m, best_deg = pitch_deg, best_probe = std::move(p);
     return m;
@@ -172,15 +350,8 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
       f2 = merit_at(x2);
     }
   }
-  const Probe& p = best_probe;
   r.kick_pitch_rad = best_deg * kDegToRad;
-  r.converged = p.inserted && p.excess == 0.0;
-  r.fuel_left_kg = p.fuel_left_kg;
-  r.staging_steer_angle_rad = p.staged ? p.steer_angle_rad : 0.0;
-  r.staging_qbar_pa = p.qbar_pa;
-  r.stage1_qbar_alpha_max_parad = p.stage1.qbar_alpha_kpadeg.value * 1e3 * kDegToRad;
-  r.stage1_alpha_max_rad = p.stage1.alpha_total_high_qbar_deg.value * kDegToRad;
-  r.zero_lift_time_s = p.zero_lift_time_s.value_or(0.0);
+  DescribeBest(best_probe, r);
   if (!r.converged) {
     r.note = fmt::format(
         "no kick pitch from {:g} to {:g} deg flies the nominal vehicle to the target inside "

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/scenario.hpp"
 
@@ -35,6 +36,45 @@ inline constexpr double kDesignKickPitchToleranceDeg = 0.25;
 inline constexpr double kDesignQbarAlphaMaxKpaDeg = 200.0;
 inline constexpr double kDesignBodyRateMaxDegps = 10.0;
 inline constexpr double kDesignAlphaMaxDeg = 20.0;
+
+/// A point of the design space: the kick pitch and, when the optimiser chose them, the kick's
+/// start and rate and the staging coasts (each with the delays of its sequence entries).
+struct DesignPoint {
+  double kick_pitch_rad = 0.0;
+  std::optional<double> kick_start_s;
+  std::optional<double> kick_rate_radps;
+  std::vector<AscentDesignReport::Coast> coasts;  ///< empty: as the scenario wrote them
+};
+
+/// The design a report describes.
+DesignPoint DesignPointOf(const AscentDesignReport& r);
+/// Flies `x` in `s`: its kick into control.gravity_turn, each coast's delays into its sequence
+/// entries.
+void ApplyDesignPoint(const DesignPoint& x, Scenario& s);
+
+/// The coasts an optimiser may lengthen: each run of sequence entries from a burn-out
+/// (condition burnout, or after_burnout_s, which starts the coast itself) through
+/// after_previous_s entries to one that ignites the next stage, with a positive written total;
+/// only between guided stages (not the coast before the ignition that starts guidance, in the
+/// air) and with guidance.epochs_from_ignitions (guidance's stage model restarts at each
+/// ignition; its burn-out epochs assume the written coast otherwise).
+std::vector<AscentDesignReport::Coast> FindCoasts(const Scenario& s);
+
+/// The bounds of the optimised ascent (docs/ascent.md): the kick pitch between the design's
+/// bounds; the kick from its written start to 10 s later (the SLV's ascent is then lofted
+/// beyond the aero tables); its rate from 1 deg/s to the design's body-rate limit; each coast
+/// from as written (the separation's minimum: the scenario's) to 30 s longer.
+inline constexpr double kOptimiseKickStartSpanS = 10.0;
+inline constexpr double kOptimiseKickRateMinDegps = 1.0;
+inline constexpr double kOptimiseCoastSpanS = 30.0;
+
+/// The optimised ascent (control.gravity_turn.optimise): NLopt's Subplex (LN_SBPLX, a
+/// derivative-free local method that tolerates the merit's steps at the limits) maximises the
+/// design's merit over the kick's start, rate and pitch and the coasts of FindCoasts, from the
+/// default design `start` (DesignGravityTurn's), within the bounds above and at most
+/// control.gravity_turn.optimise_max_flights flights. Deterministic. The report carries the
+/// default design for comparison; it is never worse than the default (its best flight is kept).
+AscentDesignReport OptimiseAscent(const Scenario& s, const AscentDesignReport& start);
 
 /// Designs the kick pitch of a scenario whose stage 1 flies control: gravity_turn without
 /// control.gravity_turn.kick_pitch_deg (s: resolved but for it). Returns the report, with

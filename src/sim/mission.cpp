@@ -328,11 +328,31 @@ Mission ResolveMission(const MissionRequest& req, Scenario read) {
     cmd->psi_rad = psi;
     changes.push_back({fmt::format("sequence[{}].set.attitude_cmd_deg[0]", i), psi / kDegToRad});
   }
-  // The gravity turn's kick pitch: the nominal's design, or one made now on this scenario.
+  // The gravity turn's kick pitch (and with optimise, its start and rate and the staging
+  // coasts): the nominal's design, or one made now on this scenario.
   if (req.design_ascent && s.guidance.configured && NeedsGravityTurnDesign(s)) {
-    AscentDesignReport design = req.ascent_design ? *req.ascent_design : DesignGravityTurn(s);
-    s.control.gravity_turn.kick_pitch_rad = design.kick_pitch_rad;
+    AscentDesignReport design;
+    if (req.ascent_design) {
+      design = *req.ascent_design;
+    } else {
+      design = DesignGravityTurn(s);
+      if (s.control.gravity_turn.optimise) design = OptimiseAscent(s, design);
+    }
+    ApplyDesignPoint(DesignPointOf(design), s);
     changes.push_back({"control.gravity_turn.kick_pitch_deg", design.kick_pitch_rad / kDegToRad});
+    if (const auto& o = design.optimised) {
+      changes.push_back({"control.gravity_turn.kick_start_s", o->kick_start_s});
+      changes.push_back({"control.gravity_turn.kick_rate_degps", o->kick_rate_radps / kDegToRad});
+      for (const auto& c : o->coasts) {
+        for (std::size_t k = 0; k < c.events.size(); ++k) {
+          const std::size_t i = c.events[k];
+          const bool after_burnout = s.sequence[i].kind == ConditionKind::kAfterBurnout;
+          changes.push_back({fmt::format("sequence[{}].when.{}", i,
+                                         after_burnout ? "after_burnout_s" : "after_previous_s"),
+                             c.delays_s[k]});
+        }
+      }
+    }
     if (!design.converged) {
       s.preflight_warnings.push_back("ascent design: " + design.note);
     }

@@ -106,6 +106,13 @@ struct ControlParams {
     /// kick starts at kick_start_s.
     std::optional<double> pad_clearance_m;
     bool hold_launch_plane = true;
+    /// control.gravity_turn.optimise: the kick's start, rate and pitch and the staging coasts
+    /// chosen before flight by an optimiser (sim/ascent_design.hpp, OptimiseAscent), from the
+    /// default design, instead of the kick pitch alone. The flights it may take: at about 50 ms
+    /// a flight, 120 take 6 s; the SLV's optimum settles within about 80 (docs/ascent.md).
+    static constexpr int kDefaultOptimiseMaxFlights = 120;
+    bool optimise = false;
+    int optimise_max_flights = kDefaultOptimiseMaxFlights;
     double plane_hold_bandwidth_radps = kDefaultPlaneHoldBandwidthRadps;
     double qbar_beta_max_pa_rad = kDefaultQbarBetaMaxKpaDeg * 1e3 * core::kDegToRad;
   } gravity_turn;
@@ -207,6 +214,29 @@ struct AscentDesignReport {
   int flights = 0;            ///< pre-flight flights the design took
   bool converged = false;     ///< the design flight inserts inside the tolerances and envelope
   std::string note;           ///< why not, when not
+
+  /// The coast between a stage's burn-out and the next one's ignition: the sequence's entries
+  /// from the burn-out to the ignition (sequence indices), whose delays add up to it.
+  struct Coast {
+    int ignite_stage = 0;             ///< 1-based: the stage lit at its end
+    std::vector<std::size_t> events;  ///< the sequence entries whose delays make it up
+    std::vector<double> delays_s;     ///< their delays as flown (value_s)
+    double written_s = 0.0;           ///< the coast as the scenario wrote it
+    double coast_s = 0.0;             ///< as flown
+  };
+  /// With control.gravity_turn.optimise: what the optimiser chose, and the default design it
+  /// started from (the comparison summary.json reports).
+  struct Optimised {
+    double kick_start_s = 0.0;
+    double kick_rate_radps = 0.0;
+    std::vector<Coast> coasts;
+    double default_kick_pitch_rad = 0.0;
+    double default_fuel_left_kg = 0.0;
+    bool default_converged = false;
+    int default_flights = 0;
+    int flights = 0;  ///< the optimiser's own flights (after the default design's)
+  };
+  std::optional<Optimised> optimised;
 };
 
 struct Scenario {

@@ -122,6 +122,58 @@ TEST(AscentDesign, TheDesignedKickLeavesMoreFuelThanADegreeEitherSide) {
   EXPECT_GT(best, fuel_at(kick_deg + 1.0));
 }
 
+// The optimised ascent (control.gravity_turn.optimise): its flight, flown as a run, is the design
+// flight it reports, it leaves more fuel than the default design (5.0 kg at 60 flights, 5.1 at
+// 181: docs/ascent.md), the effective scenario names every value it chose, and a dispersed
+// run flies the nominal's.
+TEST(AscentDesign, TheOptimisedAscentBeatsTheDefaultAndIsFlownAsReported) {
+  if (testing_support::Sanitized()) GTEST_SKIP() << "80 pre-flight flights: the Release suite's";
+  std::vector<std::string> sets = kFast;
+  sets.push_back("control.gravity_turn.optimise=true");
+  sets.push_back("control.gravity_turn.optimise_max_flights=60");
+  const auto l = scenario::LoadScenario(kIdeal, sets);
+  ASSERT_TRUE(l.scenario.ascent_design);
+  const auto& d = *l.scenario.ascent_design;
+  ASSERT_TRUE(d.optimised);
+  const auto& o = *d.optimised;
+  EXPECT_TRUE(d.converged) << d.note;
+  EXPECT_LE(o.flights, 60);
+  EXPECT_EQ(d.flights, o.flights + o.default_flights);
+  EXPECT_GT(d.fuel_left_kg, o.default_fuel_left_kg + 2.0);
+  // The stage 2 -> 3 coast is the only one it may lengthen (stage 1 -> 2 lies in the air).
+  ASSERT_EQ(o.coasts.size(), 1u);
+  EXPECT_EQ(o.coasts[0].ignite_stage, 3);
+  EXPECT_GE(o.coasts[0].coast_s, o.coasts[0].written_s);
+  const auto s = FlyToEnd(l);
+  ASSERT_TRUE(s.insertion());
+  EXPECT_NEAR(s.insertion()->fuel_remaining_kg, d.fuel_left_kg, 1e-9);
+  // Inside the design's limits over the whole flight.
+  const sim::EnvelopeReport env = s.envelope().Report();
+  EXPECT_LE(env.qbar_alpha_kpadeg.value, sim::kDesignQbarAlphaMaxKpaDeg);
+  EXPECT_LE(env.body_rate_degps.value, sim::kDesignBodyRateMaxDegps);
+  const auto& g = l.effective["control"]["gravity_turn"];
+  EXPECT_EQ(g["kick_start_s"].as<double>(), o.kick_start_s);
+  EXPECT_NEAR(g["kick_rate_degps"].as<double>() * kDegToRad, o.kick_rate_radps, 1e-15);
+  for (std::size_t k = 0; k < o.coasts[0].events.size(); ++k) {
+    EXPECT_EQ(
+        l.effective["sequence"][o.coasts[0].events[k]]["when"]["after_previous_s"].as<double>(),
+        o.coasts[0].delays_s[k]);
+  }
+}
+
+// The optimiser's refusal: it chooses the kick pitch, so a pitch given contradicts it.
+TEST(AscentDesign, OptimiseRefusesAKickPitchGiven) {
+  try {
+    scenario::LoadScenario(
+        kIdeal, {"control.gravity_turn.optimise=true", "control.gravity_turn.kick_pitch_deg=60"});
+    FAIL() << "loaded";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("optimised ascent chooses the kick pitch"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // A load that asks for no design (the scenario fuzzer's) makes none and gives no kick pitch.
 TEST(AscentDesign, NoneWhenTheLoadAsksForNone) {
   const auto l = scenario::LoadScenario(kIdeal, kFast, {.run_seed = {}, .design_ascent = false});
