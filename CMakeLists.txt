@@ -154,8 +154,12 @@ add_library(rocket6_mc src/mc/campaign.cpp src/mc/commands.cpp src/mc/run_table.
 target_link_libraries(rocket6_mc PUBLIC rocket6_runner Threads::Threads)
 
 # Trade studies: a scenario over a grid of key values (sweep.csv), above the campaigns.
-add_library(rocket6_sweep src/sweep/sweep.cpp src/trade/payload_search.cpp)
+add_library(rocket6_sweep src/sweep/sweep.cpp src/sweep/sweep_merge.cpp
+                          src/trade/payload_search.cpp)
 target_link_libraries(rocket6_sweep PUBLIC rocket6_mc)
+# The sweeps' figures (SweepPlotScript), for every front end that draws them.
+target_compile_definitions(rocket6_sweep PRIVATE
+  ROCKET6_SWEEP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_sweep_plot.py")
 
 add_executable(rocket6 apps/rocket6_main.cpp)
 target_link_libraries(rocket6 PRIVATE rocket6_sweep CLI11::CLI11)
@@ -166,7 +170,6 @@ endif()
 target_compile_definitions(rocket6 PRIVATE
   ROCKET6_VERSION="${PROJECT_VERSION}"
   ROCKET6_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_plot.py"
-  ROCKET6_SWEEP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/rocket6_sweep_plot.py"
   ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 # rocket6-mpi: campaigns on MPI ranks (docs/cluster.md), a dynamically linked program of its
@@ -181,10 +184,14 @@ if(MPI_CXX_FOUND)
   add_library(rocket6_mc_mpi src/mc/mpi_campaign.cpp)
   target_link_libraries(rocket6_mc_mpi PUBLIC rocket6_mc MPI::MPI_CXX)
   target_compile_definitions(rocket6_mc_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  # Sweeps and capability maps on the ranks (rocket6-mpi sweep).
+  add_library(rocket6_sweep_mpi src/sweep/mpi_sweep.cpp)
+  target_link_libraries(rocket6_sweep_mpi PUBLIC rocket6_sweep rocket6_mc_mpi)
+  target_compile_definitions(rocket6_sweep_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
   add_executable(rocket6-mpi apps/rocket6_mpi_main.cpp)
-  target_link_libraries(rocket6-mpi PRIVATE rocket6_mc_mpi CLI11::CLI11)
+  target_link_libraries(rocket6-mpi PRIVATE rocket6_sweep_mpi CLI11::CLI11)
   target_compile_definitions(rocket6-mpi PRIVATE ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
-                                                 OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+    OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 endif()
 
 if(ROCKET6_BUILD_TESTS)

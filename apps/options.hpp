@@ -1,5 +1,5 @@
 // Options shared by rocket6 and rocket6-mpi: --step and --integrator, --physics and all of mc's
-// (rocket6-mpi mc takes exactly those of rocket6 mc). Parsing only.
+// and sweep's (rocket6-mpi mc and sweep take exactly those of rocket6's). Parsing only.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 
 #include "mc/commands.hpp"
 #include "runner/runner.hpp"
+#include "sweep/sweep.hpp"
 
 namespace rocket6::apps {
 
@@ -75,6 +76,44 @@ struct McOptions {
     request.overrides = step.Apply(request.overrides);  // once: Resolve is called once
     request = mc::CompleteRequest(request, cmd->count("--traces"), cmd->count("--physics"));
     if (request.seed) seed = std::to_string(*request.seed);
+  }
+  CLI::App* cmd = nullptr;
+};
+
+/// sweep's options; the seed is text, as mc's.
+struct SweepOptions {
+  sweep::SweepRequest request;
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::optional<std::string> seed;
+  StepOptions step;
+  CLI::App* Add(CLI::App& app, const char* threads_help) {
+    sweep::SweepRequest& r = request;
+    cmd = app.add_subcommand("sweep",
+                             "Trade study: the scenario at every point of a grid of "
+                             "--vary values: sweep.csv, sweep.json, sweep_<key>.png");
+    cmd->add_option("scenario", scenario, "Scenario file (YAML)")->required();
+    cmd->add_option("--vary", r.vary, "KEY=START:STOP:COUNT or KEY=V1,V2,...")->required();
+    cmd->add_option("--runs,-n", r.runs, "A Monte Carlo campaign of N runs per point")
+        ->check(CLI::Range(int64_t{1}, runner::kMaxCampaignRuns));
+    cmd->add_option("--seed", seed, "The campaigns' master seed (with --runs)");
+    cmd->add_flag("--max-payload", r.max_payload, "Capability map: each point's heaviest payload");
+    cmd->add_option("--reserve", r.payload.reserve_kg, "With --max-payload: as payload's");
+    cmd->add_option("--precision", r.payload.precision_kg, "With --max-payload: likewise");
+    cmd->add_option("--threads,-j", r.threads, threads_help)->check(CLI::Range(1, 1024));
+    cmd->add_option("--out,-o", r.out_dir, "Sweep directory (default out/<name>_sweep)");
+    cmd->add_flag("--resume", r.resume, "Continue the sweep in --out");
+    cmd->add_option("--set,-s", sets, "As for run: KEY=VALUE");
+    step.Add(cmd);
+    cmd->add_flag("--quiet,-q", r.quiet, "No progress and no summary");
+    cmd->add_option("--shard", r.shard, "Only points I, I+N, ... for mc-merge (docs/cluster.md)");
+    return cmd;
+  }
+  const sweep::SweepRequest& Resolve() {  // after parsing: the seed, the step, the source
+    if (seed) request.seed = runner::WholeNumber("--seed", *seed, UINT64_MAX);
+    request.source =
+        runner::SourceOf(scenario, step.Apply(sets), false, "original", ROCKET6_DATA_DIR);
+    return request;
   }
   CLI::App* cmd = nullptr;
 };

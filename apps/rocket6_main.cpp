@@ -28,12 +28,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const char* set_help = "Override a scenario value: KEY=VALUE (YAML, validated as the file)";
   r6::runner::RunRequest run;
-  std::vector<std::string> run_sets, sweep_sets, merge_dirs;
+  std::vector<std::string> run_sets, merge_dirs;
   bool lenient = false, replay_quiet = false, import_overwrite = false, deck_overwrite = false;
-  std::string physics = "original", import_deck, import_out, replay_run, sweep_scenario;
+  std::string physics = "original", import_deck, import_out, replay_run;
   std::string merge_out, deck, deck_out;
-  r6::apps::StepOptions run_step, sweep_step;
-  std::optional<std::string> run_mc_run, run_seed, sweep_seed;  // for WholeNumber
+  r6::apps::StepOptions run_step;
+  std::optional<std::string> run_mc_run, run_seed;  // for WholeNumber
   CLI::App* run_cmd = app.add_subcommand(
       "run", "Run one trajectory; write trajectory.csv, summary.json and scenario_effective.yaml.");
   run_cmd->add_option("scenario", run.scenario, "Scenario file (YAML; docs/scenarios.md)")
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   r6::apps::McOptions mc;
   CLI::App* mc_cmd = mc.Add(app, "Monte Carlo campaign: --runs runs, each with its own draws",
                             "Worker threads (default: all cores)");
-  CLI::App* merge_cmd = app.add_subcommand("mc-merge", "Merge a campaign's shard directories");
+  CLI::App* merge_cmd = app.add_subcommand("mc-merge", "Merge a campaign's or a sweep's shards");
   merge_cmd->add_option("shard_dirs", merge_dirs, "The shards' directories, each once")->required();
   merge_cmd->add_option("--out,-o", merge_out, "Directory of the merged campaign")->required();
   CLI::App* aero_cmd =
@@ -73,28 +73,8 @@ int main(int argc, char** argv) {
     cmd->add_flag("--overwrite", deck_overwrite, "Replace an existing --out file");
   }
 
-  r6::sweep::SweepRequest sweep;
-  CLI::App* sweep_cmd = app.add_subcommand(
-      "sweep",
-      "Trade study: the scenario flown at every point of the grid of --vary values (or "
-      "a --runs campaign per point): sweep.csv, sweep.json, sweep_<key>.png");
-  sweep_cmd->add_option("scenario", sweep_scenario, "Scenario file (YAML)")->required();
-  sweep_cmd->add_option("--vary", sweep.vary, "KEY=START:STOP:COUNT or KEY=V1,V2,... (repeatable)")
-      ->required();
-  sweep_cmd->add_option("--runs,-n", sweep.runs, "A Monte Carlo campaign of N runs per point")
-      ->check(CLI::Range(int64_t{1}, r6::runner::kMaxCampaignRuns));
-  sweep_cmd->add_option("--seed", sweep_seed, "The campaigns' master seed (with --runs)");
-  sweep_cmd->add_flag("--max-payload", sweep.max_payload,
-                      "A capability map: each point's heaviest payload (as 'rocket6 payload')");
-  sweep_cmd->add_option("--reserve", sweep.payload.reserve_kg, "With --max-payload: as payload's");
-  sweep_cmd->add_option("--precision", sweep.payload.precision_kg, "With --max-payload: likewise");
-  sweep_cmd->add_option("--threads,-j", sweep.threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
-  sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep directory (default out/<name>_sweep)");
-  sweep_cmd->add_flag("--resume", sweep.resume, "Continue the sweep in --out");
-  sweep_cmd->add_option("--set,-s", sweep_sets, set_help);
-  sweep_step.Add(sweep_cmd);
-  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress and no summary");
+  r6::apps::SweepOptions sweep;
+  sweep.Add(app, "Worker threads (default: all cores)");
 
   r6::output::PlotRequest plot;
   CLI::App* plot_cmd = app.add_subcommand(
@@ -162,14 +142,12 @@ int main(int argc, char** argv) {
     return r6::runner::SourceOf(file, sets, lenient, physics, ROCKET6_DATA_DIR);
   };
   plot.script = r6::output::PlotScript("ROCKET6_PLOT_SCRIPT", ROCKET6_PLOT_SCRIPT);
-  sweep.plot_script =
-      r6::output::PlotScript("ROCKET6_SWEEP_PLOT_SCRIPT", ROCKET6_SWEEP_PLOT_SCRIPT);
   run.program = mc.request.program = argv[0];
   run.interrupt = mc.request.interrupt = replay.interrupt = &interrupts;
   try {
     using r6::runner::WholeNumber;
     constexpr uint64_t kMaxSeed = std::numeric_limits<uint64_t>::max();
-    if (*run_cmd || *mc_cmd || *replay_cmd || *sweep_cmd || *payload_cmd) {
+    if (*run_cmd || *mc_cmd || *replay_cmd || *sweep.cmd || *payload_cmd) {
       r6::runner::HandleInterrupts(&interrupts);
     }
     if (*run_cmd) {
@@ -189,12 +167,8 @@ int main(int argc, char** argv) {
       const auto loaded = r6::runner::Load(source(m.scenario, m.overrides, false, m.physics));
       return r6::mc::CampaignCommand(m, loaded, plot.script);
     }
-    if (*merge_cmd) return r6::mc::MergeCommand(merge_dirs, merge_out);
-    if (*sweep_cmd) {
-      if (sweep_seed) sweep.seed = WholeNumber("--seed", *sweep_seed, kMaxSeed);
-      sweep.source = source(sweep_scenario, sweep_step.Apply(sweep_sets), false, "original");
-      return r6::sweep::SweepCommand(sweep);
-    }
+    if (*merge_cmd) return r6::sweep::MergeCommand(merge_dirs, merge_out);
+    if (*sweep.cmd) return r6::sweep::SweepCommand(sweep.Resolve());
     if (*payload_cmd) {
       payload.spec.source =
           source(payload_scenario, payload_step.Apply(payload_sets), false, "original");

@@ -173,6 +173,11 @@ if(ROCKET6_MPI_BUILT)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mc/mpi_campaign_test.sh $<TARGET_FILE:rocket6>
                    $<TARGET_FILE:rocket6-mpi> ${CMAKE_SOURCE_DIR})
   set_tests_properties(mc_mpi_end_to_end PROPERTIES TIMEOUT 300)
+  # Sweeps and capability maps in shards and on MPI ranks (issue 32).
+  add_test(NAME sweep_cluster
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_cluster_test.sh
+                   $<TARGET_FILE:rocket6> $<TARGET_FILE:rocket6-mpi> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(sweep_cluster PROPERTIES TIMEOUT 300)
 endif()
 
 # No heap allocation after start-up (issue 8). Its own executable: it replaces the C
@@ -295,7 +300,7 @@ set(rocket6_test_costs
   mc_campaign_end_to_end 37 cli_safety 25 mc_plane_campaign 22 mc_orbit_campaign 15 cadac_profile 18
   cli_effective_roundtrip 30 cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3 quiet_build 3
   cli_promise_campaign 60 cli_promise_sweep 35 cli_promise_outputs 15 cli_promise_keys 1
-  cli_conveniences 10)
+  cli_conveniences 10 sweep_cluster 30)
 while(rocket6_test_costs)
   list(POP_FRONT rocket6_test_costs name cost)
   if(TEST ${name})

@@ -26,32 +26,26 @@
 namespace rocket6::mc {
 namespace fs = std::filesystem;
 namespace {
-
-// Messages between rank 0 (the coordinator) and the workers (every other rank).
-enum Tag : int {
-  kTagGo = 1,      // 0 -> worker: int64 status; 0 go, else the job's exit status (no runs)
-  kTagWork = 2,    // worker -> 0: finished rows and how many more runs it wants
-  kTagAssign = 3,  // 0 -> worker: int64 [begin, end): runs to fly; empty: there are no more
-  kTagFinish = 4,  // 0 -> worker: int64 exit status; the campaign is over
-};
-
-constexpr auto kPollSleep = std::chrono::microseconds(500);
-
 // Waits for a request by testing it, sleeping in between.
 void WaitPolitely(MPI_Request& request) {
   int done = 0;
   while (true) {
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
     if (done != 0) return;
-    std::this_thread::sleep_for(kPollSleep);
+    std::this_thread::sleep_for(wire::kPollSleep);
   }
 }
+}  // namespace
 
-void SendInts(const std::vector<int64_t>& v, int to, Tag tag) {
+namespace wire {
+void SendInts(const std::vector<int64_t>& v, int to, int tag) {
   MPI_Send(v.data(), static_cast<int>(v.size()), MPI_INT64_T, to, tag, MPI_COMM_WORLD);
 }
 
-// A message from `from` with `tag`, if one is there (any source for MPI_ANY_SOURCE).
+void SendBytes(const std::string& data, int to, int tag) {
+  MPI_Send(data.data(), static_cast<int>(data.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
+}
+
 std::optional<std::pair<int, std::string>> TryReceive(int from, int tag) {
   int flag = 0;
   MPI_Status status;
@@ -71,6 +65,61 @@ std::vector<int64_t> Ints(const std::string& data) {
   return v;
 }
 
+void Barrier() {
+  MPI_Request request;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  WaitPolitely(request);
+}
+
+void DrainingBarrier(int tag) {
+  MPI_Request request;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  int done = 0;
+  while (done == 0) {
+    while (TryReceive(MPI_ANY_SOURCE, tag)) {
+    }
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done == 0) std::this_thread::sleep_for(kPollSleep);
+  }
+  while (TryReceive(MPI_ANY_SOURCE, tag)) {
+  }
+}
+
+void PutInt(std::string& out, int64_t v) { out.append(reinterpret_cast<const char*>(&v), 8); }
+void PutText(std::string& out, const std::string& s) {
+  PutInt(out, static_cast<int64_t>(s.size()));
+  out += s;
+}
+
+int64_t Decoder::Int() {
+  ROCKET6_CHECK(at_ + 8 <= data_.size());
+  int64_t v = 0;
+  std::memcpy(&v, data_.data() + at_, 8);
+  at_ += 8;
+  return v;
+}
+
+std::string Decoder::Text() {
+  const auto n = static_cast<std::size_t>(Int());
+  ROCKET6_CHECK(at_ + n <= data_.size());
+  std::string s = data_.substr(at_, n);
+  at_ += n;
+  return s;
+}
+}  // namespace wire
+
+namespace {
+
+// Messages between rank 0 (the coordinator) and the workers (every other rank).
+enum Tag : int {
+  kTagGo = 1,      // 0 -> worker: int64 status; 0 go, else the job's exit status (no runs)
+  kTagWork = 2,    // worker -> 0: finished rows and how many more runs it wants
+  kTagAssign = 3,  // 0 -> worker: int64 [begin, end): runs to fly; empty: there are no more
+  kTagFinish = 4,  // 0 -> worker: int64 exit status; the campaign is over
+};
+
+using namespace wire;
+
 // A worker's message: how many runs it wants, then its finished runs, each (run, completed,
 // row, trace): the trace is the trajectory text of a run kept in traces/, else empty.
 struct FinishedRun {
@@ -79,12 +128,6 @@ struct FinishedRun {
   std::string row;
   std::string trace;
 };
-
-void PutInt(std::string& out, int64_t v) { out.append(reinterpret_cast<const char*>(&v), 8); }
-void PutText(std::string& out, const std::string& s) {
-  PutInt(out, static_cast<int64_t>(s.size()));
-  out += s;
-}
 
 std::string EncodeWork(int64_t want, const std::vector<FinishedRun>& runs) {
   std::string out;
@@ -98,29 +141,6 @@ std::string EncodeWork(int64_t want, const std::vector<FinishedRun>& runs) {
   }
   return out;
 }
-
-class Decoder {
- public:
-  explicit Decoder(const std::string& data) : data_(data) {}
-  int64_t Int() {
-    ROCKET6_CHECK(at_ + 8 <= data_.size());
-    int64_t v = 0;
-    std::memcpy(&v, data_.data() + at_, 8);
-    at_ += 8;
-    return v;
-  }
-  std::string Text() {
-    const auto n = static_cast<std::size_t>(Int());
-    ROCKET6_CHECK(at_ + n <= data_.size());
-    std::string s = data_.substr(at_, n);
-    at_ += n;
-    return s;
-  }
-
- private:
-  const std::string& data_;
-  std::size_t at_ = 0;
-};
 
 std::string TraceFile(const std::string& dir, int64_t k) {
   return (fs::path(dir) / "traces" / fmt::format("run_{}.csv", k)).string();
@@ -303,13 +323,6 @@ int Work(const CampaignOptions& opt, int threads, int rank) {
   return status;
 }
 
-// The end: every rank has its status; then a barrier, waited for politely, before MPI_Finalize.
-void Barrier() {
-  MPI_Request request;
-  MPI_Ibarrier(MPI_COMM_WORLD, &request);
-  WaitPolitely(request);
-}
-
 }  // namespace
 
 MpiWorld::MpiWorld(int* argc, char*** argv) {
@@ -395,17 +408,7 @@ MpiCampaignOutcome RunMpiCampaign(MpiWorld& world, const CampaignOptions& option
   }
   for (int r = 1; r < world.size(); ++r) SendInts({out.status}, r, kTagFinish);
   // Rows or requests still in flight to rank 0 are read and dropped before the barrier ends.
-  MPI_Request request;
-  MPI_Ibarrier(MPI_COMM_WORLD, &request);
-  int done = 0;
-  while (done == 0) {
-    while (TryReceive(MPI_ANY_SOURCE, kTagWork)) {
-    }
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-    if (done == 0) std::this_thread::sleep_for(kPollSleep);
-  }
-  while (TryReceive(MPI_ANY_SOURCE, kTagWork)) {
-  }
+  DrainingBarrier(kTagWork);
   return out;
 }
 

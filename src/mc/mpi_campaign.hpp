@@ -10,9 +10,13 @@
 // idle rank takes no core from the ranks flying (OpenMPI's blocking calls spin).
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mc/campaign.hpp"
 #include "mc/commands.hpp"
@@ -51,6 +55,36 @@ class MpiWorld {
   int rank_ = 0;
   int size_ = 1;
 };
+
+/// The few MPI calls the executors share (this file's and sweep/mpi_sweep.cpp's), none of
+/// which waits blocking. `from` and `tag` are MPI's (MPI_ANY_SOURCE, MPI_ANY_TAG).
+namespace wire {
+inline constexpr auto kPollSleep = std::chrono::microseconds(500);
+/// A message from `from` with `tag`, if one is there: its source and bytes.
+std::optional<std::pair<int, std::string>> TryReceive(int from, int tag);
+void SendInts(const std::vector<int64_t>& v, int to, int tag);
+void SendBytes(const std::string& data, int to, int tag);
+std::vector<int64_t> Ints(const std::string& data);
+/// A barrier of every rank, waited for by testing and sleeping.
+void Barrier();
+/// Rank 0's barrier at the end: messages with `tag` still in flight to it are read and
+/// dropped until every rank has arrived.
+void DrainingBarrier(int tag);
+
+void PutInt(std::string& out, int64_t v);
+void PutText(std::string& out, const std::string& s);
+/// Reads what PutInt and PutText wrote, in order (ROCKET6_CHECK on a message cut short).
+class Decoder {
+ public:
+  explicit Decoder(const std::string& data) : data_(data) {}
+  int64_t Int();
+  std::string Text();
+
+ private:
+  const std::string& data_;
+  std::size_t at_ = 0;
+};
+}  // namespace wire
 
 /// The campaign of `options` on every rank of `world`, each rank flying `options.threads`
 /// threads (1 when 0). On rank 0, its result; on the others, none. Failures: before anything

@@ -72,9 +72,10 @@ runner::Source PointSource(const SweepSpec& spec, const std::vector<std::size_t>
 }
 
 // The point's first cells: its index and its values.
-std::string PointCells(const SweepSpec& spec, int64_t k, const std::vector<std::size_t>& point) {
+std::string PointCells(const std::vector<Axis>& axes, int64_t k,
+                       const std::vector<std::size_t>& point) {
   std::vector<std::string> cells = {fmt::format("{}", k)};
-  for (std::size_t a = 0; a < spec.axes.size(); ++a) cells.push_back(spec.axes[a].values[point[a]]);
+  for (std::size_t a = 0; a < axes.size(); ++a) cells.push_back(axes[a].values[point[a]]);
   return fmt::format("{}", fmt::join(cells, ","));
 }
 
@@ -103,7 +104,7 @@ std::string FlyPoint(const SweepSpec& spec, int64_t k, const std::vector<std::si
     r.outcome = output::RunOutcome::kError;
     r.reason = e.what();
   }
-  return PointCells(spec, k, point) + "," + ResultCells(r);
+  return PointCells(spec.axes, k, point) + "," + ResultCells(r);
 }
 
 std::string Format(const std::optional<double>& v) {
@@ -122,7 +123,7 @@ std::string CapabilityRow(const SweepSpec& spec, int64_t k, const std::vector<st
   const auto& env = at.record.envelope;
   const auto num = [](std::optional<double> v) { return Format(v); };
   std::vector<std::string> cells = {
-      PointCells(spec, k, point),
+      PointCells(spec.axes, k, point),
       r.payload_kg ? trade::PayloadText(*r.payload_kg) : std::string(),
       r.at_max ? "1" : "0",
       fmt::format("{}", r.trials.size()),
@@ -155,7 +156,8 @@ std::string CampaignRow(const SweepSpec& spec, int64_t k, const std::vector<std:
     inserted.push_back(s == completed || s == outside);
   }
   std::vector<std::string> cells = {
-      PointCells(spec, k, point), fmt::format("{}", t.rows.size()), fmt::format("{}", n_completed),
+      PointCells(spec.axes, k, point), fmt::format("{}", t.rows.size()),
+      fmt::format("{}", n_completed),
       fmt::format("{}", static_cast<int64_t>(t.rows.size()) - n_completed),
       fmt::format("{}", n_outside)};
   for (const auto& f : output::kResultFields) {
@@ -227,7 +229,8 @@ struct ExistingRows {
 // without its newline (a kill while it was written) is accepted only when it is the start of
 // the line that belongs there; the caller cuts it off once every check has passed.
 ExistingRows CheckExistingRows(const fs::path& file, const std::string& header,
-                               const SweepSpec& spec, int64_t total) {
+                               const SweepSpec& spec, const std::optional<mc::Shard>& shard) {
+  const int64_t total = ShardPointCount(PointCount(spec.axes), shard);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(file, ec);
   if (!fs::is_regular_file(st)) {
@@ -247,11 +250,11 @@ ExistingRows CheckExistingRows(const fs::path& file, const std::string& header,
         NotThisSweep(file, n, HeaderDifference(line, header, complete));
       }
     } else {
-      const int64_t k = n - 2;
-      if (k >= total) {
+      if (n - 2 >= total) {
         NotThisSweep(file, n, fmt::format("more rows than this sweep's {} points", total));
       }
-      const std::string first = PointCells(spec, k, PointAt(spec.axes, k)) + ",";
+      const int64_t k = ShardPoint(n - 2, shard);
+      const std::string first = PointPrefix(spec.axes, k);
       const bool is_point = complete ? line.rfind(first, 0) == 0
                                      : IsPrefixOf(line, first) || line.rfind(first, 0) == 0;
       if (!is_point) {
@@ -272,11 +275,18 @@ ExistingRows CheckExistingRows(const fs::path& file, const std::string& header,
   return r;
 }
 
+std::string ShardText(const nlohmann::json& shard) {
+  if (!shard.is_object()) return shard.dump();
+  return fmt::format("{}/{}", shard.value("index", nlohmann::json()).dump(),
+                     shard.value("count", nlohmann::json()).dump());
+}
+
 // sweep.json is rocket6's when it is a JSON object with this sweep's fingerprint. In a
 // directory without the marker (written before markers existed) it is the only sign that the
 // file is not the user's, so anything else is refused; in a marked directory too, as the file
 // is written whole (WriteFileAtomically) and so is never damaged by a kill.
-void CheckSweepJson(const fs::path& file, const std::string& fingerprint) {
+void CheckSweepJson(const fs::path& file, const std::string& fingerprint,
+                    const nlohmann::json& shard) {
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(file, ec))) return;
   nlohmann::json j;
@@ -293,6 +303,12 @@ void CheckSweepJson(const fs::path& file, const std::string& fingerprint) {
   if (j["fingerprint"].get<std::string>() != fingerprint) {
     NotThisSweep(file, 0,
                  "its scenario, --set, --vary, --runs or --seed options differ from this one's");
+  }
+  if (j.value("shard", nlohmann::json()) != shard) {
+    NotThisSweep(file, 0,
+                 fmt::format("it was flown as {}, this sweep is {}",
+                             j.contains("shard") ? "shard " + ShardText(j["shard"]) : "no shard",
+                             shard.is_null() ? "no shard" : "shard " + ShardText(shard)));
   }
 }
 
@@ -425,6 +441,23 @@ std::vector<std::string> PointOverrides(const std::vector<Axis>& axes,
   return out;
 }
 
+std::string PointRow(const SweepSpec& spec, int64_t k, const std::atomic<bool>* cancel) {
+  return FlyPoint(spec, k, PointAt(spec.axes, k), cancel);
+}
+
+std::string PointPrefix(const std::vector<Axis>& axes, int64_t k) {
+  return PointCells(axes, k, PointAt(axes, k)) + ",";
+}
+
+int64_t ShardPointCount(int64_t points, const std::optional<mc::Shard>& shard) {
+  if (!shard) return points;
+  return points <= shard->index ? 0 : (points - shard->index + shard->count - 1) / shard->count;
+}
+
+int64_t ShardPoint(int64_t j, const std::optional<mc::Shard>& shard) {
+  return shard ? shard->index + j * shard->count : j;
+}
+
 const std::vector<std::string>& CapabilityColumns() {
   static const std::vector<std::string> kColumns = {"payload_kg",
                                                     "at_max",
@@ -467,7 +500,22 @@ std::vector<std::string> SweepColumns(const SweepSpec& spec) {
 SweepResult RunSweep(const SweepOptions& opt) {
   const SweepSpec& spec = opt.spec;
   const auto t0 = std::chrono::steady_clock::now();
-  const int64_t total = PointCount(spec.axes);
+  const int64_t points = PointCount(spec.axes);
+  if (opt.shard && opt.shard->count > points) {
+    throw core::InputError(
+        {"--shard", 0, 0, ""},
+        fmt::format("{} shards of {} points: at most one shard a point", opt.shard->count, points));
+  }
+  if (opt.remote != nullptr && spec.runs > 0) {
+    throw core::InputError({"--runs", 0, 0, ""},
+                           "rocket6-mpi sweep flies single-run points and capability maps: a "
+                           "sweep of campaigns is flown by 'rocket6 sweep', or in shards");
+  }
+  // The rows of this sweep's table: every point, or the shard's (row j is point_of(j)).
+  const int64_t total = ShardPointCount(points, opt.shard);
+  const auto point_of = [&](int64_t j) { return ShardPoint(j, opt.shard); };
+  nlohmann::json shard_json;
+  if (opt.shard) shard_json = {{"index", opt.shard->index}, {"count", opt.shard->count}};
   std::set<std::string> keys;
   for (const Axis& a : spec.axes) {
     if (!keys.insert(a.key).second) {
@@ -504,8 +552,8 @@ SweepResult RunSweep(const SweepOptions& opt) {
                                "a sweep is already here: pass --resume to continue it, or use "
                                "another --out");
       }
-      CheckSweepJson(dir / "sweep.json", fingerprint);
-      return CheckExistingRows(table, header, spec, total);
+      CheckSweepJson(dir / "sweep.json", fingerprint, shard_json);
+      return CheckExistingRows(table, header, spec, opt.shard);
     }
     if (!marked && fs::exists(fs::symlink_status(dir / "sweep.json", ec))) {
       // A sweep writes sweep.csv before sweep.json: this one is not a sweep's.
@@ -543,7 +591,7 @@ SweepResult RunSweep(const SweepOptions& opt) {
   j["overrides"] = spec.source.overrides;
   j["axes"] = nlohmann::json::array();
   for (const Axis& a : spec.axes) j["axes"].push_back({{"key", a.key}, {"values", a.values}});
-  j["points"] = total;
+  j["points"] = points;
   j["runs_per_point"] = spec.runs;
   if (spec.payload) {
     j["max_payload"] = {{"reserve_kg", spec.payload->reserve_kg},
@@ -551,8 +599,11 @@ SweepResult RunSweep(const SweepOptions& opt) {
                         {"max_kg", spec.payload->max_kg}};
   }
   if (spec.runs > 0) j["master_seed"] = master_seed;
-  j["threads"] = threads;
   j["fingerprint"] = fingerprint;
+  // How it was flown (the rest is what, the same in every way of flying it).
+  j["threads"] = threads;
+  if (opt.remote != nullptr) j["ranks"] = opt.remote->ranks();
+  if (opt.shard) j["shard"] = shard_json;
   config::WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
 
   mc::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, total, done, "rocket6 sweep",
@@ -561,9 +612,10 @@ SweepResult RunSweep(const SweepOptions& opt) {
   if (spec.runs > 0) {
     // A campaign per point, one after the other; each flies its runs on the threads.
     for (; written < total; ++written) {
-      const std::vector<std::size_t> p = PointAt(spec.axes, written);
+      const int64_t k = point_of(written);
+      const std::vector<std::size_t> p = PointAt(spec.axes, k);
       const runner::Loaded loaded = runner::Load(PointSource(spec, p));
-      const fs::path point_dir = dir / "points" / fmt::format("point_{}", written);
+      const fs::path point_dir = dir / "points" / fmt::format("point_{}", k);
       mc::CampaignRequest request;
       request.scenario = spec.source.file;
       request.overrides = PointSource(spec, p).overrides;
@@ -577,14 +629,14 @@ SweepResult RunSweep(const SweepOptions& opt) {
       mc::CampaignOptions c = mc::CampaignOptionsOf(request, loaded);
       c.cancel = opt.cancel;
       mc::RunCampaign(c);
-      writer.Append(
-          CampaignRow(spec, written, p,
-                      mc::ParseRunTable(config::ReadWholeFile((point_dir / "runs.csv").string()))));
+      writer.Append(CampaignRow(
+          spec, k, p, mc::ParseRunTable(config::ReadWholeFile((point_dir / "runs.csv").string()))));
       if (opt.show_progress) progress.Update(written + 1, 0);
     }
   } else {
-    // Single runs on a pool of threads; finished rows wait in `ready` until every earlier one
-    // is written, so that sweep.csv is in point order whatever order they finish in.
+    // Single runs on a pool of threads (and remote ranks); finished rows wait in `ready`
+    // (by row) until every earlier one is written, so that sweep.csv is in point order
+    // whatever order they finish in.
     std::mutex mu;
     std::condition_variable cv;
     std::map<int64_t, std::string> ready;
@@ -597,7 +649,7 @@ SweepResult RunSweep(const SweepOptions& opt) {
         if (k >= total) return;
         std::string row;
         try {
-          row = FlyPoint(spec, k, PointAt(spec.axes, k), opt.cancel);
+          row = PointRow(spec, point_of(k), opt.cancel);
         } catch (...) {
           std::lock_guard lock(mu);
           if (!failure) failure = std::current_exception();
@@ -615,10 +667,26 @@ SweepResult RunSweep(const SweepOptions& opt) {
     std::vector<std::thread> pool;
     const int64_t n_threads = std::max<int64_t>(1, std::min<int64_t>(threads, pending));
     for (int64_t i = 0; i < n_threads && pending > 0; ++i) pool.emplace_back(worker);
+    // The remote ranks take points from the same counter as the threads.
+    const auto take = [&]() -> std::optional<int64_t> {
+      if (stop) return std::nullopt;
+      const int64_t k = next.fetch_add(1);
+      return k < total ? std::optional(point_of(k)) : std::nullopt;
+    };
+    const auto wait = std::chrono::milliseconds(opt.remote != nullptr ? 2 : 200);
     try {
       std::unique_lock lock(mu);
       while (written < total) {
-        cv.wait_for(lock, std::chrono::milliseconds(200));
+        cv.wait_for(lock, wait);
+        if (opt.remote != nullptr) {
+          lock.unlock();
+          auto rows = opt.remote->Poll(take);
+          lock.lock();
+          for (auto& [k, row] : rows) {
+            ready.emplace(opt.shard ? (k - opt.shard->index) / opt.shard->count : k,
+                          std::move(row));
+          }
+        }
         while (!ready.empty() && ready.begin()->first == written) {
           auto node = ready.extract(ready.begin());
           lock.unlock();
@@ -653,7 +721,11 @@ SweepResult RunSweep(const SweepOptions& opt) {
   return r;
 }
 
-int SweepCommand(const SweepRequest& request) {
+std::string SweepPlotScript() {
+  return output::PlotScript("ROCKET6_SWEEP_PLOT_SCRIPT", ROCKET6_SWEEP_PLOT_SCRIPT);
+}
+
+SweepOptions OptionsOf(const SweepRequest& request) {
   SweepOptions o;
   o.spec.source = request.source;
   for (const auto& v : request.vary) o.spec.axes.push_back(ParseAxis(v));
@@ -668,16 +740,27 @@ int SweepCommand(const SweepRequest& request) {
     trade::CheckPayloadSpec(request.payload);
     o.spec.payload = request.payload;
   }
+  // The syntax here; at most one shard a point in RunSweep, which counts the points.
+  if (!request.shard.empty()) o.shard = mc::ParseShard(request.shard, INT64_MAX);
   o.out_dir = runner::DefaultOutDir(request.out_dir, request.source.file, "_sweep");
   o.threads = request.threads;
   o.resume = request.resume;
   o.show_progress = !request.quiet;
-  const SweepResult r = RunSweep(o);
-  if (!request.quiet) {
-    fmt::print("rocket6 sweep: {} points of {}, {} flown now on {} threads in {:.1f} s: {}\n",
-               r.points, request.source.file, r.ran, r.threads, r.wall_time_s, r.table);
-  }
+  return o;
+}
+
+void PrintSweepLine(const SweepRequest& request, const SweepResult& r, int ranks) {
+  if (request.quiet) return;
+  const std::string on = ranks > 1 ? fmt::format("{} ranks, {} threads each", ranks, r.threads)
+                                   : fmt::format("{} threads", r.threads);
+  fmt::print("rocket6 sweep: {} points of {}, {} flown now on {} in {:.1f} s: {}\n", r.points,
+             request.source.file, r.ran, on, r.wall_time_s, r.table);
   std::fflush(stdout);  // before the plot script's lines
+}
+
+int SweepCommand(const SweepRequest& request) {
+  const SweepOptions o = OptionsOf(request);
+  PrintSweepLine(request, RunSweep(o), 1);
   return output::Plot(o.out_dir, request.plot_script);
 }
 

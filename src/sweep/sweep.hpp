@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "mc/shard.hpp"
 #include "runner/runner.hpp"
 #include "trade/payload_search.hpp"
 
@@ -74,8 +76,41 @@ std::vector<std::string> SweepColumns(const SweepSpec& spec);
 /// the check at +1 % with its status.
 const std::vector<std::string>& CapabilityColumns();
 
+/// The row of point k (0 <= k < PointCount): its index, its values, then its run's or
+/// payload search's cells (single runs and capability maps; a campaign point's row is made
+/// from its runs.csv). A pure function of (spec, k): every thread, rank and shard writes the
+/// same bytes for it. A point that fails to load or fly is a row with status error; only an
+/// interruption (cancel) throws.
+std::string PointRow(const SweepSpec& spec, int64_t k, const std::atomic<bool>* cancel);
+/// The first cells of point k's row and the comma after them: "k,value,value,".
+std::string PointPrefix(const std::vector<Axis>& axes, int64_t k);
+
+/// The points of shard I/N (rocket6 sweep --shard): I, I + N, I + 2N, ... (point k is shard
+/// k mod N's), so that neighbouring points, which cost alike, spread over the shards. Without
+/// a shard, every point.
+int64_t ShardPointCount(int64_t points, const std::optional<mc::Shard>& shard);
+/// The point of a shard's row j (0 <= j < ShardPointCount).
+int64_t ShardPoint(int64_t j, const std::optional<mc::Shard>& shard);
+
+/// Points flown elsewhere (rocket6-mpi's other ranks, sweep/mpi_sweep.hpp), polled by
+/// RunSweep's calling thread (the one that may call MPI) every few milliseconds while its own
+/// threads fly other points.
+class RemotePoints {
+ public:
+  virtual ~RemotePoints() = default;
+  /// Hands out points taken with `take` (a point still to fly, or none when all are taken)
+  /// and returns the rows that came back, (point, PointRow).
+  virtual std::vector<std::pair<int64_t, std::string>> Poll(
+      const std::function<std::optional<int64_t>()>& take) = 0;
+  virtual int ranks() const = 0;  ///< for sweep.json, this rank included
+};
+
 struct SweepOptions {
   SweepSpec spec;
+  /// Only this shard's points (ShardPoint) into out_dir, for MergeSweepShards.
+  std::optional<mc::Shard> shard;
+  /// Single-run points and capability maps: some points flown there too (not with runs > 0).
+  RemotePoints* remote = nullptr;
   std::string out_dir;
   int threads = 0;      ///< 0: the hardware's concurrency
   bool resume = false;  ///< continue the sweep in out_dir
@@ -113,12 +148,18 @@ struct SweepResult {
 ///  - sweep.csv: header, then one row per point in point order, each on disk (fsync) as soon
 ///    as it and every earlier point are known;
 ///  - sweep.json: the scenario, its overrides, the axes, runs and master seed, and the
-///    fingerprint --resume checks;
+///    fingerprint --resume checks; then how it was flown: threads, ranks (with remote), shard
+///    (which --resume checks too);
 ///  - with runs > 0, points/point_<k>/: each point's campaign (runs.csv, statistics.json, ...),
 ///    itself resumed when a sweep is.
 /// Only the missing points fly. Single-run points fly in parallel on `threads`; a campaign
 /// point's runs do.
+/// With a shard, sweep.csv holds the shard's points only (its row j point ShardPoint(j)).
 SweepResult RunSweep(const SweepOptions& options);
+
+/// The script that draws a sweep's figures: the one $ROCKET6_SWEEP_PLOT_SCRIPT names (tests
+/// give their own), else the build's tools/rocket6_sweep_plot.py (output::PlotScript).
+std::string SweepPlotScript();
 
 /// rocket6 sweep as a front end asks for it.
 struct SweepRequest {
@@ -132,11 +173,36 @@ struct SweepRequest {
   std::string out_dir;  ///< runner::DefaultOutDir(out_dir, source.file, "_sweep")
   bool resume = false;
   bool quiet = false;
-  std::string plot_script;  ///< draws sweep_<key>.png (output::Plot)
+  std::string plot_script = SweepPlotScript();  ///< draws sweep_<key>.png (output::Plot)
+  std::string shard;  ///< --shard I/N (mc::ParseShard), at most one shard a point
 };
+
+/// The sweep's options as a front end gives them: the --vary axes parsed, --max-payload and
+/// --shard checked (core::InputError naming the option), out_dir defaulted.
+SweepOptions OptionsOf(const SweepRequest& request);
 
 /// rocket6 sweep: RunSweep, its line on stdout (unless quiet), then its plots. Returns the
 /// plot script's exit status.
 int SweepCommand(const SweepRequest& request);
+
+/// Prints rocket6 sweep's line (points, threads or ranks, time, table) on stdout.
+void PrintSweepLine(const SweepRequest& request, const SweepResult& r, int ranks);
+
+/// rocket6 mc-merge of sweep shards: checks that the directories are the complete shards of
+/// one sweep (each a shard's sweep.json with the same fingerprint, the same values of
+/// everything else but threads, ranks and shard, and the same shard count; each shard once,
+/// none missing; each sweep.csv with the first's header and exactly its shard's points, each
+/// row its point's with the header's cells) and writes into out_dir the sweep.csv one
+/// process would have written (the same bytes), sweep.json (with merged_from in place of
+/// threads, ranks and shard), the marker and, with --runs, the shards' points/. out_dir is
+/// checked as a sweep's (output::CheckResultDirectory, never a shard or inside one) and must
+/// not hold a sweep.csv. Throws core::InputError naming the directory or file:line at fault;
+/// a refused merge leaves nothing behind in out_dir. Returns the number of points.
+int64_t MergeSweepShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+
+/// rocket6 mc-merge: the shards of a sweep (the first directory holds a sweep.json) are
+/// MergeSweepShards, then their figures drawn with plot_script; any others mc::MergeCommand.
+int MergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                 const std::string& plot_script = SweepPlotScript());
 
 }  // namespace rocket6::sweep

@@ -6,7 +6,7 @@
 #   shared temporary paths, and nothing in bad_tests/fine.sh;
 # - check_layers.py (the layer order of docs/architecture.md's table) on bad_layers/: a
 #   declared cycle, a folder without a row, an include up and one sideways, a cycle of includes;
-# - apps/ at most 350 lines (argument parsing only: about 25 per subcommand).
+# - apps/ at most 370 lines (argument parsing only: about 25 per subcommand).
 # Usage: run_lint.sh SOURCE_DIR
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -31,10 +31,11 @@ expect_findings 5 check_layers.py "$here/bad_layers/architecture.md" "$here/bad_
 /usr/bin/python3 "$here/check_src.py" "$src/src"
 /usr/bin/python3 "$here/check_tests.py" "$src/tests" "$src/python/tests" "$src/fuzz"
 /usr/bin/python3 "$here/check_layers.py" "$src/docs/architecture.md" "$src"
-# apps/ is argument parsing only (docs/architecture.md): at most 350 lines in all (12 subcommands).
+# apps/ is argument parsing only (docs/architecture.md): at most 370 lines in all (13 subcommands:
+# rocket6-mpi sweep, whose options it shares with rocket6 sweep, is the 13th).
 apps_lines=$(cat "$src"/apps/* | wc -l)
-if [ "$apps_lines" -gt 350 ]; then
-  echo "lint: apps/ holds $apps_lines lines, more than 350: move the logic into the layers" >&2
+if [ "$apps_lines" -gt 370 ]; then
+  echo "lint: apps/ holds $apps_lines lines, more than 370: move the logic into the layers" >&2
   exit 1
 fi
-echo "lint: apps/ holds $apps_lines lines (at most 350)"
+echo "lint: apps/ holds $apps_lines lines (at most 370)"
