@@ -6,6 +6,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -26,6 +27,12 @@ bool Range::Contains(double v) const {
 }
 
 std::string Range::Describe() const {
+  std::string s = Bounds();
+  if (unit[0] != '\0') s += fmt::format(" ({})", unit);
+  return s;
+}
+
+std::string Range::Bounds() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   std::string s;
   if (has_lo && has_hi) {
@@ -37,8 +44,41 @@ std::string Range::Describe() const {
   } else {
     s = "any finite value";
   }
-  if (unit[0] != '\0') s += fmt::format(" ({})", unit);
   return s;
+}
+
+void MergeKeySpec(KeySpec& into, const KeySpec& other) {
+  const auto widen = [](std::string& a, const std::string& b) {
+    if (a == b) return;
+    // Each alternative once, whatever order the readings came in.
+    std::vector<std::string> parts;
+    for (const std::string& text : {a, b}) {
+      for (std::size_t start = 0;;) {
+        const std::size_t bar = text.find(" | ", start);
+        const std::string part = text.substr(start, bar - start);
+        if (std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(part);
+        if (bar == std::string::npos) break;
+        start = bar + 3;
+      }
+    }
+    a = fmt::format("{}", fmt::join(parts, " | "));
+  };
+  widen(into.kind, other.kind);
+  widen(into.unit, other.unit);
+  widen(into.default_text, other.default_text);
+  widen(into.allowed, other.allowed);
+}
+
+std::string SchemaPath(const std::string& dotted) {
+  std::string out;
+  for (std::size_t i = 0; i < dotted.size(); ++i) {
+    out += dotted[i];
+    if (dotted[i] != '[') continue;
+    std::size_t j = i + 1;
+    while (j < dotted.size() && std::isdigit(static_cast<unsigned char>(dotted[j]))) ++j;
+    if (j < dotted.size() && dotted[j] == ']') i = j - 1;  // the digits dropped
+  }
+  return out;
 }
 
 // No upper bound: every finite number above the lower one is accepted (a hidden bound would be
@@ -196,6 +236,12 @@ void MapReader::Ask(const std::string& key) {
   ctx_.known_keys.insert(Child(key));
 }
 
+void MapReader::Record(const std::string& key, const KeySpec& spec) {
+  Ask(key);
+  const auto [it, added] = ctx_.key_specs.try_emplace(SchemaPath(Child(key)), spec);
+  if (!added) MergeKeySpec(it->second, spec);
+}
+
 void MapReader::Known(std::initializer_list<const char*> keys) {
   for (const char* k : keys) Ask(k);
 }
@@ -253,7 +299,13 @@ YAML::Node NumberNode(double v) { return YAML::Node(fmt::format("{}", v)); }
 }  // namespace
 
 double MapReader::Number(const std::string& key, double default_value, const Range& range) {
-  Ask(key);
+  return ReadNumber(key, default_value, range, false);
+}
+
+double MapReader::ReadNumber(const std::string& key, double default_value, const Range& range,
+                             bool required) {
+  Record(key, {"number", range.unit, required ? "required" : NumberNode(default_value).Scalar(),
+               range.Bounds()});
   double v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -284,11 +336,11 @@ void MapReader::Missing(const std::string& key, const std::string& expected) {
 
 double MapReader::RequiredNumber(const std::string& key, const Range& range) {
   if (Find(key) == nullptr) Missing(key, "expected a number " + range.Describe());
-  return Number(key, 0.0, range);
+  return ReadNumber(key, 0.0, range, true);
 }
 
 bool MapReader::Bool(const std::string& key, bool default_value) {
-  Ask(key);
+  Record(key, {"bool", "", default_value ? "true" : "false", "true, false"});
   bool v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -307,7 +359,13 @@ bool MapReader::Bool(const std::string& key, bool default_value) {
 }
 
 std::string MapReader::String(const std::string& key, const std::string& default_value) {
-  Ask(key);
+  return ReadString(key, default_value,
+                    {"text", "", default_value.empty() ? "\"\"" : default_value, "text"});
+}
+
+std::string MapReader::ReadString(const std::string& key, const std::string& default_value,
+                                  KeySpec spec) {
+  Record(key, spec);
   std::string v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -320,7 +378,7 @@ std::string MapReader::String(const std::string& key, const std::string& default
 
 std::vector<std::pair<std::string, core::InputLocation>> MapReader::StringList(
     const std::string& key, const std::vector<std::string>& default_value) {
-  Ask(key);
+  Record(key, {"texts", "", fmt::format("[{}]", fmt::join(default_value, ", ")), "list of texts"});
   std::vector<std::pair<std::string, core::InputLocation>> out;
   YAML::Node eff(YAML::NodeType::Sequence);
   if (Entry* e = Find(key)) {
@@ -350,12 +408,14 @@ std::vector<std::pair<std::string, core::InputLocation>> MapReader::StringList(
 
 std::string MapReader::RequiredString(const std::string& key) {
   if (Find(key) == nullptr) Missing(key, "expected text");
-  return String(key, "");
+  return ReadString(key, "", {"text", "", "required", "text"});
 }
 
 std::string MapReader::Choice(const std::string& key, const std::string& default_value,
                               const std::vector<std::string>& choices) {
-  const std::string v = String(key, default_value);
+  const std::string v =
+      ReadString(key, default_value,
+                 {"choice", "", default_value, fmt::format("{}", fmt::join(choices, ", "))});
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
     Fail(key, fmt::format("'{}' is not one of: {}", v, fmt::join(choices, ", ")));
   }
@@ -365,7 +425,10 @@ std::string MapReader::Choice(const std::string& key, const std::string& default
 std::vector<double> MapReader::Numbers(const std::string& key,
                                        const std::vector<double>& default_value, const Range& range,
                                        const char* shape) {
-  Ask(key);
+  std::vector<std::string> defaults;
+  for (const double x : default_value) defaults.push_back(NumberNode(x).Scalar());
+  Record(key, {"numbers", range.unit, fmt::format("[{}]", fmt::join(defaults, ", ")),
+               fmt::format("{} numbers, each {}", default_value.size(), range.Bounds())});
   std::vector<double> v = default_value;
   const std::size_t n = default_value.size();
   if (Entry* e = Find(key)) {
@@ -406,7 +469,8 @@ std::vector<double> MapReader::NumberList(const std::string& key,
 }
 
 std::string MapReader::ExistingFile(const std::string& key) {
-  const std::string given = RequiredString(key);
+  if (Find(key) == nullptr) Missing(key, "expected text");
+  const std::string given = ReadString(key, "", {"file", "", "required", "existing file"});
   std::string found;
   if (const auto it = ctx_.found_files.find(given); it != ctx_.found_files.end()) {
     found = it->second;
@@ -446,7 +510,7 @@ std::string MapReader::ExistingFile(const std::string& key) {
 }
 
 int64_t MapReader::Integer(const std::string& key, int64_t default_value, int64_t lo, int64_t hi) {
-  Ask(key);
+  Record(key, {"integer", "", std::to_string(default_value), fmt::format("[{}, {}]", lo, hi)});
   int64_t v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -474,7 +538,7 @@ int64_t MapReader::Integer(const std::string& key, int64_t default_value, int64_
 }
 
 uint64_t MapReader::Unsigned64(const std::string& key, uint64_t default_value) {
-  Ask(key);
+  Record(key, {"integer", "", std::to_string(default_value), "[0, 2^64 - 1]"});
   uint64_t v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -492,7 +556,7 @@ uint64_t MapReader::Unsigned64(const std::string& key, uint64_t default_value) {
 }
 
 std::vector<MapReader> MapReader::MapList(const std::string& key) {
-  Ask(key);
+  Record(key, {"list", "", "[]", "list of mappings"});
   std::vector<MapReader> out;
   YAML::Node eff(YAML::NodeType::Sequence);
   if (Entry* e = Find(key)) {
@@ -510,8 +574,10 @@ std::vector<MapReader> MapReader::MapList(const std::string& key) {
   return out;
 }
 
-MapReader MapReader::Map(const std::string& key) {
-  Ask(key);
+MapReader MapReader::Map(const std::string& key) { return ReadMap(key, false); }
+
+MapReader MapReader::ReadMap(const std::string& key, bool required) {
+  Record(key, {"mapping", "", required ? "required" : "{}", "mapping"});
   YAML::Node child;
   const Entry* misspelt = nullptr;
   if (Entry* e = Find(key)) {
@@ -533,7 +599,7 @@ MapReader MapReader::Map(const std::string& key) {
 
 MapReader MapReader::RequiredMap(const std::string& key) {
   if (Find(key) == nullptr) Missing(key, "expected a mapping");
-  return Map(key);
+  return ReadMap(key, true);
 }
 
 void MapReader::Finish() {

@@ -29,7 +29,10 @@ struct Range {
   const char* unit = "";
 
   bool Contains(double v) const;
+  /// The bounds and the unit: "in (0, 1] (s)".
   std::string Describe() const;
+  /// The bounds alone: "in (0, 1]", "> 0", "any finite value".
+  std::string Bounds() const;
 };
 /// Common ranges.
 Range Positive(const char* unit);
@@ -37,6 +40,22 @@ Range NonNegative(const char* unit);
 Range Between(double lo, double hi, const char* unit);
 
 struct ReaderContext;
+
+/// What the schema says of one key, as a reader was asked for it: the loader's own calls are
+/// the table of units, defaults and ranges (rocket6 keys, scenario/key_schema.hpp).
+struct KeySpec {
+  std::string kind;  ///< number, numbers, integer, bool, choice, text, texts, file, mapping, list
+  std::string unit;  ///< Range::unit; empty when the key has none
+  std::string default_text;  ///< as the effective configuration writes it, or "required"
+  std::string allowed;       ///< Range::Bounds, the choices, "true, false", ...
+  bool operator==(const KeySpec&) const = default;
+};
+/// `into` widened by `other`: each field that differs lists both ("a | b"), as a key read on
+/// several list entries or by several scenarios may have another default on each.
+void MergeKeySpec(KeySpec& into, const KeySpec& other);
+/// A dotted key with its list indices dropped: "vehicle.stages[1].isp_s" ->
+/// "vehicle.stages[].isp_s", the form docs/scenarios.md and rocket6 keys name it by.
+std::string SchemaPath(const std::string& dotted);
 
 /// Resolves a number written as a mapping (a distribution: scenario/dispersion.hpp). The
 /// config readers know no distributions; a reader whose context has no resolver refuses a
@@ -63,6 +82,8 @@ struct ReaderContext {
   std::map<std::string, std::string> found_files;
   std::map<std::string, std::string> overrides;  ///< dotted path -> "--set path=value"
   std::set<std::string> known_keys;              ///< every dotted key the schema asked about
+  /// Each key read, by SchemaPath: what the reader was asked (declared keys have none).
+  std::map<std::string, KeySpec> key_specs;
   /// The data files this document names were checked (and read) by an earlier reading of the
   /// same tree: MapReader::ExistingFile only resolves their paths.
   bool files_checked = false;
@@ -132,6 +153,13 @@ class MapReader {
   // message after the count ("[x, y, z] " for Vector3).
   std::vector<double> Numbers(const std::string& key, const std::vector<double>& default_value,
                               const Range& range, const char* shape);
+  // The readers' bodies; `required`: the key has no default (the spec says so).
+  double ReadNumber(const std::string& key, double default_value, const Range& range,
+                    bool required);
+  std::string ReadString(const std::string& key, const std::string& default_value, KeySpec spec);
+  MapReader ReadMap(const std::string& key, bool required);
+  /// Records key's spec (SchemaPath of its dotted path), merged with what it had.
+  void Record(const std::string& key, const KeySpec& spec);
   struct Entry {
     std::string key;
     YAML::Node key_node;

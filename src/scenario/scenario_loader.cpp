@@ -1573,6 +1573,7 @@ LoadedScenario ReadScenario(ReaderContext& ctx, const YAML::Node& root, DataFile
   // The effective scenario shows what the mission step set, as flown.
   for (const sim::MissionChange& c : mission.changes) SetEffective(out.effective, c.key, c.value);
   out.known_keys = std::move(ctx.known_keys);
+  out.key_specs = std::move(ctx.key_specs);
   return out;
 }
 

@@ -24,6 +24,8 @@ struct LoadedScenario {
   sim::Scenario scenario;
   YAML::Node effective;
   std::set<std::string> known_keys;
+  /// What the schema asked of each key read (config::SchemaPath -> unit, default, range).
+  std::map<std::string, config::KeySpec> key_specs;
   /// The values of the keys written as distributions, as this run has them (drawn, or their
   /// means), in the order first read.
   std::vector<DispersedValue> dispersed;
