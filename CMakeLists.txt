@@ -126,7 +126,8 @@ target_link_libraries(rocket6_config PUBLIC rocket6_core rocket6_yaml_cpp)
 
 add_library(rocket6_scenario src/scenario/scenario_loader.cpp src/scenario/dispersion.cpp
                              src/scenario/data_files.cpp src/scenario/daveml_vehicle.cpp
-                             src/scenario/table_files.cpp)
+                             src/scenario/table_files.cpp src/scenario/key_schema.cpp
+                             src/scenario/key_meanings.cpp)
 target_link_libraries(rocket6_scenario PUBLIC rocket6_sim rocket6_config Threads::Threads)
 # rocket6's own data/, the last directory of the data search path (docs/scenarios.md).
 target_compile_definitions(rocket6_scenario PRIVATE ROCKET6_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
@@ -143,7 +144,8 @@ target_link_libraries(rocket6_output PUBLIC rocket6_scenario nlohmann_json::nloh
 
 # The runner: load a scenario or deck, sample a run, fly it, deliver its results to sinks.
 # Every front end calls it.
-add_library(rocket6_runner src/runner/runner.cpp src/runner/report.cpp src/runner/commands.cpp)
+add_library(rocket6_runner src/runner/runner.cpp src/runner/report.cpp src/runner/commands.cpp
+                          src/runner/keys_command.cpp)
 target_link_libraries(rocket6_runner PUBLIC rocket6_cadac rocket6_output)
 
 # Monte Carlo campaigns (dispersed runs on a thread pool, run tables, statistics), above io.

@@ -79,11 +79,4 @@ struct McOptions {
   CLI::App* cmd = nullptr;
 };
 
-/// The names of `app`'s commands (runner::ReportUsageError's nearest one).
-inline std::vector<std::string> CommandNames(CLI::App& app) {
-  std::vector<std::string> names;
-  for (const CLI::App* c : app.get_subcommands({})) names.push_back(c->get_name());
-  return names;
-}
-
 }  // namespace rocket6::apps

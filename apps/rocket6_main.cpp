@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> run_sets, sweep_sets, merge_dirs;
   bool lenient = false, replay_quiet = false, import_overwrite = false, deck_overwrite = false;
   std::string physics = "original", import_deck, import_out, replay_run, sweep_scenario;
-  std::string merge_out, deck, deck_out;
+  std::string merge_out, deck, deck_out, keys_prefix;
   r6::apps::StepOptions run_step, sweep_step;
   std::optional<std::string> run_mc_run, run_seed, sweep_seed;  // for WholeNumber
   CLI::App* run_cmd = app.add_subcommand(
@@ -147,13 +147,19 @@ int main(int argc, char** argv) {
   export_cmd->add_flag("--czml", exp.czml, "Write trajectory.czml (Cesium)");
   export_cmd->add_flag("--overwrite", exp.overwrite, "Write beside the user's files");
 
+  bool keys_json = false;
+  CLI::App* keys_cmd = app.add_subcommand("keys", "Scenario keys: unit, default, range, meaning");
+  keys_cmd->add_option("prefix", keys_prefix, "Only the keys starting so (e.g. guidance.)");
+  keys_cmd->add_flag("--json", keys_json, "A JSON array of {key, unit, default, ...}");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     // One line naming the option or the command nearest a mistyped one (CLI11 gives two).
-    return r6::runner::ReportUsageError(e.what(), argc > 1 ? argv[1] : "",
-                                        r6::apps::CommandNames(app));
+    std::vector<std::string> names;
+    for (const CLI::App* c : app.get_subcommands({})) names.push_back(c->get_name());
+    return r6::runner::ReportUsageError(e.what(), argc > 1 ? argv[1] : "", names);
   }
   r6::runner::IgnoreFileSizeSignal();
   r6::output::InterruptCleanup interrupts;  // the signal thread may use it at any time
@@ -215,6 +221,7 @@ int main(int argc, char** argv) {
       return r6::mc::ReplayCommand(replay, replay_run, replay_quiet);
     }
     if (*export_cmd) return r6::output::ExportCommand(exp);
+    if (*keys_cmd) return r6::runner::KeysCommand(keys_prefix, keys_json, ROCKET6_DATA_DIR);
   } catch (const std::exception& e) {
     return r6::runner::ReportError(e);
   }

@@ -8,6 +8,7 @@ add_executable(rocket6_unit_tests
   unit/test_gravity.cpp
   unit/test_dynamics.cpp
   unit/test_scenario.cpp
+  unit/test_key_schema.cpp
   unit/test_slv.cpp
   unit/test_smoke.cpp
   unit/test_insertion.cpp
@@ -215,6 +216,11 @@ endforeach()
 add_test(NAME cli_conveniences
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/conveniences.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
+
+# rocket6 keys (issue 33): the list, a prefix, --json, an unknown prefix.
+add_test(NAME cli_keys
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/keys.sh $<TARGET_FILE:rocket6> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_keys PROPERTIES TIMEOUT 120 LABELS e2e)
 
 # Every output column and field documented in docs/outputs.md, and nothing documented that is
 # not written (issue 21).

@@ -56,6 +56,12 @@ int ImportCadac(const Source& deck, const std::string& out, bool overwrite);
 int ConvertDeck(cadac::DeckKind kind, const std::string& deck, const std::string& out,
                 bool overwrite);
 
+/// rocket6 keys: every scenario key whose path starts with `prefix` (scenario::KeysUnder of
+/// the schema walk over the scenarios/ beside rocket6's `data_dir`), one aligned line each:
+/// path, unit, default, allowed values, meaning; with `json`, a JSON array of objects (key,
+/// kind, unit, default, allowed, meaning). Returns 0; a prefix no key has is an InputError.
+int KeysCommand(const std::string& prefix, bool json, const std::string& data_dir);
+
 /// Prints `e` as one line ("rocket6: error: ...") on stderr; returns its exit status
 /// (output::ExitStatusOfError).
 int ReportError(const std::exception& e);
