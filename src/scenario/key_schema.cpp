@@ -21,6 +21,24 @@ const std::vector<WalkLoad>& Variants() {
       {"slv_insertion.yaml", {"turbulence={model: mil_dryden}"}},
       {"slv_insertion_ideal.yaml", {"control.gravity_turn.kick_pitch_deg=62.2"}},
       {"slv_insertion_mc.yaml", {"dispersion.sampling=latin_hypercube"}},
+      // Keys read only when given (MapReader::Known declares them).
+      {"slv_ballistic.yaml", {"data_path=[nesc]", "initial.launch_azimuth_deg=90"}},
+      {"slv_insertion_ideal.yaml",
+       {"envelope.alpha_limit_deg=20", "envelope.body_rate_limit_degps=100",
+        "envelope.load_limit_g=10", "envelope.qbar_alpha_limit_kpa_deg=500",
+        "flight.rcs_dead_zone_deg=1", "flight.rcs_hysteresis_deg=0.5", "flight.rcs_lead_time_s=0.1",
+        "flight.rcs_pitch_yaw_moment_max_nm=100", "flight.rcs_roll_moment_max_nm=100",
+        "flight.normal_accel_cmd_g=0", "flight.lateral_accel_cmd_g=0",
+        "vehicle.stages[0].thrust_scale=1",
+        "sequence[0].set={attitude_cmd_deg: [90, 80, 0], lateral_accel_cmd_g: 0, "
+        "rcs_lead_time_s: 0.1, rcs_pitch_yaw_moment_max_nm: 100, rcs_roll_moment_max_nm: 100}",
+        "sequence[1].when={after_burnout_s: 1}"}},
+      {"slv_insertion_ideal.yaml",
+       {"guidance.target={perigee_altitude_m: 200000, apogee_altitude_m: 400000, "
+        "insertion_altitude_m: 200000}"}},
+      {"slv_orbit.yaml",
+       {"guidance.kick.cutoff_lead_s=0.5", "initial.epoch_utc=2024-01-01T00:00:00Z",
+        "guidance.target.ascending_node_deg=10"}},
   };
   return kVariants;
 }
