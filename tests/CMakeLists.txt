@@ -101,7 +101,7 @@ rocket6_add_nesc_test(nesc_17_two_stage_rocket Atmos_17_TwoStageRocketToOrbit
   ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_two_stage_rocket.yaml
   "alt_m,dvbi_mps,theta_deg"
   TOLERANCES "alt_m=17500:0,dvbi_mps=57:0,theta_deg=13:0"
-  THRUST_EVENTS "burnout_stage1,staging,burnout_stage2")
+  THRUST_EVENTS "burnout_stage1,stage1_separation,burnout_stage2")
 # The case with sim 06's four departures (atmos_17_as_sim06.yaml), 0-200 s at the issue's
 # tolerances: altitude 89.5 m at 200 s, speed 0.62 m/s at 195.3 s, pitch 0.057 deg at 200 s;
 # Mach and q-bar within 1 % but for floors of 0.0003 and 0.5 Pa: in the first 0.3 s sim 06
@@ -112,7 +112,7 @@ rocket6_add_nesc_test(nesc_17_as_sim06 Atmos_17_TwoStageRocketToOrbit
   ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_as_sim06.yaml
   "alt_m,dvbi_mps,theta_deg,mach,qbar_pa"
   TOLERANCES "alt_m=100:0,dvbi_mps=1:0,theta_deg=0.1:0,mach=0.0003:0.01,qbar_pa=0.5:0.01"
-  THRUST_EVENTS "burnout_stage1,staging,burnout_stage2")
+  THRUST_EVENTS "burnout_stage1,stage1_separation,burnout_stage2")
 
 # The bad-input catalogue (tests/bad_inputs/README.md). Sanitizer builds reserve terabytes of
 # shadow memory: no virtual memory limit there.
@@ -216,6 +216,13 @@ add_test(NAME cli_conveniences
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/conveniences.sh $<TARGET_FILE:rocket6>
                  ${CMAKE_SOURCE_DIR})
 
+# One event per happening (issue 33): the ideal insertion's and a converted deck's events, a
+# separation per dropped stage, the same in the console, summary.json, the exports and figures.
+add_test(NAME cli_events
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/events.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_events PROPERTIES ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+
 # Every output column and field documented in docs/outputs.md, and nothing documented that is
 # not written (issue 21).
 add_test(NAME outputs_documented
@@ -295,7 +302,7 @@ set(rocket6_test_costs
   mc_campaign_end_to_end 37 cli_safety 25 mc_plane_campaign 22 mc_orbit_campaign 15 cadac_profile 18
   cli_effective_roundtrip 30 cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3 quiet_build 3
   cli_promise_campaign 60 cli_promise_sweep 35 cli_promise_outputs 15 cli_promise_keys 1
-  cli_conveniences 10)
+  cli_conveniences 10 cli_events 8)
 while(rocket6_test_costs)
   list(POP_FRONT rocket6_test_costs name cost)
   if(TEST ${name})

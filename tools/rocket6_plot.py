@@ -198,11 +198,16 @@ def read_json(path):
             raise PlotError(f"{path}: not valid JSON ({e})") from None
 
 
+def event_label(e):
+    """An event's name, with the sequence entry it stands for (docs/outputs.md, "events")."""
+    return f'{e["name"]} ({e["sequence"]})' if e.get("sequence") else e["name"]
+
+
 def read_events(run_dir):
     """summary.json's events but start and end_time; those closer than 2 % of the run's
-    duration share a line (a burn-out and its staging, the cut-off and the insertion)."""
+    duration share a line (a burn-out and the separation after it)."""
     s = read_json(os.path.join(run_dir, "summary.json"))
-    events = [(e["name"], e["time_s"]) for e in s.get("events", [])
+    events = [(event_label(e), e["time_s"]) for e in s.get("events", [])
               if e["name"] not in ("start", "end_time")]
     groups = []
     span = max([t for _, t in events] + [1.0])

@@ -256,9 +256,10 @@ class Result:
 
     status: "completed", "target_not_reached", "envelope_exceeded" or "failed"; exit_status:
     what `rocket6 run` would exit with; reason: why, when not completed. summary: the content
-    of summary.json (a dict). events: [{"name", "time_s"[, "fuel_left_kg"]}, ...]. warnings:
-    lines. trajectory: {column: numpy array} by trajectory.csv's names, full double precision
-    (the file shows 12 significant digits). out: the directory written, or None.
+    of summary.json (a dict). events: [{"name", "time_s"[, "sequence"][, "fuel_left_kg"]},
+    ...], one per happening (docs/outputs.md). warnings: lines. trajectory: {column: numpy
+    array} by trajectory.csv's names, full double precision (the file shows 12 significant
+    digits). out: the directory written, or None.
     """
 
     def __init__(self, d):
@@ -516,7 +517,8 @@ class Simulation:
                       doc="'running', 'completed' or 'failed'")
     failure_reason = property(lambda self: self._native.failure_reason)
     events = property(lambda self: list(self._native.events),
-                      doc="the events so far: [{'name', 'time_s'[, 'fuel_left_kg']}]")
+                      doc="the events so far: "
+                          "[{'name', 'time_s'[, 'sequence'][, 'fuel_left_kg']}]")
     state = property(lambda self: _read_only(self._native.state),
                      doc="the continuous state vector (24 numbers, SI)")
     r_BI_I = property(lambda self: self.state[0:3], doc="position wrt Earth's centre, inertial, m")

@@ -258,6 +258,7 @@ py::list Events(const sim::VehicleSim& sim) {
     py::dict d;
     d["name"] = e.name;
     d["time_s"] = e.time_s;
+    if (!e.sequence.empty()) d["sequence"] = e.sequence;
     if (e.fuel_left_kg) d["fuel_left_kg"] = *e.fuel_left_kg;
     l.append(d);
   }

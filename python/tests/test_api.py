@@ -56,7 +56,11 @@ def test_run_equals_cli_bit_for_bit(tmp_path):
         assert ["%.12g" % v for v in column] == [r[j] for r in body], name
         assert np.array_equal(column, written.trajectory[name]), name
     assert memory.status == "completed" and memory.exit_status == 0
-    assert [e["name"] for e in memory.events] == [e["name"] for e in cli_summary["events"]]
+    # The same events, one per happening, with the sequence entries they stand for.
+    assert [(e["name"], e.get("sequence")) for e in memory.events] == \
+        [(e["name"], e.get("sequence")) for e in cli_summary["events"]]
+    assert ("burnout_stage1", "stage1_burnout") in [(e["name"], e.get("sequence"))
+                                                    for e in memory.events]
     assert memory.summary["insertion"]["beco_time_s"] == cli_summary["insertion"]["beco_time_s"]
 
 

@@ -35,7 +35,13 @@ constexpr double kDegToRad = M_PI / 180.0;
 struct Event {
   std::string name;
   double time_s = 0.0;
+  std::string sequence;  ///< the sequence entry it stands for (summary.json's; empty: none)
 };
+
+// ", sequence entry NAME" for an event a sequence entry stands for, else nothing.
+std::string SequenceNote(const Event& e) {
+  return e.sequence.empty() ? std::string() : ", sequence entry " + e.sequence;
+}
 
 // The columns an export reads, checked at once with the file's own message for a missing one.
 struct Track {
@@ -190,7 +196,9 @@ std::vector<Event> ReadEvents(const fs::path& summary) {
     }
     const auto name = e["name"].get<std::string>();
     if (name == "start" || name == "end_time") continue;
-    events.push_back({name, e["time_s"].get<double>()});
+    const bool labelled = e.contains("sequence") && e["sequence"].is_string();
+    events.push_back(
+        {name, e["time_s"].get<double>(), labelled ? e["sequence"].get<std::string>() : ""});
   }
   return events;
 }
@@ -296,11 +304,11 @@ std::string Kml(const std::string& name, const Track& k, const std::vector<Event
   s += "      </coordinates>\n    </LineString>\n  </Placemark>\n";
   for (const auto& e : events) {
     s += fmt::format(
-        "  <Placemark>\n    <name>{}</name>\n    <description>t = {} s</description>\n"
+        "  <Placemark>\n    <name>{}</name>\n    <description>t = {} s{}</description>\n"
         "    <Point>\n      <altitudeMode>absolute</altitudeMode>\n"
         "      <coordinates>{},{},{}</coordinates>\n    </Point>\n  </Placemark>\n",
-        XmlEscape(e.name), e.time_s, At(k.t, k.lon, e.time_s), At(k.t, k.lat, e.time_s),
-        At(k.t, k.alt, e.time_s));
+        XmlEscape(e.name), e.time_s, XmlEscape(SequenceNote(e)), At(k.t, k.lon, e.time_s),
+        At(k.t, k.lat, e.time_s), At(k.t, k.alt, e.time_s));
   }
   return s + "</Document>\n</kml>\n";
 }
@@ -369,7 +377,7 @@ std::string Czml(const std::string& name, const Track& k, const std::vector<Even
     doc.push_back(
         {{"id", fmt::format("event_{}", i)},
          {"name", e.name},
-         {"description", fmt::format("{} at t = {} s", e.name, e.time_s)},
+         {"description", fmt::format("{} at t = {} s{}", e.name, e.time_s, SequenceNote(e))},
          {"position",
           {{"cartographicDegrees",
             {At(k.t, k.lon, e.time_s), At(k.t, k.lat, e.time_s), At(k.t, k.alt, e.time_s)}}}},

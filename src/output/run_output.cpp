@@ -353,6 +353,7 @@ nlohmann::json MakeSummary(const sim::Scenario& scenario, const sim::VehicleSim&
   j["events"] = nlohmann::json::array();
   for (const auto& e : sim.events()) {
     nlohmann::json ev = {{"name", e.name}, {"time_s", e.time_s}};
+    if (!e.sequence.empty()) ev["sequence"] = e.sequence;
     if (e.fuel_left_kg) ev["fuel_left_kg"] = *e.fuel_left_kg;
     // A snapshot of the state at the event: where, how fast, which way, in what air, how heavy.
     nlohmann::json state = nlohmann::json::object();

@@ -43,8 +43,11 @@ void PrintRunSummary(std::FILE* out, const Flight& flight, const std::string& di
                e.body_rate_degps.value, e.body_rate_degps.time_s,
                limit(l.body_rate_max_radps, core::kRadToDeg, " deg/s"));
   }
-  for (const auto& e : sim.events())
-    fmt::print(out, "  event {:<18} t = {:10.4f} s\n", e.name, e.time_s);
+  for (const auto& e : sim.events()) {
+    // The sequence entry a happening fired (or that made it) after its time: one line each.
+    fmt::print(out, "  event {:<18} t = {:10.4f} s{}\n", e.name, e.time_s,
+               e.sequence.empty() ? std::string() : "  sequence " + e.sequence);
+  }
   fmt::print(out, "  final: t {:.3f} s  alt {:.3f} m  lat {:.8f} deg  lon {:.8f} deg\n", o.time_s,
              o.alt_m, o.lat_deg, o.lon_deg);
   fmt::print(out, "         v_NED [{:.4f}, {:.4f}, {:.4f}] m/s  |v_BI| {:.4f} m/s  mach {:.4f}\n",

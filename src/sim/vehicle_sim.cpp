@@ -86,9 +86,13 @@ VehicleSim::VehicleSim(const Scenario& scenario, Recorder* recorder)
     case TurbulenceModel::kNone:
       break;
   }
-  // Every sequence event, the burn-outs, cut-off and the end: reserved so that the step never
-  // allocates.
-  events_.reserve(scenario.sequence.size() + dynamics::StageCount(scenario.plant.vehicle) + 8);
+  // Every sequence event, the burn-outs, separations, cut-off and the end: reserved so that the
+  // step never allocates.
+  const int stage_count = dynamics::StageCount(scenario.plant.vehicle);
+  events_.reserve(scenario.sequence.size() + 2 * static_cast<std::size_t>(stage_count) + 8);
+  for (int k = 0; k < stage_count; ++k) {
+    separation_names_.push_back(fmt::format("stage{}_separation", k + 1));
+  }
   rcs_tally_.resize(std::max(1, dynamics::StageCount(scenario.plant.vehicle)));
   // The stage model guidance re-anchors at the ignitions, copied now (no allocation in flight).
   if (scenario.guidance.epochs_from_ignitions) ltg_anchored_ = scenario.guidance.ltg;
@@ -147,6 +151,42 @@ Observation VehicleSim::Observe() const { return ObserveAt(time_.Seconds()); }
 void VehicleSim::AddEvent(std::string name, double t_s, std::optional<double> fuel_left_kg) {
   events_.emplace_back(std::move(name), t_s, fuel_left_kg);
   events_.back().state = ObserveAt(t_s);
+}
+
+void VehicleSim::AddSeparations(int stage_before, int stage_after,
+                                std::optional<double> fuel_left_kg) {
+  for (int k = stage_before; k < stage_after; ++k) {
+    std::string& name = separation_names_[static_cast<std::size_t>(k)];
+    // Moved once (a stage is dropped once); a second drop would only allocate a new name.
+    AddEvent(name.empty() ? fmt::format("stage{}_separation", k + 1) : std::move(name),
+             time_.Seconds(), k == stage_before ? fuel_left_kg : std::nullopt);
+    name.clear();
+  }
+}
+
+std::optional<std::size_t> VehicleSim::ClaimedEvent(const EventSpec& ev,
+                                                    std::size_t first_new) const {
+  // A separation the entry's action made (the only events an action adds): the entry is that
+  // separation (of the last stage it dropped, when it dropped several).
+  if (events_.size() > first_new) return events_.size() - 1;
+  // The happening its condition waited for, when it fires at the first step boundary after
+  // it: the entry is that happening's event. Later (the entries before it held it back), it
+  // is a happening of its own, at its own time.
+  std::optional<std::size_t> cause;
+  switch (ev.kind) {
+    case ConditionKind::kBurnout:
+    case ConditionKind::kAfterBurnout:
+      cause = burnout_event_;
+      break;
+    case ConditionKind::kBeco:
+      cause = thrust_end_event_;
+      break;
+    default:
+      break;
+  }
+  if (!cause || !events_[*cause].sequence.empty()) return std::nullopt;
+  if (events_[*cause].time_s < (time_ - scenario_.run.step).Seconds()) return std::nullopt;
+  return cause;
 }
 
 void VehicleSim::TallyRcs(double dt_s) {
@@ -270,12 +310,14 @@ void VehicleSim::RecordIfDue() {
 
 void VehicleSim::ApplyAction(const EventAction& a) {
   const bool guidance_starts = a.start_guidance && !mode_.guidance_on;
+  const int stage_before = mode_.stage;
+  std::optional<double> fuel_left_kg;
   if ((a.ignite_stage || a.separate_stage) && mode_.engine_on && !mode_.burned_out) {
     // The sequence separates a stage whose motor still burns (a fixed timer shorter than the
-    // burn): the fuel left goes with it. An anomaly, so the strings it allocates do not matter.
+    // burn): the fuel left goes with it (on its separation event). An anomaly, so the strings
+    // it allocates do not matter.
     const double fuel_kg = dynamics::FuelRemainingKg(scenario_.plant.vehicle, state_, Commands());
-    const std::string name = fmt::format("stage{}_dropped_burning", mode_.stage + 1);
-    AddEvent(name, time_.Seconds(), fuel_kg);
+    fuel_left_kg = fuel_kg;
     warnings_.push_back(fmt::format(
         "stage {} dropped at t = {:.4f} s while its motor still burned, {:.1f} kg of fuel left "
         "({})",
@@ -330,6 +372,8 @@ void VehicleSim::ApplyAction(const EventAction& a) {
     dv_at_last_guidance_ = SensedDv();
   }
   if (a.end_run) status_ = RunStatus::kCompleted;
+  // The drop's event, with the state after the whole action (the next stage lit, its clock).
+  AddSeparations(stage_before, mode_.stage, fuel_left_kg);
 }
 
 void VehicleSim::HoldStageModelForIgnition() {
@@ -458,8 +502,14 @@ void VehicleSim::CheckEvents() {
         break;
     }
     if (!fire) break;
+    const std::size_t first_new = events_.size();
     ApplyAction(ev.action);
-    AddEvent(ev.name, time_.Seconds());
+    // One event per happening: an entry that stands for a happening of the run names it.
+    if (const std::optional<std::size_t> i = ClaimedEvent(ev, first_new)) {
+      events_[*i].sequence = ev.name;
+    } else {
+      AddEvent(ev.name, time_.Seconds());
+    }
     last_event_time_s_ = time_.Seconds();
     ++next_event_;
     if (Done()) return;
@@ -533,6 +583,7 @@ void VehicleSim::Cutoff(double t_s) {
   mode_.beco = true;
   cutoff_time_s_.reset();
   AddEvent(kick_phase_ ? "kick_cutoff" : "beco", t_s);
+  thrust_end_event_ = events_.size() - 1;
   const double tau_s = dynamics::TerminationTimeConstant(scenario_.plant.vehicle, mode_.stage);
   if (tau_s > 0.0) {
     // A solid's cut-off vents the chamber: the thrust decays, and the insertion is the state
@@ -560,6 +611,8 @@ void VehicleSim::EndTailOff(double t_s) {
   tail_off_cutoff_s_ = -1.0;
   insertion_ = StateAgainstTarget(t_ref, s);
   AddEvent("thrust_decayed", t_s);  // a short name: no allocation in the step (SSO)
+  // A `beco: true` entry waits for the decay (CheckEvents): this is the happening it fires on.
+  thrust_end_event_ = events_.size() - 1;
 }
 
 Insertion VehicleSim::StateAgainstTarget(double t_s, const dynamics::ContinuousState& s) const {
@@ -1009,6 +1062,7 @@ void VehicleSim::Burnout(double t_s) {
   dynamics::Burnout(scenario_.plant.vehicle, state_, Commands());
   mode_.burned_out = true;
   AddEvent(fmt::format("burnout_stage{}", mode_.stage + 1), t_s);
+  burnout_event_ = events_.size() - 1;
   burnout_time_s_ = t_s;
   // The last stage burned out without a cut-off: what guidance still missed, for the outputs.
   if (scenario_.guidance.configured && !mode_.beco &&

@@ -25,9 +25,11 @@
 
 namespace rocket6::sim {
 
-/// Something that happened during the run, with the time it happened (s). Physical events
-/// found inside a step (burn-out) carry their exact time; sequence events carry the step
-/// boundary at which their actions took effect.
+/// Something that happened during the run, with the time it happened (s): one event per
+/// happening. Physical events found inside a step (burn-out, cut-off) carry their exact time;
+/// sequence events and separations carry the step boundary at which they took effect. A
+/// sequence entry fired by a happening the run names itself (a burn-out, the cut-off, a
+/// separation it makes) is not a second event: it is that event's `sequence` (ClaimEvent).
 struct Event {
   Event(std::string name_in, double time_s_in, std::optional<double> fuel_left_kg_in = {})
       : name(std::move(name_in)), time_s(time_s_in), fuel_left_kg(fuel_left_kg_in) {}
@@ -35,6 +37,8 @@ struct Event {
   double time_s = 0.0;
   /// The fuel the active stage still had (kg), for a stage dropped while its motor burned.
   std::optional<double> fuel_left_kg;
+  /// The name of the sequence entry this happening fired or that made it (empty: none).
+  std::string sequence;
   /// The state at the event (after its effect), as the trajectory shows it.
   Observation state;
 };
@@ -278,6 +282,16 @@ class VehicleSim {
   void RecordIfDue();
   /// Notes an event at t_s with the state at that instant (state_ must be the state at t_s).
   void AddEvent(std::string name, double t_s, std::optional<double> fuel_left_kg = {});
+  /// The event (an index into events_) whose happening the sequence entry ev stands for, now
+  /// that it fires: the one its action made (a separation, separate_stage), else the one its
+  /// condition waited for (the burn-out, the cut-off or its thrust's decay) when that
+  /// happened since the previous step boundary; none when it is its own happening.
+  /// first_new: events_.size() before the entry's action.
+  std::optional<std::size_t> ClaimedEvent(const EventSpec& ev, std::size_t first_new) const;
+  /// Records the drop of the stages from the active one up to (excluding) stage_after (0-based),
+  /// one stageN_separation event each, after the drop; fuel_left_kg: of the active stage's
+  /// motor, when it still burned.
+  void AddSeparations(int stage_before, int stage_after, std::optional<double> fuel_left_kg);
   /// The observation at time t_s of the current state.
   Observation ObserveAt(double t_s) const;
   /// Adds one step of the RCS moment held (dt_s) to the current stage's tally.
@@ -360,6 +374,13 @@ class VehicleSim {
   bool kick_phase_ = false;
   std::optional<Insertion> last_burnout_;
   double burnout_time_s_ = 0.0;  // of the stage that burned out last
+  // The events of the last burn-out and of the last end of thrust under guidance (the cut-off,
+  // or its thrust's decay under a termination), for the sequence entries they fire.
+  std::optional<std::size_t> burnout_event_;
+  std::optional<std::size_t> thrust_end_event_;
+  /// "stageN_separation" per stage, made at construction and moved into its event: a name
+  /// longer than the short-string buffer would allocate in the step (test_no_alloc).
+  std::vector<std::string> separation_names_;
   EnvelopeMonitor envelope_;
   gnc::Ins ins_;
   std::optional<gnc::GpsReceiver> gps_;

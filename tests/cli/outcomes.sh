@@ -100,7 +100,7 @@ check "... names the key" grep -q "guidance.target.flight_path_angle_deg: value 
 "$bin" run "$ideal" "${sanitized_fast[@]}" --out "$work/drop" --quiet "${relax[@]}" \
   --set 'sequence[3].when={after_previous_s: 49}' 2> "$work/drop.err"
 check "stage dropped burning: run ends (exit 0 or 4)" test $? -le 4
-check "... event in summary.json" test "$(json "$work/drop/summary.json" '[e["name"] for e in j["events"] if "fuel_left_kg" in e]')" = "['stage2_dropped_burning']"
+check "... event in summary.json" test "$(json "$work/drop/summary.json" '[(e["name"], e.get("sequence")) for e in j["events"] if "fuel_left_kg" in e]')" = "[('stage2_separation', 'stage2_jettison')]"
 check "... with the fuel left (about 210 kg)" test "$(json "$work/drop/summary.json" 'int(200 < [e["fuel_left_kg"] for e in j["events"] if "fuel_left_kg" in e][0] < 220)')" = 1
 check "... warning on stderr" grep -q '^rocket6: warning: stage 2 dropped at t = .* while its motor still burned' "$work/drop.err"
 check "... warning in summary.json" test "$(json "$work/drop/summary.json" 'len(j["warnings"])')" = 1

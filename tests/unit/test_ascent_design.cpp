@@ -184,7 +184,7 @@ TEST(GravityTurn, TheLaunchPlaneIsHeldAgainstTheWind) {
     const auto l = scenario::LoadScenario(kFull, sets);
     const auto s = FlyToEnd(l);
     for (const auto& e : s.events()) {
-      if (e.name == "stage1_burnout") return std::abs(FromLaunchPlaneM(l.scenario, e.state));
+      if (e.name == "burnout_stage1") return std::abs(FromLaunchPlaneM(l.scenario, e.state));
     }
     ADD_FAILURE() << "no stage-1 burn-out";
     return 0.0;

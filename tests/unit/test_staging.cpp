@@ -26,9 +26,10 @@ const char* kIdeal = ROCKET6_SOURCE_DIR "/scenarios/slv_insertion_ideal.yaml";
 // A kick given: these flights need no design of their own.
 const char* kKick = "control.gravity_turn.kick_pitch_deg=61.2";
 
+// The time of the event of that name, or of the one the sequence entry of that name stands for.
 double EventTime(const sim::VehicleSim& s, const std::string& name) {
   for (const auto& e : s.events()) {
-    if (e.name == name) return e.time_s;
+    if (e.name == name || e.sequence == name) return e.time_s;
   }
   return NAN;
 }
@@ -141,6 +142,53 @@ TEST(Separation, TheNextStageCoastsUnlitAtItsOwnMass) {
   StepTo(s, "stage2_ignition");
   EXPECT_NEAR(EventTime(s, "stage2_ignition") - t_sep, 0.1, 1e-9);
   EXPECT_NEAR(t_sep - EventTime(s, "burnout_stage1"), 0.1, l.scenario.run.step.Seconds());
+}
+
+// The event of that name, or null.
+const sim::Event* FindEvent(const sim::VehicleSim& s, const std::string& name) {
+  for (const auto& e : s.events()) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+TEST(Events, AnEntryFiredByAHappeningIsThatHappeningsEvent) {
+  // docs/outputs.md, "Events: one per happening": stage1_burnout fires on the burn-out at the
+  // next step boundary and stage1_jettison drops the stage: each is its happening's event.
+  const scenario::LoadedScenario l =
+      scenario::LoadScenario(kIdeal, testing_support::FastUnderSanitizers({kKick}));
+  sim::VehicleSim s(l.scenario, nullptr);
+  StepTo(s, "stage2_ignition");
+  const sim::Event* burnout = FindEvent(s, "burnout_stage1");
+  const sim::Event* separation = FindEvent(s, "stage1_separation");
+  ASSERT_NE(burnout, nullptr);
+  ASSERT_NE(separation, nullptr);
+  EXPECT_EQ(burnout->sequence, "stage1_burnout");
+  EXPECT_EQ(separation->sequence, "stage1_jettison");
+  EXPECT_EQ(FindEvent(s, "stage1_burnout"), nullptr);
+  EXPECT_EQ(FindEvent(s, "stage1_jettison"), nullptr);
+  ASSERT_NE(FindEvent(s, "stage2_ignition"), nullptr);  // lights the active stage: no drop
+  EXPECT_EQ(FindEvent(s, "stage2_ignition")->sequence, "");
+  EXPECT_EQ(separation->state.stage, 2.0);  // after the drop
+  // The jettison's timer counts from the entry's step boundary, as before: 0.1 s after it.
+  EXPECT_NEAR(separation->time_s - burnout->time_s, 0.1, l.scenario.run.step.Seconds());
+}
+
+TEST(Events, AnEntryHeldPastTheHappeningIsItsOwnEvent) {
+  // stage1_burnout on a timer 2 s after the burn-out: a happening of its own, the burn-out
+  // named by the run alone.
+  const scenario::LoadedScenario l = scenario::LoadScenario(
+      kIdeal, testing_support::FastUnderSanitizers({kKick, "sequence[0].when={time_s: 63}"}));
+  sim::VehicleSim s(l.scenario, nullptr);
+  StepTo(s, "stage1_jettison");
+  const sim::Event* burnout = FindEvent(s, "burnout_stage1");
+  const sim::Event* entry = FindEvent(s, "stage1_burnout");
+  ASSERT_NE(burnout, nullptr);
+  ASSERT_NE(entry, nullptr);
+  EXPECT_EQ(burnout->sequence, "");
+  EXPECT_NEAR(entry->time_s, 63.0, 1e-9);
+  ASSERT_NE(FindEvent(s, "stage1_separation"), nullptr);
+  EXPECT_EQ(FindEvent(s, "stage1_separation")->sequence, "stage1_jettison");
 }
 
 TEST(Separation, OnlyTheActiveStageSeparatesAndOnlyItsSuccessorIsLit) {
