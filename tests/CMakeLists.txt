@@ -61,58 +61,9 @@ else()
 endif()
 
 add_subdirectory(nesc)
-rocket6_add_nesc_test(nesc_01_dropped_sphere Atmos_01_DroppedSphere
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_01_dropped_sphere.yaml
-  "alt_m,lat_deg,lon_deg,vn_mps,ve_mps,vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps")
-rocket6_add_nesc_test(nesc_02_tumbling_brick Atmos_02_TumblingBrickNoDamping
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_02_tumbling_brick.yaml
-  "alt_m,lat_deg,lon_deg,vn_mps,ve_mps,vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps")
-rocket6_add_nesc_test(nesc_03_tumbling_brick_damping Atmos_03_TumblingBrickDamping
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_03_tumbling_brick_damping.yaml
-  "alt_m,lat_deg,lon_deg,vn_mps,ve_mps,vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps,rho_kgpm3,mach,qbar_pa"
-  # The damped brick's attitude follows sim 04 to 0.004 deg at 30 s, on the edge of an
-  # envelope 0.07-0.6 deg wide; 0.01 deg still is a thirtieth of its narrowest width.
-  TOLERANCES "psi_deg=0.01:0,theta_deg=0.01:0,phi_deg=0.01:0")
-rocket6_add_nesc_test(nesc_06_sphere_drag Atmos_06_DroppedSphereEllipsoidalNoWind
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_06_sphere_drag.yaml
-  "alt_m,lat_deg,lon_deg,vn_mps,ve_mps,vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps,rho_kgpm3,mach,qbar_pa")
-rocket6_add_nesc_test(nesc_09_eastward_cannonball Atmos_09_EastwardCannonball
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_09_eastward_cannonball.yaml
-  "alt_m,lat_deg,lon_deg,vn_mps,ve_mps,vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps,rho_kgpm3,mach,qbar_pa")
-# Case 17, the two-stage rocket from NASA's DAVE-ML files, against its one published reference
-# (sim 06; issue 19). Sim 06 departs from the case's definition where rocket6 follows it (its
-# CSV shows it; docs/scenarios.md): aerodynamic forces and moments of pi 1.5^2 = 7.0686 m^2
-# (the file says 7 m^2), air held at 186.94 K above 86 km (the case: the full US76, which heats
-# to 940 K; at 200 s, 234 km, sim 06's density is 1e-6 of it), 0.1 m/s straight up at lift-off
-# (the case: 0.1 ft/s along body x), and while a stage burns a moment -1/2 (dJ/dt) w_BE that
-# no file or equation of motion has (in stage 2's vacuum burn its moment is exactly that, to 5
-# digits): anti-damping, it takes the coast pitch rate to -0.163 deg/s where the case as
-# defined gives -0.112. The case as defined: through the first 45 s (stage 1 and the air) the
-# issue's tolerances except pitch (0.30 deg at 42.2 s): altitude 67 m, speed 0.28 m/s, Mach
-# 0.19 %, q-bar 0.92 % (from 0.35 s; before, the floors 0.0003 and 0.5 Pa).
-rocket6_add_nesc_test(nesc_17_two_stage_rocket_ascent Atmos_17_TwoStageRocketToOrbit
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_two_stage_rocket.yaml
-  "alt_m,dvbi_mps,theta_deg,mach,qbar_pa"
-  TOLERANCES "alt_m=100:0,dvbi_mps=1:0,theta_deg=0.35:0,mach=0.0003:0.01,qbar_pa=0.5:0.01"
-  UNTIL 45)
-# The case as defined, 0-200 s: largest differences 14.0 km, 45.9 m/s, 10.4 deg at 200 s (the
-# tolerances 25 % above them); burn-out, staging and depletion within 0.1 s of the reference's.
-rocket6_add_nesc_test(nesc_17_two_stage_rocket Atmos_17_TwoStageRocketToOrbit
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_two_stage_rocket.yaml
-  "alt_m,dvbi_mps,theta_deg"
-  TOLERANCES "alt_m=17500:0,dvbi_mps=57:0,theta_deg=13:0"
-  THRUST_EVENTS "burnout_stage1,staging,burnout_stage2")
-# The case with sim 06's four departures (atmos_17_as_sim06.yaml), 0-200 s at the issue's
-# tolerances: altitude 89.5 m at 200 s, speed 0.62 m/s at 195.3 s, pitch 0.057 deg at 200 s;
-# Mach and q-bar within 1 % but for floors of 0.0003 and 0.5 Pa: in the first 0.3 s sim 06
-# trails by 0.081 m/s (as if its thrust began 1.5 ms late: 1.7 % of Mach at 0.1 s), from 71 km
-# its air thins more slowly than the standard's (q-bar 2.5 % at 79.6 s, 0.82 Pa at most; 25 %
-# at 200 s, of 2e-9 Pa); else Mach 0.43 %, q-bar 0.87 %. Events -2.7, -3.5, -5.9 ms.
-rocket6_add_nesc_test(nesc_17_as_sim06 Atmos_17_TwoStageRocketToOrbit
-  ${CMAKE_SOURCE_DIR}/scenarios/nesc/atmos_17_as_sim06.yaml
-  "alt_m,dvbi_mps,theta_deg,mach,qbar_pa"
-  TOLERANCES "alt_m=100:0,dvbi_mps=1:0,theta_deg=0.1:0,mach=0.0003:0.01,qbar_pa=0.5:0.01"
-  THRUST_EVENTS "burnout_stage1,staging,burnout_stage2")
+# The NESC check cases, their quantities and tolerances, each with why: scenarios/nesc/checks.json
+# (tools/compare_nesc.py reads the same table).
+rocket6_add_nesc_checks(${CMAKE_SOURCE_DIR}/scenarios/nesc/checks.json)
 
 # The bad-input catalogue (tests/bad_inputs/README.md). Sanitizer builds reserve terabytes of
 # shadow memory: no virtual memory limit there.

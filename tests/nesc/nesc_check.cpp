@@ -3,7 +3,7 @@
 //
 // Usage:
 //   nesc_check --rocket6 PATH --scenario SCENARIO.yaml --refdir DIR/Atmos_NN_Name --out WORKDIR
-//              [--quantities a,b,c] [--tolerances name=abs[:rel],...] [--report FILE.json]
+//              --tolerances name=abs[:rel],... [--quantities a,b,c] [--report FILE.json]
 //
 // NASA defines no pass/fail tolerance for these cases, so a sample passes when our value lies
 // inside [min, max] over the reference sims (each linearly interpolated to our output time),
@@ -61,48 +61,34 @@ constexpr double kSlugPerFt3ToKgPerM3 = 515.378818;
 constexpr double kLbfPerFt2ToPa = 47.880258980;
 
 /// One quantity that can be compared: our column, the reference column and the scale that
-/// converts the reference value to our unit, and the default envelope widening.
+/// converts the reference value to our unit. The envelope widening is not here: it comes with
+/// each check from scenarios/nesc/checks.json (tools/compare_nesc.py reads the same table).
 struct QuantitySpec {
   const char* name;        ///< column in our trajectory.csv (SI or deg)
   const char* unit;        ///< unit of our column, for the table
   const char* ref_column;  ///< column in the NESC reference CSVs
   double ref_scale;        ///< ours = ref * ref_scale
   bool is_angle;           ///< compare modulo 360 deg
-  double tol_abs;          ///< default absolute widening, our unit
-  double tol_rel;          ///< default relative widening, times max(|min|, |max|)
 };
 
-// Default widening of the reference envelope. The reference sims themselves differ by far more
-// than this in most quantities; the widening only keeps a value that matches one sim to its
-// printed digits (or one that sits on a flat, zero-width envelope) from failing on round-off.
-//
-//   quantity            abs            rel     why
-//   alt_m               0.01 m         1e-6    ~1 cm; 1e-6 of 9144 m adds ~9 mm
-//   lat_deg, lon_deg    1e-7 deg       0       1e-7 deg is ~1.1 cm on the ground
-//   vn/ve/vd_mps        1e-4 m/s       1e-6    references print ~1e-5 ft/s
-//   psi/theta/phi_deg   1e-3 deg       0       references print 1e-9 deg or coarser
-//   p/q/r_degps         1e-3 deg/s     0       sim 02 prints rates rounded near 1e-8
-//   rho_kgpm3           1e-9 kg/m^3    1e-6    references print 6 to 12 digits
-//   mach                1e-6           1e-5    sim 02 prints 1.01e-8 at rest
-//   qbar_pa             1e-3 Pa        1e-5    qbar is 0 at rest in some cases
 constexpr QuantitySpec kQuantities[] = {
-    {"alt_m", "m", "altitudeMsl_ft", kFtToM, false, 0.01, 1e-6},
-    {"lat_deg", "deg", "latitude_deg", 1.0, false, 1e-7, 0.0},
-    {"lon_deg", "deg", "longitude_deg", 1.0, true, 1e-7, 0.0},
-    {"vn_mps", "m/s", "feVelocity_ft_s_X", kFtToM, false, 1e-4, 1e-6},
-    {"ve_mps", "m/s", "feVelocity_ft_s_Y", kFtToM, false, 1e-4, 1e-6},
-    {"vd_mps", "m/s", "feVelocity_ft_s_Z", kFtToM, false, 1e-4, 1e-6},
-    {"psi_deg", "deg", "eulerAngle_deg_Yaw", 1.0, true, 1e-3, 0.0},
-    {"theta_deg", "deg", "eulerAngle_deg_Pitch", 1.0, true, 1e-3, 0.0},
-    {"phi_deg", "deg", "eulerAngle_deg_Roll", 1.0, true, 1e-3, 0.0},
-    {"p_degps", "deg/s", "bodyAngularRateWrtEi_deg_s_Roll", 1.0, false, 1e-3, 0.0},
-    {"q_degps", "deg/s", "bodyAngularRateWrtEi_deg_s_Pitch", 1.0, false, 1e-3, 0.0},
-    {"r_degps", "deg/s", "bodyAngularRateWrtEi_deg_s_Yaw", 1.0, false, 1e-3, 0.0},
-    {"rho_kgpm3", "kg/m^3", "airDensity_slug_ft3", kSlugPerFt3ToKgPerM3, false, 1e-9, 1e-6},
-    {"mach", "-", "mach", 1.0, false, 1e-6, 1e-5},
-    {"qbar_pa", "Pa", "dynamicPressure_lbf_ft2", kLbfPerFt2ToPa, false, 1e-3, 1e-5},
+    {"alt_m", "m", "altitudeMsl_ft", kFtToM, false},
+    {"lat_deg", "deg", "latitude_deg", 1.0, false},
+    {"lon_deg", "deg", "longitude_deg", 1.0, true},
+    {"vn_mps", "m/s", "feVelocity_ft_s_X", kFtToM, false},
+    {"ve_mps", "m/s", "feVelocity_ft_s_Y", kFtToM, false},
+    {"vd_mps", "m/s", "feVelocity_ft_s_Z", kFtToM, false},
+    {"psi_deg", "deg", "eulerAngle_deg_Yaw", 1.0, true},
+    {"theta_deg", "deg", "eulerAngle_deg_Pitch", 1.0, true},
+    {"phi_deg", "deg", "eulerAngle_deg_Roll", 1.0, true},
+    {"p_degps", "deg/s", "bodyAngularRateWrtEi_deg_s_Roll", 1.0, false},
+    {"q_degps", "deg/s", "bodyAngularRateWrtEi_deg_s_Pitch", 1.0, false},
+    {"r_degps", "deg/s", "bodyAngularRateWrtEi_deg_s_Yaw", 1.0, false},
+    {"rho_kgpm3", "kg/m^3", "airDensity_slug_ft3", kSlugPerFt3ToKgPerM3, false},
+    {"mach", "-", "mach", 1.0, false},
+    {"qbar_pa", "Pa", "dynamicPressure_lbf_ft2", kLbfPerFt2ToPa, false},
     // Inertial speed: the magnitude of the columns eiVelocity_ft_s_X, _Y, _Z.
-    {"dvbi_mps", "m/s", "eiVelocity_ft_s", kFtToM, false, 1e-4, 1e-6},
+    {"dvbi_mps", "m/s", "eiVelocity_ft_s", kFtToM, false},
 };
 
 constexpr const char* kDefaultQuantities =
@@ -406,14 +392,15 @@ struct Options {
 
 constexpr const char* kUsage =
     "usage: nesc_check --rocket6 PATH --scenario SCENARIO.yaml --refdir DIR --out WORKDIR\n"
-    "                  [--quantities a,b,c] [--tolerances name=abs[:rel],...] [--report FILE]\n"
+    "                  --tolerances name=abs[:rel],... [--quantities a,b,c] [--report FILE]\n"
     "  --rocket6     the rocket6 executable; runs `rocket6 run SCENARIO --out WORKDIR/run`\n"
     "  --scenario    scenario file of the check case\n"
     "  --refdir      reference directory holding Atmos_NN_sim_KK.csv (exit 77 if absent)\n"
     "  --out         working directory for the run and its log\n"
     "  --quantities  quantities to compare (default alt_m,lat_deg,lon_deg,vn_mps,ve_mps,\n"
     "                vd_mps,psi_deg,theta_deg,phi_deg,p_degps,q_degps,r_degps)\n"
-    "  --tolerances  envelope widening per quantity, our units; rel defaults to 0 if omitted\n"
+    "  --tolerances  envelope widening of every compared quantity, our units; rel defaults\n"
+    "                to 0 if omitted (the tests take them from scenarios/nesc/checks.json)\n"
     "  --thrust-events  our summary.json events, in order, to compare with the instants the\n"
     "                reference's specific force jumps (a motor stops or starts)\n"
     "  --event-tolerance  allowed difference of those instants, s (default 0.1)\n"
@@ -512,13 +499,18 @@ std::optional<Options> ParseCommandLine(int argc, char** argv) {
     *target->second = value;
   }
   for (const auto& [name, target] : targets) {
-    const bool optional = name == "--report" || name == "--quantities" || name == "--tolerances" ||
+    const bool optional = name == "--report" || name == "--quantities" ||
                           name == "--thrust-events" || name == "--event-tolerance" ||
                           name == "--until";
     if (!optional && target->empty()) throw UsageError(fmt::format("{} is required", name));
   }
   options.quantities = ParseQuantities(quantities);
   options.tolerances = ParseTolerances(tolerances);
+  for (std::size_t q : options.quantities) {
+    if (options.tolerances.count(q) == 0) {
+      throw UsageError(fmt::format("--tolerances: no tolerance for '{}'", kQuantities[q].name));
+    }
+  }
   for (const std::string& item : Split(thrust_events, ',')) {
     if (!Trim(item).empty()) options.thrust_events.emplace_back(Trim(item));
   }
@@ -683,9 +675,7 @@ void Compare(const Options& options, const CsvTable& ours, const std::vector<Ref
     const QuantitySpec& spec = kQuantities[q];
     QuantityResult r;
     r.quantity = q;
-    const auto override_tol = options.tolerances.find(q);
-    r.tolerance = override_tol != options.tolerances.end() ? override_tol->second
-                                                           : Tolerance{spec.tol_abs, spec.tol_rel};
+    r.tolerance = options.tolerances.at(q);
     for (const ReferenceSim& sim : sims) r.sims += sim.Has(q) ? 1 : 0;
 
     const std::vector<double>* column = ours.Column(spec.name);
