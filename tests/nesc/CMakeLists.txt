@@ -124,3 +124,9 @@ function(rocket6_add_nesc_checks CHECKS_JSON)
                           TOLERANCES "${tolerances}" ${extra})
   endforeach()
 endfunction()
+
+# tools/compare_nesc.py, the NESC comparison a user runs (docs/validation.md), on case 1.
+add_test(NAME nesc_compare_tool
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_tool_test.sh $<TARGET_FILE:rocket6>
+                 ${CMAKE_SOURCE_DIR} ${ROCKET6_SHARED_DIR})
+set_tests_properties(nesc_compare_tool PROPERTIES SKIP_RETURN_CODE 77 LABELS "nesc;python")
