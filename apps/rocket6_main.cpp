@@ -78,9 +78,8 @@ int main(int argc, char** argv) {
       "sweep",
       "Trade study: the scenario flown at every point of the grid of --vary values (or "
       "a --runs campaign per point): sweep.csv, sweep.json, sweep_<key>.png");
-  sweep_cmd->add_option("scenario", sweep_scenario, "Scenario file (YAML)")->required();
-  sweep_cmd->add_option("--vary", sweep.vary, "KEY=START:STOP:COUNT or KEY=V1,V2,... (repeatable)")
-      ->required();
+  sweep_cmd->add_option("scenario", sweep_scenario, "Scenario (YAML), or with --resume a sweep");
+  sweep_cmd->add_option("--vary", sweep.vary, "KEY=START:STOP:COUNT or KEY=V1,V2,... (repeatable)");
   sweep_cmd->add_option("--runs,-n", sweep.runs, "A Monte Carlo campaign of N runs per point")
       ->check(CLI::Range(int64_t{1}, r6::runner::kMaxCampaignRuns));
   sweep_cmd->add_option("--seed", sweep_seed, "The campaigns' master seed (with --runs)");
@@ -91,7 +90,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--threads,-j", sweep.threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep directory (default out/<name>_sweep)");
-  sweep_cmd->add_flag("--resume", sweep.resume, "Continue the sweep in --out");
+  sweep_cmd->add_flag("--resume", sweep.resume, "Continue the sweep (sweep --resume DIR)");
   sweep_cmd->add_option("--set,-s", sweep_sets, set_help);
   sweep_step.Add(sweep_cmd);
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress and no summary");

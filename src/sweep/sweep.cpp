@@ -540,6 +540,8 @@ SweepResult RunSweep(const SweepOptions& opt) {
   const int64_t pending = total - done;
   nlohmann::json j;
   j["scenario"] = spec.source.file;
+  // `sweep --resume DIR` from anywhere: the scenario as given, and where it is.
+  j["scenario_path"] = fs::absolute(spec.source.file).lexically_normal().string();
   j["overrides"] = spec.source.overrides;
   j["axes"] = nlohmann::json::array();
   for (const Axis& a : spec.axes) j["axes"].push_back({{"key", a.key}, {"values", a.values}});
@@ -550,7 +552,7 @@ SweepResult RunSweep(const SweepOptions& opt) {
                         {"precision_kg", spec.payload->precision_kg},
                         {"max_kg", spec.payload->max_kg}};
   }
-  if (spec.runs > 0) j["master_seed"] = master_seed;
+  j["master_seed"] = master_seed;  // in the fingerprint even without campaigns
   j["threads"] = threads;
   j["fingerprint"] = fingerprint;
   config::WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
@@ -653,7 +655,137 @@ SweepResult RunSweep(const SweepOptions& opt) {
   return r;
 }
 
-int SweepCommand(const SweepRequest& request) {
+namespace {
+
+// The sweep directory of a resume from a directory (`sweep --resume DIR`, or `--resume --out
+// DIR` without a scenario), or empty.
+std::string ResumeDirectory(const SweepRequest& request) {
+  if (!request.resume) return {};
+  const std::string& given = request.source.file;
+  if (given.empty()) return request.out_dir;
+  std::error_code ec;
+  if (!fs::is_directory(given, ec)) return {};
+  if (!request.out_dir.empty() && !fs::equivalent(given, request.out_dir, ec)) {
+    throw core::InputError({given, 0, 0, ""},
+                           fmt::format("is a sweep's directory and --out names another ({}): "
+                                       "give it once, 'sweep --resume DIR'",
+                                       request.out_dir));
+  }
+  return given;
+}
+
+// The request of `sweep --resume DIR`: the scenario, --set, --vary, --runs, --seed and
+// --max-payload as sweep.json records them. An option given beside it that is not the
+// sweep's is refused with one line naming both.
+SweepRequest ResumeRequest(const std::string& dir, SweepRequest r) {
+  const std::string file = (fs::path(dir) / "sweep.json").string();
+  const auto bad = [&](const std::string& key, const std::string& what) {
+    throw core::InputError({file, 0, 0, key},
+                           fmt::format("{}: rocket6 sweep --resume {} takes the sweep's scenario "
+                                       "and options from it (or give them all: the scenario, "
+                                       "--vary, ..., --out)",
+                                       what, dir));
+  };
+  const std::optional<std::string> text = config::ReadFileBytes(file);
+  if (!text) bad("", "missing");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception& e) {
+    bad("", fmt::format("not valid JSON ({})", e.what()));
+  }
+  if (!j.is_object()) bad("", "not a JSON object");
+  for (const char* key : {"scenario", "overrides", "axes", "runs_per_point"}) {
+    if (!j.contains(key)) bad(key, "missing");
+  }
+  std::vector<std::string> overrides, vary;
+  int64_t runs = 0;
+  std::optional<uint64_t> seed;
+  std::optional<trade::PayloadSearchSpec> payload;
+  try {
+    overrides = j["overrides"].get<std::vector<std::string>>();
+    for (const auto& a : j["axes"]) {
+      const auto values = a.at("values").get<std::vector<std::string>>();
+      vary.push_back(fmt::format("{}={}", a.at("key").get<std::string>(), fmt::join(values, ",")));
+    }
+    runs = j["runs_per_point"].get<int64_t>();
+    if (j.contains("master_seed")) seed = j["master_seed"].get<uint64_t>();
+    if (j.contains("max_payload")) {
+      payload = trade::PayloadSearchSpec{};
+      payload->reserve_kg = j["max_payload"].at("reserve_kg").get<double>();
+      payload->precision_kg = j["max_payload"].at("precision_kg").get<double>();
+      payload->max_kg = j["max_payload"].at("max_kg").get<double>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    bad("", fmt::format("not a sweep's record ({})", e.what()));
+  }
+  const auto agree = [&](bool given_here, const std::string& drop, const std::string& asked,
+                         const std::string& recorded) {
+    if (given_here && asked != recorded) {
+      throw core::InputError(
+          {file, 0, 0, ""},
+          fmt::format("the sweep was flown with {}, not {}: --resume continues it as it was "
+                      "(drop {}, or start another sweep in another --out)",
+                      recorded, asked, drop));
+    }
+  };
+  const auto options = [](const char* name, const std::vector<std::string>& values) {
+    std::vector<std::string> s;
+    for (const auto& v : values) s.push_back(fmt::format("{} {}", name, output::ShellQuote(v)));
+    return s.empty() ? fmt::format("no {}", name) : fmt::format("{}", fmt::join(s, " "));
+  };
+  // --vary as its values (a range and its list of values are the same axis).
+  std::vector<std::string> asked_vary;
+  for (const auto& v : r.vary) {
+    const Axis a = ParseAxis(v);
+    asked_vary.push_back(fmt::format("{}={}", a.key, fmt::join(a.values, ",")));
+  }
+  agree(!r.vary.empty(), "--vary", options("--vary", asked_vary), options("--vary", vary));
+  agree(!r.source.overrides.empty(), "--set, --step and --integrator (kept as --set)",
+        options("--set", r.source.overrides), options("--set", overrides));
+  agree(r.runs != 0, "--runs", fmt::format("--runs {}", r.runs), fmt::format("--runs {}", runs));
+  agree(r.seed.has_value() && seed.has_value(), "--seed",
+        fmt::format("--seed {}", r.seed.value_or(0)), fmt::format("--seed {}", seed.value_or(0)));
+  const auto payload_text = [](const std::optional<trade::PayloadSearchSpec>& p) {
+    return p ? fmt::format("--max-payload --reserve {} --precision {}", p->reserve_kg,
+                           p->precision_kg)
+             : std::string("no --max-payload");
+  };
+  const trade::PayloadSearchSpec defaults;
+  const bool payload_given = r.max_payload || r.payload.reserve_kg != defaults.reserve_kg ||
+                             r.payload.precision_kg != defaults.precision_kg;
+  std::optional<trade::PayloadSearchSpec> asked_payload;
+  if (r.max_payload || (payload && payload_given)) asked_payload = r.payload;
+  agree(payload_given, "--max-payload, --reserve and --precision", payload_text(asked_payload),
+        payload_text(payload));
+  r.source.file = mc::ScenarioOfCampaign(j, file);
+  r.source.overrides = overrides;
+  r.vary = vary;
+  r.runs = runs;
+  if (seed) r.seed = seed;
+  r.max_payload = payload.has_value();
+  if (payload) r.payload = *payload;
+  r.out_dir = dir;
+  return r;
+}
+
+// The request as flown: `sweep --resume DIR` completed from its sweep.json; otherwise the
+// scenario and --vary are required.
+SweepRequest CompleteRequest(const SweepRequest& request) {
+  const std::string dir = ResumeDirectory(request);
+  if (!dir.empty()) return ResumeRequest(dir, request);
+  if (request.source.file.empty()) {
+    throw core::InputError({"sweep", 0, 0, ""},
+                           "a scenario is required (or --resume DIR, a sweep's directory)");
+  }
+  if (request.vary.empty()) throw core::InputError({"sweep", 0, 0, ""}, "--vary is required");
+  return request;
+}
+
+}  // namespace
+
+int SweepCommand(const SweepRequest& given) {
+  const SweepRequest request = CompleteRequest(given);
   SweepOptions o;
   o.spec.source = request.source;
   for (const auto& v : request.vary) o.spec.axes.push_back(ParseAxis(v));

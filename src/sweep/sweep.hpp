@@ -112,8 +112,8 @@ struct SweepResult {
 /// table dropped, and written:
 ///  - sweep.csv: header, then one row per point in point order, each on disk (fsync) as soon
 ///    as it and every earlier point are known;
-///  - sweep.json: the scenario, its overrides, the axes, runs and master seed, and the
-///    fingerprint --resume checks;
+///  - sweep.json: the scenario (as given and its absolute path), its overrides, the axes, runs
+///    and master seed, and the fingerprint --resume checks;
 ///  - with runs > 0, points/point_<k>/: each point's campaign (runs.csv, statistics.json, ...),
 ///    itself resumed when a sweep is.
 /// Only the missing points fly. Single-run points fly in parallel on `threads`; a campaign
@@ -136,7 +136,10 @@ struct SweepRequest {
 };
 
 /// rocket6 sweep: RunSweep, its line on stdout (unless quiet), then its plots. Returns the
-/// plot script's exit status.
+/// plot script's exit status. With resume and source.file a directory (or empty, with
+/// out_dir), `sweep --resume DIR`: the scenario, overrides, --vary, --runs, --seed and
+/// --max-payload come from DIR/sweep.json, and one given that differs is a core::InputError
+/// naming both; otherwise a scenario and --vary are required.
 int SweepCommand(const SweepRequest& request);
 
 }  // namespace rocket6::sweep

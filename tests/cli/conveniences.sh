@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The command line's conveniences (issue 33): an unknown command names the closest one;
 # `mc --resume DIR` alone takes the campaign's scenario and options from its campaign.json
-# (and refuses options that contradict it); `export DIR` writes both formats; `plot --out F`
+# (and refuses options that contradict it), `sweep --resume DIR` likewise from its sweep.json;
+# `export DIR` writes both formats; `plot --out F`
 # replaces a figure it drew itself but never the user's file; `--set` of a target's other form
 # replaces the file's form with a note; a `--set` distribution without its mean is centred on
 # the file's value. Each refusal checks the exit status, the one line and that the user's files
@@ -61,6 +62,48 @@ check "mc --resume --out DIR with the campaign's own options: exit 0" test $? -e
 check "mc --resume --out DIR: runs.csv as the straight campaign's" \
   cmp -s "$work/straight/runs.csv" "$user/camp/runs.csv"
 rm -rf "$user/camp" "$user/empty"
+
+# --- sweep --resume DIR -----------------------------------------------------------------
+: >"$work/no_plot.py"  # the figures are tested by python_api: a script that draws nothing
+vary=(--vary vehicle.payload_mass_kg=0:100:3)
+ROCKET6_SWEEP_PLOT_SCRIPT="$work/no_plot.py" "$bin" sweep "$ideal" "${fast[@]}" "${vary[@]}" \
+  --out "$work/sw_straight"
+check "straight sweep: exit 0" test $? -eq 0
+cp -r "$work/sw_straight" "$user/sw"
+sed -i '$d' "$user/sw/sweep.csv"  # the last point not flown yet
+for bad in "--vary vehicle.payload_mass_kg=0:100:4:--vary vehicle.payload_mass_kg=0,50,100, not" \
+  "--runs 2:--runs 0, not --runs 2" "--seed 8:--seed [0-9]*, not --seed 8" \
+  "--max-payload:no --max-payload, not --max-payload --reserve 0 --precision 1" \
+  "--step 0.01:--set simulation.step_s=0.005 .*, not --set simulation.step_s=0.01"; do
+  option="${bad%%:[-n]*}"
+  # shellcheck disable=SC2086
+  refused "sweep --resume DIR $option (contradicts sweep.json)" \
+    "$user/sw/sweep.json: the sweep was flown with ${bad#"$option":}" \
+    "$resume_bin" sweep --resume "$user/sw" $option --quiet
+done
+refused "sweep --resume DIR --out another" \
+  "$user/sw: is a sweep's directory and --out names another" \
+  "$resume_bin" sweep --resume "$user/sw" --out "$work/sw_straight" --quiet
+mkdir -p "$user/empty"
+refused "sweep --resume DIR without sweep.json" \
+  "$user/empty/sweep.json: missing: rocket6 sweep --resume $user/empty takes the sweep's" \
+  "$bin" sweep --resume "$user/empty"
+refused "sweep without a scenario" "sweep: a scenario is required \(or --resume DIR" "$bin" sweep
+refused "sweep without --vary" "sweep: --vary is required$" "$bin" sweep "$ideal"
+# From another directory, only the directory given: the sweep ends as the straight one.
+(cd "$work" &&
+  ROCKET6_SWEEP_PLOT_SCRIPT="$work/no_plot.py" "$resume_bin" sweep --resume "$user/sw" --quiet)
+check "sweep --resume DIR alone: exit 0" test $? -eq 0
+check "sweep --resume DIR alone: sweep.csv as the straight sweep's" \
+  cmp -s "$work/sw_straight/sweep.csv" "$user/sw/sweep.csv"
+sed -i '$d' "$user/sw/sweep.csv"
+# The same options again are allowed (a range as its values), and --resume --out DIR.
+ROCKET6_SWEEP_PLOT_SCRIPT="$work/no_plot.py" "$resume_bin" sweep --resume --out "$user/sw" \
+  "${fast[@]}" --vary vehicle.payload_mass_kg=0,50,100 --threads 1
+check "sweep --resume --out DIR with the sweep's own options: exit 0" test $? -eq 0
+check "sweep --resume --out DIR: sweep.csv as the straight sweep's" \
+  cmp -s "$work/sw_straight/sweep.csv" "$user/sw/sweep.csv"
+rm -rf "$user/sw" "$user/empty"
 
 # --- export DIR -------------------------------------------------------------------------
 "$bin" run "$src/scenarios/nesc/atmos_06_sphere_drag.yaml" --step 0.005 --integrator heun \
