@@ -92,8 +92,8 @@ struct SweepOptions {
     cmd = app.add_subcommand("sweep",
                              "Trade study: the scenario at every point of a grid of "
                              "--vary values: sweep.csv, sweep.json, sweep_<key>.png");
-    cmd->add_option("scenario", scenario, "Scenario file (YAML)")->required();
-    cmd->add_option("--vary", r.vary, "KEY=START:STOP:COUNT or KEY=V1,V2,...")->required();
+    cmd->add_option("scenario", scenario, "Scenario (YAML), or with --resume a sweep");
+    cmd->add_option("--vary", r.vary, "KEY=START:STOP:COUNT or KEY=V1,V2,...");
     cmd->add_option("--runs,-n", r.runs, "A Monte Carlo campaign of N runs per point")
         ->check(CLI::Range(int64_t{1}, runner::kMaxCampaignRuns));
     cmd->add_option("--seed", seed, "The campaigns' master seed (with --runs)");
@@ -102,7 +102,7 @@ struct SweepOptions {
     cmd->add_option("--precision", r.payload.precision_kg, "With --max-payload: likewise");
     cmd->add_option("--threads,-j", r.threads, threads_help)->check(CLI::Range(1, 1024));
     cmd->add_option("--out,-o", r.out_dir, "Sweep directory (default out/<name>_sweep)");
-    cmd->add_flag("--resume", r.resume, "Continue the sweep in --out");
+    cmd->add_flag("--resume", r.resume, "Continue the sweep (sweep --resume DIR)");
     cmd->add_option("--set,-s", sets, "As for run: KEY=VALUE");
     step.Add(cmd);
     cmd->add_flag("--quiet,-q", r.quiet, "No progress and no summary");

@@ -147,9 +147,9 @@ struct SweepResult {
 /// table dropped, and written:
 ///  - sweep.csv: header, then one row per point in point order, each on disk (fsync) as soon
 ///    as it and every earlier point are known;
-///  - sweep.json: the scenario, its overrides, the axes, runs and master seed, and the
-///    fingerprint --resume checks; then how it was flown: threads, ranks (with remote), shard
-///    (which --resume checks too);
+///  - sweep.json: the scenario (as given and its absolute path), its overrides, the axes, runs
+///    and master seed, and the fingerprint --resume checks; then how it was flown: threads,
+///    ranks (with remote), shard (which --resume checks too);
 ///  - with runs > 0, points/point_<k>/: each point's campaign (runs.csv, statistics.json, ...),
 ///    itself resumed when a sweep is.
 /// Only the missing points fly. Single-run points fly in parallel on `threads`; a campaign
@@ -182,7 +182,10 @@ struct SweepRequest {
 SweepOptions OptionsOf(const SweepRequest& request);
 
 /// rocket6 sweep: RunSweep, its line on stdout (unless quiet), then its plots. Returns the
-/// plot script's exit status.
+/// plot script's exit status. With resume and source.file a directory (or empty, with
+/// out_dir), `sweep --resume DIR`: the scenario, overrides, --vary, --runs, --seed and
+/// --max-payload come from DIR/sweep.json, and one given that differs is a core::InputError
+/// naming both; otherwise a scenario and --vary are required.
 int SweepCommand(const SweepRequest& request);
 
 /// Prints rocket6 sweep's line (points, threads or ranks, time, table) on stdout.
