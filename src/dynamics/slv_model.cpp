@@ -1,6 +1,7 @@
 #include "dynamics/slv_model.hpp"
 
 #include <cmath>
+#include <variant>
 
 #include "core/constants.hpp"
 #include "dynamics/plant.hpp"
@@ -20,6 +21,12 @@ double FlowFraction(const vehicle::StageParams& stage, double t_s, const Vehicle
          TailOffFraction(stage, t_s - c.cutoff_time_s);
 }
 
+bool SlvModel::FlowFollowsFraction(const vehicle::StageParams& stage, const ContinuousState& s,
+                                   const VehicleCommands& c) {
+  if (c.burning) return stage.HasThrustCurve();
+  return c.cutoff_time_s >= 0.0 && FuelExpended(s) < stage.fuel_mass_kg;
+}
+
 void SlvModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& e) const {
   const vehicle::SlvParams& slv = params;
   const vehicle::StageParams& stage = slv.stages[u.vehicle.stage];
@@ -28,14 +35,13 @@ void SlvModel::Loads(const ContinuousState& s, const PlantInputs& u, PlantEval& 
   e.mass = vehicle::StageMassProperties(stage, FuelExpended(s));
   if (u.vehicle.rcs_propellant_kg > 0.0) e.mass.mass_kg -= u.vehicle.rcs_propellant_kg;
   const double p = e.air.pressure_pa, p0 = slv.sea_level_pressure_pa;
-  if (burning) {
-    me.thrust_n = stage.HasThrustCurve()
-                      ? vehicle::StageThrust(stage, p, p0, FlowFraction(stage, e.t_s, u.vehicle))
-                      : vehicle::StageThrust(stage, p, p0);
-  } else if (u.vehicle.cutoff_time_s >= 0.0 && FuelExpended(s) < stage.fuel_mass_kg) {
-    // The tail-off of a terminated motor, while it has fuel (a cut-off at the end of its fuel
-    // leaves it none to vent).
-    me.thrust_n = vehicle::StageThrust(stage, p, p0, FlowFraction(stage, e.t_s, u.vehicle));
+  if (burning && !stage.HasThrustCurve()) {
+    me.thrust_n = vehicle::StageThrust(stage, p, p0);
+  } else if (FlowFollowsFraction(stage, s, u.vehicle)) {
+    // A thrust curve, or the tail-off of a terminated motor while it has fuel (a cut-off at the
+    // end of its fuel leaves it none to vent).
+    me.flow_fraction = FlowFraction(stage, e.t_s, u.vehicle);
+    me.thrust_n = vehicle::StageThrust(stage, p, p0, me.flow_fraction);
   } else {
     me.thrust_n = 0.0;
   }
@@ -79,10 +85,8 @@ void SlvModel::Derivatives(const PlantEval& e, const ContinuousState& s, const P
   dx.segment<3>(ContinuousState::kW) = (e.loads.m_B_Nm - w.cross(h_B)).cwiseQuotient(j);
   const vehicle::StageParams& stage = params.stages[u.vehicle.stage];
   dx[kFuel] = u.vehicle.burning && !stage.HasThrustCurve() ? stage.fuel_flow_kgps : 0.0;
-  if ((u.vehicle.burning && stage.HasThrustCurve()) ||
-      (!u.vehicle.burning && u.vehicle.cutoff_time_s >= 0.0 &&
-       FuelExpended(s) < stage.fuel_mass_kg)) {
-    dx[kFuel] = stage.fuel_flow_kgps * FlowFraction(stage, e.t_s, u.vehicle);
+  if (FlowFollowsFraction(stage, s, u.vehicle)) {
+    dx[kFuel] = stage.fuel_flow_kgps * std::get<Eval>(e.model).flow_fraction;
   }
   for (int axis = 0; axis < 2; ++axis) {
     const int i = kNozzle + 2 * axis;

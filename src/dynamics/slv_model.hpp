@@ -41,6 +41,9 @@ struct SlvModel {
   /// What an evaluation adds for the SLV.
   struct Eval {
     double thrust_n = 0.0;
+    /// FlowFraction at this evaluation where the thrust used it (a thrust curve, a tail-off):
+    /// the fuel flow of Derivatives is the same fraction, not computed twice.
+    double flow_fraction = 0.0;
     vehicle::SlvAeroCoefficients aero;
   };
 
@@ -51,6 +54,11 @@ struct SlvModel {
   static double FuelExpended(const ContinuousState& s) { return s.x[kFuel]; }
   static double EtaRad(const ContinuousState& s) { return s.x[kNozzle]; }
   static double ZetaRad(const ContinuousState& s) { return s.x[kNozzle + 2]; }
+  /// Whether the thrust and the flow are FlowFraction of their full values (a burning stage
+  /// with a thrust curve, a terminated motor's tail-off while it has fuel) rather than full or
+  /// none.
+  static bool FlowFollowsFraction(const vehicle::StageParams& stage, const ContinuousState& s,
+                                  const VehicleCommands& c);
 
   /// Loads: tables of the active configuration, thrust through the nozzle (mass, aero loads,
   /// loads without the RCS moment, and Eval).
