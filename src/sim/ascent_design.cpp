@@ -3,8 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "sim/vehicle_sim.hpp"
@@ -116,6 +120,35 @@ Probe Fly(const Scenario& base, double kick_pitch_rad) {
   return p;
 }
 
+// Flies the design at each pitch (deg), on up to hardware_concurrency threads (each flight its
+// own VehicleSim; the scenario is only read): the probes in the pitches' order, each the same
+// as Fly alone gives.
+std::vector<Probe> FlyAll(const Scenario& base, const std::vector<double>& pitches_deg) {
+  std::vector<Probe> probes(pitches_deg.size());
+  const std::size_t threads =
+      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), probes.size());
+  // A flight's error is raised here, the first pitch's first, as flying them in turn would.
+  std::vector<std::exception_ptr> errors(pitches_deg.size());
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < probes.size(); i = next++) {
+      try {
+        probes[i] = Fly(base, pitches_deg[i] * kDegToRad);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return probes;
+}
+
 // The design's merit of a flight: an insertion inside the tolerances, the envelope and the
 // design's limits ranks by the fuel it leaves (the payload it could carry), above insertions
 // beyond the design's limits (ranked by how far beyond), above misses (ranked by how far they
@@ -141,26 +174,36 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
   // The best flight so far, and its pitch.
   double best_deg = 0.0, best = -std::numeric_limits<double>::infinity();
   Probe best_probe;
-  const auto merit_at = [&](double pitch_deg) {
+  const auto rank = [&](double pitch_deg, Probe p) {
     ++r.flights;
-    Probe p = Fly(s, pitch_deg * kDegToRad);
     const double m = Merit(p);
     if (m > best) best = m, best_deg = pitch_deg, best_probe = std::move(p);
     return m;
+  };
+  const auto merit_at = [&](double pitch_deg) {
+    return rank(pitch_deg, Fly(s, pitch_deg * kDegToRad));
   };
   // A coarse grid over the whole range finds the region of the best (the merit is not
   // unimodal over all of it: lofted kicks rank by how long they fly beyond the tables, which
   // can lead a search away from the insertions), then a golden-section search narrows it:
   // near the best the merit is unimodal (docs/ascent.md's table).
+  // The grid's flights do not depend on each other: they are flown on up to as many threads as
+  // the machine has, and ranked in the grid's order, as one after the other would be.
+  std::vector<double> grid_deg;
   for (double deg = kDesignKickPitchMinDeg; deg <= kDesignKickPitchMaxDeg + 1e-9;
        deg += kDesignGridStepDeg) {
-    merit_at(deg);
+    grid_deg.push_back(deg);
   }
+  std::vector<Probe> grid = FlyAll(s, grid_deg);
+  for (std::size_t i = 0; i < grid.size(); ++i) rank(grid_deg[i], std::move(grid[i]));
   double a = std::max(best_deg - kDesignGridStepDeg, kDesignKickPitchMinDeg);
   double b = std::min(best_deg + kDesignGridStepDeg, kDesignKickPitchMaxDeg);
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
   double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
-  double f1 = merit_at(x1), f2 = merit_at(x2);
+  // The search's first two flights are independent too (flown together, ranked x1 first).
+  std::vector<Probe> first = FlyAll(s, {x1, x2});
+  double f1 = rank(x1, std::move(first[0]));
+  double f2 = rank(x2, std::move(first[1]));
   while (b - a > kDesignKickPitchToleranceDeg) {
     if (f1 >= f2) {
       b = x2, x2 = x1, f2 = f1;
