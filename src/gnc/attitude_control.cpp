@@ -49,6 +49,17 @@ Eigen::Vector3d LimitAngleToward(const Eigen::Vector3d& u, const Eigen::Vector3d
   return TurnToward(v / v_norm, u, max_angle_rad);
 }
 
+Eigen::Vector3d ThrustDirectionError(const RcsErrorInputs& in) {
+  // Pitch and yaw: the rotation that turns body x onto the commanded thrust direction; roll:
+  // the commanded roll angle.
+  const Eigen::Vector3d& u_B = in.u_B;
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitX().cross(u_B);
+  const double angle = std::atan2(axis.norm(), u_B.x());
+  const Eigen::Vector3d rot =
+      axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized() * angle) : Eigen::Vector3d::Zero();
+  return {WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(in.T_BD)), rot.y(), rot.z()};
+}
+
 Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in) {
   const double lead = in.lead_time_s;
   const Eigen::Vector3d& w = in.w_BI_B;
@@ -71,21 +82,11 @@ Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in) {
     case RcsErrorLaw::kRollHold:
       err.x() = WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)) - lead * w.x();
       break;
-    case RcsErrorLaw::kThrustDirection: {
-      // Pitch and yaw: the rotation that turns body x onto the commanded thrust direction;
-      // roll: the commanded roll angle. The rate lead acts on the body rate, as the original's:
-      // a lead on the rate relative to the turning command was tried and gave larger insertion
-      // errors (docs/deviations.md).
-      const Eigen::Vector3d& u_B = in.u_B;
-      const Eigen::Vector3d axis = Eigen::Vector3d::UnitX().cross(u_B);
-      const double angle = std::atan2(axis.norm(), u_B.x());
-      const Eigen::Vector3d rot =
-          axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized() * angle) : Eigen::Vector3d::Zero();
-      err = Eigen::Vector3d(WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(T_BD)), rot.y(),
-                            rot.z()) -
-            lead * w;
+    case RcsErrorLaw::kThrustDirection:
+      // The rate lead acts on the body rate, as the original's: a lead on the rate relative to
+      // the turning command was tried and gave larger insertion errors (docs/deviations.md).
+      err = ThrustDirectionError(in) - lead * w;
       break;
-    }
   }
   return err;
 }

@@ -112,5 +112,9 @@ struct RcsErrorInputs {
 
 /// RCS switching errors e = attitude error - lead * rate per body axis (rad) of the law.
 Eigen::Vector3d RcsSwitchingErrors(RcsErrorLaw law, const RcsErrorInputs& in);
+/// kThrustDirection's attitude error without the rate lead (rad, body axes): roll to the
+/// commanded roll angle, pitch and yaw the rotation of body x onto in.u_B. RcsSwitchingErrors
+/// of the law is this less lead * rate.
+Eigen::Vector3d ThrustDirectionError(const RcsErrorInputs& in);
 
 }  // namespace rocket6::gnc

@@ -845,7 +845,15 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
                            ? std::atan2(u_B.cross(v).norm(), u_B.dot(v))
                            : 0.0;
   }
-  Eigen::Vector3d error_rad = gnc::RcsSwitchingErrors(law, in);
+  // Guidance's law forms its attitude error once, for the RCS here and the nozzle's steering.
+  thrust_direction_error_B_rad_.reset();
+  Eigen::Vector3d error_rad;
+  if (law == gnc::RcsErrorLaw::kThrustDirection) {
+    thrust_direction_error_B_rad_ = gnc::ThrustDirectionError(in);
+    error_rad = *thrust_direction_error_B_rad_ - in.lead_time_s * in.w_BI_B;
+  } else {
+    error_rad = gnc::RcsSwitchingErrors(law, in);
+  }
   const std::size_t stage = std::min<std::size_t>(mode_.stage, rcs_tally_.size() - 1);
   const bool burning = mode_.engine_on && !mode_.burned_out;
   if (burning && SteerByNozzle(e, law, in, stage)) {
@@ -923,7 +931,11 @@ bool VehicleSim::SteerByNozzle(const dynamics::PlantEval& e, gnc::RcsErrorLaw la
   at.lead_time_s = 0.0;
   at.euler_angle_errors = false;
   gnc::NozzleSteeringInputs n;
-  n.error_B_rad = gnc::RcsSwitchingErrors(law, at);
+  // Under guidance's law the lead-free error is the one RunRcs has just formed (the same
+  // arithmetic: less 0 x rate, as a zero lead gives).
+  n.error_B_rad = law == gnc::RcsErrorLaw::kThrustDirection && thrust_direction_error_B_rad_
+                      ? Eigen::Vector3d(*thrust_direction_error_B_rad_ - 0.0 * at.w_BI_B)
+                      : gnc::RcsSwitchingErrors(law, at);
   n.w_BI_B_radps = nav_.w_BI_B;
   n.thrust_n = nozzle->thrust_n;
   n.arm_m = nozzle->arm_m;

@@ -336,6 +336,8 @@ class VehicleSim {
   /// The direction the RCS flies to under guidance.steering_bound (inertial), slewed toward
   /// the bounded command at most its rate a tick; empty until guidance steers.
   std::optional<Eigen::Vector3d> u_flown_I_;
+  /// RunRcs's thrust-direction attitude error without the lead (rad, body), under guidance's law.
+  std::optional<Eigen::Vector3d> thrust_direction_error_B_rad_;
   double steer_angle_rad_ = 0.0;  ///< of the last control tick (Observation::steer_angle_deg)
   // The gravity turn: the pitch the kick starts from, the launch plane's normal (Earth-fixed)
   // and when it switched to zero lift.
