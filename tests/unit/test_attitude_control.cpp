@@ -4,7 +4,9 @@
 // 1e-12 rad (closed forms; the rotation-vector extraction is exact to a few ulps).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "frames/rotations.hpp"
@@ -74,6 +76,31 @@ TEST(AttitudeControl, ThrustDirectionTurnsBodyXOntoTheCommand) {
   // Along body x: no pitch or yaw error.
   in.u_B = Eigen::Vector3d::UnitX();
   ExpectNear(RcsSwitchingErrors(RcsErrorLaw::kThrustDirection, in), -0.5 * in.w_BI_B);
+}
+
+// VehicleSim forms the thrust-direction error once for the RCS (less lead x rate) and the
+// nozzle steering (less 0 x rate): both must be RcsSwitchingErrors' values bit for bit, signed
+// zeros included (the identity digests depend on it).
+TEST(AttitudeControl, ThrustDirectionErrorIsTheLawWithoutItsLeadBitForBit) {
+  RcsErrorInputs in = Level(0.35);
+  in.T_BD = frames::DcmFromEuler321({.psi_rad = 0.3, .theta_rad = -0.2, .phi_rad = 0.1});
+  in.attitude_cmd.phi_rad = 0.07;
+  for (const Eigen::Vector3d& u :
+       {Eigen::Vector3d(0.99, -0.1, 0.05).normalized(), Eigen::Vector3d(Eigen::Vector3d::UnitX()),
+        Eigen::Vector3d(0.6, 0.0, -0.8)}) {
+    in.u_B = u;
+    const Eigen::Vector3d base = ThrustDirectionError(in);
+    const Eigen::Vector3d with_lead = RcsSwitchingErrors(RcsErrorLaw::kThrustDirection, in);
+    RcsErrorInputs no_lead = in;
+    no_lead.lead_time_s = 0.0;
+    const Eigen::Vector3d without = RcsSwitchingErrors(RcsErrorLaw::kThrustDirection, no_lead);
+    const Eigen::Vector3d a = base - in.lead_time_s * in.w_BI_B;
+    const Eigen::Vector3d b = base - 0.0 * in.w_BI_B;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(std::bit_cast<uint64_t>(a[k]), std::bit_cast<uint64_t>(with_lead[k])) << k;
+      EXPECT_EQ(std::bit_cast<uint64_t>(b[k]), std::bit_cast<uint64_t>(without[k])) << k;
+    }
+  }
 }
 
 // The cone about the air-relative velocity: a direction outside it is turned, in the plane of
