@@ -12,7 +12,10 @@ fast=(--step 0.005 --integrator heun --quiet)
 s="$src/scenarios"
 # The ideal run designs its ascent (summary.json's ascent_design) under every build: the
 # binary itself, not the sanitizers' wrapper that gives the kick.
-"${real_bin:-$bin}" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/ideal" || exit 1
+# Its optimised ascent (ascent_design.optimised) in 3 flights of the optimiser.
+"${real_bin:-$bin}" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/ideal" \
+  --set control.gravity_turn.optimise=true --set control.gravity_turn.optimise_max_flights=3 ||
+  exit 1
 "$bin" run "$s/slv_insertion.yaml" "${fast[@]}" --out "$work/full" || exit 1
 "$bin" run "$s/slv_insertion_ideal.yaml" "${fast[@]}" --out "$work/short" \
   --set guidance.target.inertial_speed_mps=8000 2> /dev/null
