@@ -30,8 +30,9 @@ turbulence:                 # mturb 1: the original's Dryden gust
   length_m: 100.0           # turb_length
   period_s: 0.01
 
-simulation:
-  step_s: 0.001
+simulation:                 # the fast setting (docs/performance.md, "Campaigns at the fast
+  step_s: 0.005             # setting"): 100 runs' insertions within 0.14 m, 0.009 m/s and
+  integrator: heun          # 0.0005 deg of 1 ms RK4's, run by run; --step 0.001 --integrator rk4 for those
   record_period_s: 0.1
   end_time_s: 1500.0
   stop_at_ground: true

@@ -1,21 +1,22 @@
 #!/usr/bin/env bash
 # Replay and resume (issue 21): 'rocket6 replay CAMPAIGN_DIR K' flies run K of a campaign flown
-# at --step 0.005 --integrator heun with the campaign's own settings and matches its runs.csv
-# row bit for bit (from another directory too), where 'run --mc-run K' without those flags
-# warns and flies another run; a campaign stopped by SIGINT prints the exact command that
+# with --integrator rk4 (the scenario's 5 ms step, another integrator than its Heun) with the
+# campaign's own settings and matches its runs.csv row bit for bit (from another directory
+# too), where 'run --mc-run K' without that flag warns and flies another run; a campaign stopped by SIGINT prints the exact command that
 # resumes it, which ends with the straight campaign's bytes; its plot says "N of M runs" and
 # is redrawn by the resume.
 # Usage: replay_resume_test.sh ROCKET6_BINARY SOURCE_DIR
 source "$(dirname "$0")/../cli/check_lib.sh"
 fast=(--step 0.005 --integrator heun)
+camp=(--integrator rk4)  # not the scenario's own setting (slv_insertion_mc.yaml flies Heun)
 png_title() {
   /usr/bin/python3 -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).text["Title"])' "$1"
 }
 
 # The campaign, started from the source directory with a relative scenario path.
 (cd "$src" && "$bin" mc scenarios/slv_insertion_mc.yaml --runs 4 --seed 5 --traces 0 --quiet --no-plots \
-  "${fast[@]}" --out "$work/c")
-check "fast campaign exits 0" test $? -eq 0
+  "${camp[@]}" --out "$work/c")
+check "rk4 campaign exits 0" test $? -eq 0
 row2="$(sed -n 4p "$work/c/runs.csv")"
 # Replayed from elsewhere: campaign.json's absolute path and its overrides.
 mkdir "$work/elsewhere"
@@ -29,11 +30,8 @@ beco_json="$(/usr/bin/python3 -c 'import json,sys; print(repr(json.load(open(sys
 check "replay: summary.json's BECO time is runs.csv's ($beco_json, $beco_csv)" test "$beco_json" = "$beco_csv"
 check "replay: summary.json names the run" grep -q '"run": 2' "$work/elsewhere/out/c_run2/summary.json"
 
-# --mc-run without the campaign's flags: a warning, and another run. Under the sanitizers
-# (ROCKET6_SANITIZED=1) with the campaign's step but not its integrator: still another run, at
-# a fifth of the 1 ms flight's cost.
+# --mc-run without the campaign's flag: a warning, and another run (the scenario's Heun).
 m2_flags=()
-[ "${ROCKET6_SANITIZED:-0}" = 1 ] && m2_flags=(--step 0.005)
 "$bin" run "$src/scenarios/slv_insertion_mc.yaml" --mc-run 2 --seed 5 --out "$work/m2" --quiet \
   "${m2_flags[@]}" 2>"$work/err.txt"
 check "--mc-run: warns that the flags cannot be checked" grep -q "^rocket6: warning: --mc-run 2 flies the campaign's run only if .*'rocket6 replay CAMPAIGN_DIR K'" "$work/err.txt"
