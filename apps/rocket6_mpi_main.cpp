@@ -1,7 +1,8 @@
 // rocket6-mpi: `rocket6 mc` and `rocket6 sweep` on MPI ranks (mpirun -n K rocket6-mpi mc|sweep
-// ...), a program of its own: rocket6 is linked statically but for libc and NLopt, an MPI library dynamically (it
-// loads its transports as plug-ins). The options are rocket6's; --threads is per rank (default
-// 1, one rank a core). Argument parsing only: mc::MpiCampaignCommand, sweep::MpiSweepCommand.
+// ...), a program of its own: rocket6 is linked statically but for libc and NLopt, an MPI library
+// dynamically (it loads its transports as plug-ins). The options are rocket6's; --threads is per
+// rank (default 1, one rank a core). Argument parsing only: mc::MpiCampaignCommand,
+// sweep::MpiSweepCommand.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
