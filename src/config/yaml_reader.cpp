@@ -219,7 +219,10 @@ std::string MapReader::Child(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-bool MapReader::Has(const std::string& key) const { return Find(key) != nullptr; }
+bool MapReader::Has(const std::string& key) const {
+  if (std::find(tested_.begin(), tested_.end(), key) == tested_.end()) tested_.push_back(key);
+  return Find(key) != nullptr;
+}
 
 bool MapReader::FromOverride(const std::string& key) const {
   for (std::string prefix = Child(key); !prefix.empty();) {
@@ -236,8 +239,13 @@ void MapReader::Ask(const std::string& key) {
   ctx_.known_keys.insert(Child(key));
 }
 
-void MapReader::Record(const std::string& key, const KeySpec& spec) {
+void MapReader::Record(const std::string& key, const KeySpec& given) {
   Ask(key);
+  KeySpec spec = given;
+  // Read after Has() said it is there: the default passed is a placeholder, never flown.
+  const bool tested = std::find(tested_.begin(), tested_.end(), key) != tested_.end();
+  if (tested && spec.default_text != "required" && Find(key) != nullptr)
+    spec.default_text = "absent";
   const auto [it, added] = ctx_.key_specs.try_emplace(SchemaPath(Child(key)), spec);
   if (!added) MergeKeySpec(it->second, spec);
 }

@@ -182,6 +182,9 @@ class MapReader {
   YAML::Node effective_;
   std::vector<Entry> entries_;
   std::vector<std::string> asked_;
+  /// Keys Has() was asked about before they were read: a key read only when present has no
+  /// default of its own (its absence means something else), which its KeySpec says ("absent").
+  mutable std::vector<std::string> tested_;
   // Set when this mapping is absent and the parent has a close unknown key: that key.
   std::string hint_key_;
   YAML::Node hint_node_;

@@ -768,9 +768,9 @@ void ReadControl(MapReader r, sim::ControlParams& c, const sim::RunParams& run) 
     MapReader g = r.Map("gravity_turn");
     auto& p = c.gravity_turn;
     p.kick_start_s =
-        g.Number("kick_start_s", G::kDefaultKickStartS, Range{0.0, 1e4, true, false, "s"});
+        g.Number("kick_start_s", G::kDefaultKickStartS, Range{0.0, 1e4, false, false, "s"});
     p.kick_rate_radps = g.Number("kick_rate_degps", G::kDefaultKickRateDegps,
-                                 Range{0.0, 90.0, false, false, "deg/s"}) *
+                                 Range{0.0, 90.0, true, false, "deg/s"}) *
                         kDegToRad;
     if (g.Has("kick_pitch_deg")) {
       p.kick_pitch_rad = g.Number("kick_pitch_deg", 0.0, Between(0.0, 90.0, "deg")) * kDegToRad;
