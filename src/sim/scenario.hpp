@@ -109,7 +109,8 @@ struct ControlParams {
     /// control.gravity_turn.optimise: the kick's start, rate and pitch and the staging coasts
     /// chosen before flight by an optimiser (sim/ascent_design.hpp, OptimiseAscent), from the
     /// default design, instead of the kick pitch alone. The flights it may take: at about 50 ms
-    /// a flight, 120 take 6 s; the SLV's optimum settles within about 80 (docs/ascent.md).
+    /// a flight, 120 take 6 s; on the SLV's ideal ascent 60 flights gain 4.97 kg of fuel and 181
+    /// flights 5.09 kg over the default design (docs/ascent.md).
     static constexpr int kDefaultOptimiseMaxFlights = 120;
     bool optimise = false;
     int optimise_max_flights = kDefaultOptimiseMaxFlights;
