@@ -43,7 +43,25 @@ struct Probe {
   /// The miss in units of the tolerances (the largest ratio), at cut-off or at the last stage's
   /// burn-out; infinite when the flight ended otherwise.
   double miss = std::numeric_limits<double>::infinity();
+  /// Stopped once beyond the design's limits (Fly's stop_beyond_limits): it ranks below every
+  /// clean insertion, but its excess and miss are those of the flight so far.
+  bool truncated = false;
 };
+
+// How far an envelope went beyond the design's own limits, not the envelope's (which a user
+// may tighten to be told, not to fly another ascent): the structural and rate limits, the
+// 20 deg goal while q-bar >= 1 kPa and no incidence beyond the aero tables while q-bar >= 100
+// Pa. The larger ratio of peak to limit, less one; 0 inside them. It never falls during a
+// flight: its terms are peaks and a time outside.
+double ExcessOf(const EnvelopeReport& env) {
+  return std::max({env.qbar_alpha_kpadeg.value / kDesignQbarAlphaMaxKpaDeg - 1.0,
+                   env.body_rate_degps.value / kDesignBodyRateMaxDegps - 1.0,
+                   env.alpha_total_high_qbar_deg.value / kDesignAlphaMaxDeg - 1.0,
+                   env.alpha_outside_tables_s, 0.0});
+}
+
+// A clean insertion: inside the tolerances and the design's limits (Merit's top class).
+bool Clean(const Probe& p) { return p.inserted && p.excess == 0.0; }
 
 // The nominal scenario as the design flies it: the kick pitch given, the navigation ideal, no
 // turbulence (its draws are not known before flight), at the fast setting when the scenario's
@@ -80,12 +98,24 @@ double MissRatio(const Insertion& in, const GuidanceParams::Tolerance& tol) {
                    std::abs(in.flight_path_angle_error_deg) / tol.flight_path_angle_deg});
 }
 
-Probe Fly(const Scenario& base, const DesignPoint& x) {
+// How often (steps) a flight that may stop beyond the limits looks at its envelope (its report
+// allocates): every 1 s at the design's 5 ms.
+constexpr std::int64_t kExcessCheckSteps = 200;
+
+// One design flight at x. With stop_beyond_limits, the flight stops as soon as it is beyond the
+// design's limits (truncated): it can then only rank below a clean insertion, which is all a
+// caller that compares it with one needs to know.
+Probe Fly(const Scenario& base, const DesignPoint& x, bool stop_beyond_limits = false) {
   const Scenario s = DesignScenario(base, x);
   VehicleSim sim(s, nullptr);
   Probe p;
-  while (!sim.Done()) {
+  for (std::int64_t step = 1; !sim.Done(); ++step) {
     sim.Step();
+    if (stop_beyond_limits && step % kExcessCheckSteps == 0 &&
+        ExcessOf(sim.envelope().Report()) > 0.0) {
+      p.truncated = true;
+      break;
+    }
     if (p.staged) continue;
     if (sim.time().Seconds() > kDesignFlightLimitS) break;
     const std::optional<Eigen::Vector3d> u_I = sim.GuidanceDirection_I();
@@ -104,14 +134,8 @@ Probe Fly(const Scenario& base, const DesignPoint& x) {
   // The default tolerances, not the scenario's: a tolerance tightened to be told of a miss
   // does not change the ascent either.
   const GuidanceParams::Tolerance tol{};
-  // The design's own limits, not the envelope's (which a user may tighten to be told, not to
-  // fly another ascent): the structural and rate limits, the 20 deg goal while q-bar >= 1 kPa
-  // and no incidence beyond the aero tables while q-bar >= 100 Pa.
-  const EnvelopeReport env = sim.envelope().Report();
-  p.excess = std::max({env.qbar_alpha_kpadeg.value / kDesignQbarAlphaMaxKpaDeg - 1.0,
-                       env.body_rate_degps.value / kDesignBodyRateMaxDegps - 1.0,
-                       env.alpha_total_high_qbar_deg.value / kDesignAlphaMaxDeg - 1.0,
-                       env.alpha_outside_tables_s, 0.0});
+  p.excess = ExcessOf(sim.envelope().Report());
+  if (p.truncated) return p;
   if (sim.status() == RunStatus::kCompleted && sim.insertion()) {
     p.miss = MissRatio(*sim.insertion(), tol);
     p.fuel_left_kg = sim.insertion()->fuel_remaining_kg;
@@ -122,9 +146,6 @@ Probe Fly(const Scenario& base, const DesignPoint& x) {
   return p;
 }
 
-// Flies the design at each pitch (deg), on up to hardware_concurrency threads (each flight its
-// own VehicleSim; the scenario is only read): the probes in the pitches' order, each the same
-// as Fly alone gives.
 // The default design's points: the kick pitch alone, the rest as written.
 DesignPoint PitchOnly(double pitch_deg) {
   DesignPoint x;
@@ -132,7 +153,11 @@ DesignPoint PitchOnly(double pitch_deg) {
   return x;
 }
 
-std::vector<Probe> FlyAll(const Scenario& base, const std::vector<double>& pitches_deg) {
+// Flies the design at each pitch (deg), on up to hardware_concurrency threads (each flight its
+// own VehicleSim; the scenario is only read): the probes in the pitches' order, each the same
+// as Fly alone gives.
+std::vector<Probe> FlyAll(const Scenario& base, const std::vector<double>& pitches_deg,
+                          bool stop_beyond_limits) {
   std::vector<Probe> probes(pitches_deg.size());
   const std::size_t threads =
       std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), probes.size());
@@ -142,7 +167,7 @@ std::vector<Probe> FlyAll(const Scenario& base, const std::vector<double>& pitch
   const auto worker = [&] {
     for (std::size_t i = next++; i < probes.size(); i = next++) {
       try {
-        probes[i] = Fly(base, PitchOnly(pitches_deg[i]));
+        probes[i] = Fly(base, PitchOnly(pitches_deg[i]), stop_beyond_limits);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -351,7 +376,7 @@ bool NeedsGravityTurnDesign(const Scenario& s) {
   });
 }
 
-AscentDesignReport DesignGravityTurn(const Scenario& s) {
+AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits) {
   AscentDesignReport r;
   // The best flight so far, and its pitch.
   double best_deg = 0.0, best = -std::numeric_limits<double>::infinity();
@@ -361,9 +386,6 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
     const double m = Merit(p);
     if (m > best) best = m, best_deg = pitch_deg, best_probe = std::move(p);
     return m;
-  };
-  const auto merit_at = [&](double pitch_deg) {
-    return rank(pitch_deg, Fly(s, PitchOnly(pitch_deg)));
   };
   // A coarse grid over the whole range finds the region of the best (the merit is not
   // unimodal over all of it: lofted kicks rank by how long they fly beyond the tables, which
@@ -376,25 +398,54 @@ AscentDesignReport DesignGravityTurn(const Scenario& s) {
        deg += kDesignGridStepDeg) {
     grid_deg.push_back(deg);
   }
-  std::vector<Probe> grid = FlyAll(s, grid_deg);
+  // Flights beyond the limits stop there (most of the grid's ends do, in the dense air) when
+  // the grid holds a clean insertion, which only then decides; without one, they fly on to
+  // rank by how far beyond and how far off they end, as the rest of the search needs.
+  std::vector<Probe> grid = FlyAll(s, grid_deg, stop_beyond_limits);
+  if (std::none_of(grid.begin(), grid.end(), Clean)) {
+    std::vector<double> again_deg;
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      if (grid[i].truncated) again_deg.push_back(grid_deg[i]);
+    }
+    std::vector<Probe> again = FlyAll(s, again_deg, false);
+    for (std::size_t i = 0, k = 0; i < grid.size(); ++i) {
+      if (grid[i].truncated) grid[i] = std::move(again[k++]);
+    }
+  }
   for (std::size_t i = 0; i < grid.size(); ++i) rank(grid_deg[i], std::move(grid[i]));
   double a = std::max(best_deg - kDesignGridStepDeg, kDesignKickPitchMinDeg);
   double b = std::min(best_deg + kDesignGridStepDeg, kDesignKickPitchMaxDeg);
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
   double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
   // The search's first two flights are independent too (flown together, ranked x1 first).
-  std::vector<Probe> first = FlyAll(s, {x1, x2});
-  double f1 = rank(x1, std::move(first[0]));
-  double f2 = rank(x2, std::move(first[1]));
+  // Each is compared with the other: one stopped beyond the limits stands only beside a clean
+  // insertion (two such are flown again, to the end).
+  std::vector<Probe> first = FlyAll(s, {x1, x2}, stop_beyond_limits);
+  if (first[0].truncated && first[1].truncated) first = FlyAll(s, {x1, x2}, false);
+  // The point each iteration keeps (its partner's probe) is never a truncated one: a truncated
+  // flight only ever loses to a clean one.
+  Probe p1 = first[0], p2 = first[1];
+  if (p1.truncated && !Clean(p2)) p1 = Fly(s, PitchOnly(x1));
+  if (p2.truncated && !Clean(p1)) p2 = Fly(s, PitchOnly(x2));
+  double f1 = Merit(p1), f2 = Merit(p2);
+  Probe kept = f1 >= f2 ? p1 : p2;
+  rank(x1, std::move(p1));
+  rank(x2, std::move(p2));
   while (b - a > kDesignKickPitchToleranceDeg) {
     if (f1 >= f2) {
       b = x2, x2 = x1, f2 = f1;
       x1 = b - ratio * (b - a);
-      f1 = merit_at(x1);
+      Probe p = Fly(s, PitchOnly(x1), stop_beyond_limits && Clean(kept));
+      f1 = Merit(p);
+      if (f1 >= f2) kept = p;
+      rank(x1, std::move(p));
     } else {
       a = x1, x1 = x2, f1 = f2;
       x2 = a + ratio * (b - a);
-      f2 = merit_at(x2);
+      Probe p = Fly(s, PitchOnly(x2), stop_beyond_limits && Clean(kept));
+      f2 = Merit(p);
+      if (f1 < f2) kept = p;
+      rank(x2, std::move(p));
     }
   }
   r.kick_pitch_rad = best_deg * kDegToRad;

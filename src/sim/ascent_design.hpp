@@ -80,7 +80,11 @@ AscentDesignReport OptimiseAscent(const Scenario& s, const AscentDesignReport& s
 /// control.gravity_turn.kick_pitch_deg (s: resolved but for it). Returns the report, with
 /// converged false and a note when no pitch inside the bounds inserts the nominal vehicle (the
 /// one that misses least is then flown, and the run says so before flight).
-AscentDesignReport DesignGravityTurn(const Scenario& s);
+/// A flight that can only rank below a clean insertion it is compared with stops once it is
+/// beyond the design's limits (the grid's ends, in the dense air or lofted beyond the tables);
+/// stop_beyond_limits false flies every flight to its end, which gives the same report to the
+/// last bit (test AscentDesign.StoppingFlightsBeyondTheLimitsChangesNoDesign).
+AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits = true);
 
 /// Whether a scenario flies a gravity turn (its initial mode or an event) that needs a design.
 bool NeedsGravityTurnDesign(const Scenario& s);

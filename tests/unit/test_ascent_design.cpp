@@ -122,6 +122,44 @@ TEST(AscentDesign, TheDesignedKickLeavesMoreFuelThanADegreeEitherSide) {
   EXPECT_GT(best, fuel_at(kick_deg + 1.0));
 }
 
+// The design stops a flight once it is beyond the limits where it can only rank below a clean
+// insertion it is compared with (issue 34: the grid's ends in the dense air or lofted beyond
+// the tables). Flying every flight to its end gives the same design to the last bit: on the
+// ideal ascent, where the grid holds clean insertions; at 250 kg of payload, where no flight
+// inserts; and with three times the pitching moment, where every flight goes beyond the
+// limits, the stopped flights are flown again and the design ranks them by how far beyond.
+TEST(AscentDesign, StoppingFlightsBeyondTheLimitsChangesNoDesign) {
+  if (testing_support::Sanitized()) GTEST_SKIP() << "six designs: the Release suite's";
+  for (const std::string payload : {"vehicle.payload_mass_kg=0", "vehicle.payload_mass_kg=250",
+                                    "vehicle.aero_scale.pitch_moment=3"}) {
+    std::vector<std::string> sets = kFast;
+    sets.push_back(payload);
+    const auto l = scenario::LoadScenario(kIdeal, sets);
+    ASSERT_TRUE(l.scenario.ascent_design) << payload;
+    sim::Scenario s = l.scenario;
+    s.control.gravity_turn.kick_pitch_rad.reset();  // as the loader had it before its design
+    const sim::AscentDesignReport stopped = sim::DesignGravityTurn(s, true);
+    const sim::AscentDesignReport full = sim::DesignGravityTurn(s, false);
+    for (const auto* d :
+         {&stopped, l.scenario.ascent_design ? &*l.scenario.ascent_design : nullptr}) {
+      EXPECT_EQ(d->kick_pitch_rad, full.kick_pitch_rad) << payload;
+      EXPECT_EQ(d->fuel_left_kg, full.fuel_left_kg) << payload;
+      EXPECT_EQ(d->staging_steer_angle_rad, full.staging_steer_angle_rad) << payload;
+      EXPECT_EQ(d->staging_qbar_pa, full.staging_qbar_pa) << payload;
+      EXPECT_EQ(d->stage1_qbar_alpha_max_parad, full.stage1_qbar_alpha_max_parad) << payload;
+      EXPECT_EQ(d->stage1_alpha_max_rad, full.stage1_alpha_max_rad) << payload;
+      EXPECT_EQ(d->zero_lift_time_s, full.zero_lift_time_s) << payload;
+      EXPECT_EQ(d->flights, full.flights) << payload;
+      EXPECT_EQ(d->converged, full.converged) << payload;
+      EXPECT_EQ(d->note, full.note) << payload;
+    }
+    EXPECT_EQ(full.converged, payload.ends_with("=0")) << payload << ": " << full.note;
+    if (payload.ends_with("=3")) {  // ranked by how far beyond: not the grid's first pitch
+      EXPECT_NE(full.kick_pitch_rad, sim::kDesignKickPitchMinDeg * kDegToRad);
+    }
+  }
+}
+
 // The optimised ascent (control.gravity_turn.optimise): its flight, flown as a run, is the design
 // flight it reports, it leaves more fuel than the default design (5.0 kg at 60 flights, 5.1 at
 // 181: docs/ascent.md), the effective scenario names every value it chose, and a dispersed
