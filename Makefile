@@ -6,7 +6,7 @@ SAN_BUILD ?= build/sanitize
 JOBS      ?= $(shell nproc)
 DEMO      ?= scenarios/slv_insertion_ideal.yaml
 
-.PHONY: setup build demo test test-quick build-sanitize test-sanitize fuzz-short bench bench-mpi format clean
+.PHONY: setup build demo test test-quick build-sanitize test-sanitize fuzz-short bench side-by-side bench-mpi format clean
 
 setup:
 	@scripts/setup-deps.sh
@@ -53,11 +53,21 @@ BENCH_BUILD ?= build/bench
 MC_RUNS     ?= 20
 REPEATS     ?= 7
 RSS_RUNS    ?= 20,200
+# The original ROCKET6G's executable (scripts/build-original.sh builds one) for the side-by-side
+# ratios; without it they are taken against the figure bench/side_by_side.py quotes, with its date.
+CADAC_BIN   ?=
 bench: setup
 	@cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release > /dev/null
 	@cmake --build $(BENCH_BUILD) -j$(JOBS) --target rocket6 rocket6_bench
 	/usr/bin/python3 bench/run_bench.py --build $(BENCH_BUILD) --repetitions 5 \
-	  --repeats $(REPEATS) --mc-runs $(MC_RUNS) --rss-runs $(RSS_RUNS)
+	  --repeats $(REPEATS) --mc-runs $(MC_RUNS) --rss-runs $(RSS_RUNS) --cadac-bin "$(CADAC_BIN)"
+
+# The side-by-side figures alone (about 1.5 minutes): bench/side_by_side.json.
+side-by-side: setup
+	@cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake --build $(BENCH_BUILD) -j$(JOBS) --target rocket6
+	/usr/bin/python3 bench/side_by_side.py --rocket6 $(BENCH_BUILD)/rocket6 --repeats $(REPEATS) \
+	  --cadac-bin "$(CADAC_BIN)"
 
 # Campaigns beyond one process (docs/cluster.md): throughput on 1 and 2 MPI ranks, the
 # coordinating rank's capacity, peak memory against the runs, the model for 10-1000 ranks;

@@ -2,12 +2,14 @@
 """`make bench`: the micro benchmarks and the whole-process figures, into bench/results.json.
 
 Runs rocket6_bench (Google Benchmark, repetitions with aggregates, JSON), then
-bench/whole_runs.py, and writes one record: the machine (nproc, CPU model, load average at the
+bench/whole_runs.py, then bench/side_by_side.py (beside the original ROCKET6G given by
+--cadac-bin, or against its quoted figure), and writes one record: the machine (nproc, CPU model, load average at the
 start and end, date, git revision and whether the tree was modified), every micro benchmark's
 median and spread (min, max, coefficient of variation of the repetitions), and the whole-run
 figures. Prints the record as a table.
 
-    bench/run_bench.py --build build/bench [--repetitions 5] [--mc-runs 20] [--out F]
+    bench/run_bench.py --build build/bench [--repetitions 5] [--mc-runs 20] [--cadac-bin B]
+                       [--out F]
     bench/run_bench.py --table bench/results.json    # print the table of an earlier record
 """
 
@@ -19,6 +21,9 @@ import platform
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import side_by_side  # noqa: E402  (its table)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -158,6 +163,9 @@ def table(rec):
         parts = ", ".join(f"{k[5:]} runs {mem[k]['peak_rss_kib'] / 1024:.1f} MiB" for k in sizes)
         lines.append(f"campaign peak RSS ({' '.join(mem['sets'])}, 2 threads): {parts}; "
                      f"growth {mem['rss_growth_kib']} KiB")
+    if "side_by_side" in rec:
+        lines.append("")
+        lines.append(side_by_side.table(rec["side_by_side"]))
     return "\n".join(lines)
 
 
@@ -171,6 +179,9 @@ def main():
     ap.add_argument("--benchmark-filter", default=None)
     ap.add_argument("--skip-micro", action="store_true")
     ap.add_argument("--skip-whole", action="store_true")
+    ap.add_argument("--skip-side-by-side", action="store_true")
+    ap.add_argument("--cadac-bin", default="",
+                    help="the original ROCKET6G's executable, for bench/side_by_side.py's ratios")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench/results.json"))
     ap.add_argument("--table", metavar="RESULTS", help="print the table of a record and exit")
     args = ap.parse_args()
@@ -193,6 +204,14 @@ def main():
                             "--rss-runs", args.rss_runs, "--out", tmp.name], check=True)
             with open(tmp.name) as f:
                 rec["whole_runs"] = json.load(f)
+    if not args.skip_side_by_side:
+        with tempfile.NamedTemporaryFile(suffix=".json") as tmp:
+            subprocess.run([sys.executable, os.path.join(ROOT, "bench/side_by_side.py"),
+                            "--rocket6", os.path.join(build, "rocket6"), "--repeats",
+                            str(args.repeats), "--cadac-bin", args.cadac_bin, "--out", tmp.name],
+                           check=True)
+            with open(tmp.name) as f:
+                rec["side_by_side"] = json.load(f)
     rec["machine"]["load_avg_end"] = list(os.getloadavg())
     with open(args.out, "w") as f:
         json.dump(rec, f, indent=2)

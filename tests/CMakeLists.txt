@@ -184,6 +184,17 @@ add_test(NAME cli_events
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_events PROPERTIES ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
 
+# bench/side_by_side.py, the timing beside the original ROCKET6G (issue 34), with a stand-in
+# for the original: its cases, goal checks and ratios (not the machine's figures). Its runs
+# design the ascent as the user's do: not under the sanitizers.
+if(NOT ROCKET6_SANITIZE)
+  add_test(NAME bench_side_by_side
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/side_by_side.sh $<TARGET_FILE:rocket6>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(bench_side_by_side PROPERTIES
+                       ENVIRONMENT "ROCKET6_SHARED_DIR=${ROCKET6_SHARED_DIR}")
+endif()
+
 # Every output column and field documented in docs/outputs.md, and nothing documented that is
 # not written (issue 21).
 add_test(NAME outputs_documented
@@ -263,7 +274,8 @@ set(rocket6_test_costs
   mc_campaign_end_to_end 37 cli_safety 25 mc_plane_campaign 22 mc_orbit_campaign 15 cadac_profile 18
   cli_effective_roundtrip 30 cli_end_to_end 12 outputs_documented 10 cli_reproducible 5 cli_run_failure 3 quiet_build 3
   cli_promise_campaign 60 cli_promise_sweep 35 cli_promise_outputs 15 cli_promise_keys 1
-  cli_conveniences 10 sweep_cluster 30 cli_events 8 cli_keys 3 nesc_compare_tool 5)
+  cli_conveniences 10 sweep_cluster 30 cli_events 8 cli_keys 3 nesc_compare_tool 5
+  bench_side_by_side 6)
 while(rocket6_test_costs)
   list(POP_FRONT rocket6_test_costs name cost)
   if(TEST ${name})

@@ -135,7 +135,57 @@ def save(fig, out, title, panels, extra=None):
         if os.path.lexists(tmp):
             os.remove(tmp)
     if not QUIET:
-        print(out)
+        if DRAWN is not None:
+            DRAWN.append(out)
+        else:
+            print(out)
+
+
+DRAWN = None  # in a process of in_parallel: the files drawn, listed by the parent in order
+
+
+def in_parallel(tasks):
+    """Runs the callables, the first here and each other in a forked process of its own when
+    the machine has more than one core (matplotlib draws on one: a campaign's four figures take
+    2.4 s one after the other, 1.5 s on two cores). The files are listed in the tasks' order,
+    as one after the other would list them; a task's error is its process's, raised here as a
+    PlotError once all have ended."""
+    global DRAWN
+    if len(tasks) < 2 or (os.cpu_count() or 1) < 2 or not hasattr(os, "fork"):
+        for t in tasks:
+            t()
+        return
+    children = []
+    for t in tasks[1:]:
+        r, w = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: draw, report what was drawn or the error, and leave
+            os.close(r)
+            DRAWN, code, error = [], 0, ""
+            try:
+                t()
+            except OSError as e:
+                code, error = 2, f"{e.filename or 'plot'}: {e.strerror or e}"
+            except BaseException as e:  # noqa: BLE001 - reported by the parent
+                code, error = 1, f"{type(e).__name__}: {e}"
+            with os.fdopen(w, "w") as f:
+                json.dump({"drawn": DRAWN, "error": error}, f)
+            os._exit(code)
+        os.close(w)
+        children.append((pid, r))
+    tasks[0]()
+    errors = []
+    for pid, r in children:
+        with os.fdopen(r) as f:
+            text = f.read()
+        os.waitpid(pid, 0)
+        report = json.loads(text) if text else {"drawn": [], "error": "a figure's process died"}
+        for out in report["drawn"]:
+            print(out)
+        if report["error"]:
+            errors.append(report["error"])
+    if errors:
+        raise PlotError("; ".join(errors))
 
 
 def read_csv(path, wanted=None):
@@ -649,11 +699,13 @@ def plot_campaign(run_dir):
     save(fig, out, suptitle, [ax1.get_title(), ax2.get_title()],
          {"Ellipses": " | ".join(ellipses)})
 
-    if current and stats.get("sensitivity"):
-        plot_sensitivity(run_dir, name, stats["sensitivity"])
+    def first():
+        if current and stats.get("sensitivity"):
+            plot_sensitivity(run_dir, name, stats["sensitivity"])
+        plot_histograms(run_dir, name, rows, count)
 
-    plot_histograms(run_dir, name, rows, count)
-    plot_traces(run_dir, name, len(rows), total)
+    # The traces, the slowest figure, beside the others.
+    in_parallel([first, lambda: plot_traces(run_dir, name, len(rows), total)])
     return 0
 
 

@@ -389,8 +389,8 @@ AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits)
   };
   // A coarse grid over the whole range finds the region of the best (the merit is not
   // unimodal over all of it: lofted kicks rank by how long they fly beyond the tables, which
-  // can lead a search away from the insertions), then a golden-section search narrows it:
-  // near the best the merit is unimodal (docs/ascent.md's table).
+  // can lead a search away from the insertions), then Brent's search narrows it: near the
+  // best the merit is smooth and unimodal (docs/ascent.md's table).
   // The grid's flights do not depend on each other: they are flown on up to as many threads as
   // the machine has, and ranked in the grid's order, as one after the other would be.
   std::vector<double> grid_deg;
@@ -412,40 +412,72 @@ AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits)
       if (grid[i].truncated) grid[i] = std::move(again[k++]);
     }
   }
+  std::vector<Probe> grid_probes = grid;
   for (std::size_t i = 0; i < grid.size(); ++i) rank(grid_deg[i], std::move(grid[i]));
+  // Brent's search (R. P. Brent, Algorithms for Minimization without Derivatives, 1973, ch. 5)
+  // about the grid's best, between its neighbours: a parabola through the three best points
+  // where it falls inside and moves less than half the step before last, a golden-section step
+  // otherwise. The merit is smooth about its best (docs/ascent.md), so the parabola through
+  // the grid's best and its neighbours starts it near the best. It stops when the bracket
+  // about the best is within kDesignKickPitchToleranceDeg.
+  const auto index_of = [&](double deg) {
+    return static_cast<std::size_t>(
+        std::lround((deg - kDesignKickPitchMinDeg) / kDesignGridStepDeg));
+  };
   double a = std::max(best_deg - kDesignGridStepDeg, kDesignKickPitchMinDeg);
   double b = std::min(best_deg + kDesignGridStepDeg, kDesignKickPitchMaxDeg);
-  const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
-  double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
-  // The search's first two flights are independent too (flown together, ranked x1 first).
-  // Each is compared with the other: one stopped beyond the limits stands only beside a clean
-  // insertion (two such are flown again, to the end).
-  std::vector<Probe> first = FlyAll(s, {x1, x2}, stop_beyond_limits);
-  if (first[0].truncated && first[1].truncated) first = FlyAll(s, {x1, x2}, false);
-  // The point each iteration keeps (its partner's probe) is never a truncated one: a truncated
-  // flight only ever loses to a clean one.
-  Probe p1 = first[0], p2 = first[1];
-  if (p1.truncated && !Clean(p2)) p1 = Fly(s, PitchOnly(x1));
-  if (p2.truncated && !Clean(p1)) p2 = Fly(s, PitchOnly(x2));
-  double f1 = Merit(p1), f2 = Merit(p2);
-  Probe kept = f1 >= f2 ? p1 : p2;
-  rank(x1, std::move(p1));
-  rank(x2, std::move(p2));
-  while (b - a > kDesignKickPitchToleranceDeg) {
-    if (f1 >= f2) {
-      b = x2, x2 = x1, f2 = f1;
-      x1 = b - ratio * (b - a);
-      Probe p = Fly(s, PitchOnly(x1), stop_beyond_limits && Clean(kept));
-      f1 = Merit(p);
-      if (f1 >= f2) kept = p;
-      rank(x1, std::move(p));
+  // The search minimises -merit. x: the best so far; w: the second best; v: w before.
+  double x = best_deg, fx = -best;
+  double w = x, fw = fx, v = x, fv = fx;
+  double e = 0.0, d = 0.0;  // the step before last, and the last
+  // Both neighbours inside the range: they start the parabola (flown again to the end if they
+  // were stopped beyond the limits, where their merit is only a bound).
+  if (a < x && x < b) {
+    Probe pa = std::move(grid_probes[index_of(a)]), pb = std::move(grid_probes[index_of(b)]);
+    if (pa.truncated) pa = Fly(s, PitchOnly(a));
+    if (pb.truncated) pb = Fly(s, PitchOnly(b));
+    const double fa = -Merit(pa), fb = -Merit(pb);
+    w = fa <= fb ? a : b, fw = std::min(fa, fb);
+    v = fa <= fb ? b : a, fv = std::max(fa, fb);
+    e = b - a;  // lets the first step be the parabola's
+  }
+  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
+  const double tol1 = kDesignKickPitchToleranceDeg / 4.0, tol2 = 2.0 * tol1;
+  for (int it = 0; it < kDesignSearchMaxFlights; ++it) {
+    const double xm = 0.5 * (a + b);
+    if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    bool parabolic = false;
+    if (std::abs(e) > tol1) {
+      double r1 = (x - w) * (fx - fv), q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r1;
+      q = 2.0 * (q - r1);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      const double e_before = e;
+      if (std::abs(p) < std::abs(0.5 * q * e_before) && p > q * (a - x) && p < q * (b - x)) {
+        e = d;
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = xm >= x ? tol1 : -tol1;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = x >= xm ? a - x : b - x;
+      d = kGolden * e;
+    }
+    const double u = std::abs(d) >= tol1 ? x + d : x + (d >= 0.0 ? tol1 : -tol1);
+    const double fu = -rank(u, Fly(s, PitchOnly(u)));
+    if (fu <= fx) {
+      (u >= x ? a : b) = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
     } else {
-      a = x1, x1 = x2, f1 = f2;
-      x2 = a + ratio * (b - a);
-      Probe p = Fly(s, PitchOnly(x2), stop_beyond_limits && Clean(kept));
-      f2 = Merit(p);
-      if (f1 < f2) kept = p;
-      rank(x2, std::move(p));
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
     }
   }
   r.kick_pitch_rad = best_deg * kDegToRad;

@@ -5,7 +5,7 @@
 // and the design's structural, rate and incidence limits (the steering bound holds the structural
 // limits, so a flatter ascent trades gravity loss against drag and against the turn the bound holds
 // back). Pre-flight flights of the nominal scenario (ideal navigation, no turbulence, the fast
-// setting) on a coarse grid of kick pitches, then a golden-section search about the best.
+// setting) on a coarse grid of kick pitches, then Brent's search about the best.
 // Deterministic: the same scenario gives the same design, bit for bit.
 #pragma once
 
@@ -22,11 +22,14 @@ namespace rocket6::sim {
 /// is so lofted that no insertion is near.
 inline constexpr double kDesignKickPitchMinDeg = 45.0;
 inline constexpr double kDesignKickPitchMaxDeg = 85.0;
-/// The coarse grid's spacing (deg) and the bracket at which the golden-section search about
-/// its best stops (deg): near the best the fuel left changes by about 1 kg per degree
-/// (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg; 9 + 9 pre-flight flights.
+/// The coarse grid's spacing (deg) and the bracket at which Brent's search about its best
+/// stops (deg): near the best the fuel left falls by about 1 kg 0.7 deg either side
+/// (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg; 9 + 4 to 6 pre-flight flights.
 inline constexpr double kDesignGridStepDeg = 5.0;
 inline constexpr double kDesignKickPitchToleranceDeg = 0.25;
+/// At most this many flights of the search about the grid's best (Brent's golden steps alone
+/// reach the tolerance from the grid's 10 deg in 9).
+inline constexpr int kDesignSearchMaxFlights = 30;
 
 /// The design's limits (docs/ascent.md), its own and not the envelope's (a user tightens the
 /// envelope to be told, not to fly another ascent): what a trajectory review asks of a

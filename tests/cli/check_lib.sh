@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 # "${sanitized_fast[@]}" to the runs whose checks hold at the fast setting too. The sanitizers
 # look for memory and undefined-behaviour errors, which the code paths show at any step.
 # There the gravity turn's kick is given (the ideal ascent's design, docs/ascent.md) rather than
-# designed at each load (19 pre-flight flights, tens of seconds under the sanitizers): every
+# designed at each load (13 to 15 pre-flight flights, tens of seconds under the sanitizers): every
 # run, mc and sweep of the script goes through a wrapper that adds it unless the command gives
 # one; tests/unit/test_ascent_design.cpp designs under every build.
 sanitized_fast=()
