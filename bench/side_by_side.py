@@ -52,8 +52,12 @@ GOAL = {"radius_error_m": 25.0, "speed_error_mps": 2.0, "flight_path_angle_error
 # The original ROCKET6G (SwaggyTyrion/CADAC example/ROCKET6G, g++ -O2 with the header fixes of
 # scripts/build-original.sh) on input_insertion_ideal.asc, this machine type (2 cores), quiet:
 # 7 runs alternated with rocket6's, 2026-12-25.
-REFERENCE = {"cpu_s_median": 2.27, "wall_s_median": 2.28, "date": "2026-12-25",
-             "how": "bench/side_by_side.py --cadac-bin (scripts/build-original.sh), 7 rounds"}
+REFERENCE = {"cpu_s_median": 2.325, "wall_s_median": 2.329, "date": "2026-12-25",
+             "how": "bench/side_by_side.py --cadac-bin (scripts/build-original.sh), 7 rounds, "
+                    "load average 0.2-1.3"}
+# The issue's campaign target: 100 full-error runs in at most 2 s on 2 threads (wall). A
+# campaign is not a thing the original does, so it has no ratio.
+MC_TARGET_WALL_S = 2.0
 
 
 def run(argv, cwd, ok_codes=(0,)):
@@ -188,7 +192,9 @@ def main():
             base = REFERENCE
         rec["original"] = base
         for name, c in rec["cases"].items():
-            if name == "original":
+            if name == "mc100":
+                c["target_wall_s"] = MC_TARGET_WALL_S
+            if name in ("original", "mc100"):
                 continue
             c["speedup_cpu"] = base["cpu_s_median"] / c["cpu_s"]["median"]
             c["speedup_wall"] = base["wall_s_median"] / c["wall_s"]["median"]
@@ -210,8 +216,12 @@ def table(rec):
              f"{'case':18} {'CPU med':>9} {'min':>8} {'max':>8} {'wall med':>9} {'x CPU':>7} "
              f"{'x wall':>7}"]
     for name, c in rec["cases"].items():
-        x = (f"{c['speedup_cpu']:7.1f} {c['speedup_wall']:7.1f}" if "speedup_cpu" in c
-             else f"{'':7} {'':7}")
+        if "speedup_cpu" in c:
+            x = f"{c['speedup_cpu']:7.1f} {c['speedup_wall']:7.1f}"
+        elif "target_wall_s" in c:
+            x = f"  (target: at most {c['target_wall_s']:g} s wall)"
+        else:
+            x = ""
         lines.append(f"{name:18} {c['cpu_s']['median']:9.3f} {c['cpu_s']['min']:8.3f} "
                      f"{c['cpu_s']['max']:8.3f} {c['wall_s']['median']:9.3f} {x}")
     return "\n".join(lines)
