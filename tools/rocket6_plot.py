@@ -164,6 +164,8 @@ def in_parallel(tasks):
             DRAWN, code, error = [], 0, ""
             try:
                 t()
+            except PlotError as e:
+                code, error = 2, str(e)
             except OSError as e:
                 code, error = 2, f"{e.filename or 'plot'}: {e.strerror or e}"
             except BaseException as e:  # noqa: BLE001 - reported by the parent
@@ -173,17 +175,19 @@ def in_parallel(tasks):
             os._exit(code)
         os.close(w)
         children.append((pid, r))
-    tasks[0]()
     errors = []
-    for pid, r in children:
-        with os.fdopen(r) as f:
-            text = f.read()
-        os.waitpid(pid, 0)
-        report = json.loads(text) if text else {"drawn": [], "error": "a figure's process died"}
-        for out in report["drawn"]:
-            print(out)
-        if report["error"]:
-            errors.append(report["error"])
+    try:
+        tasks[0]()
+    finally:  # the others are waited for whatever the first did
+        for pid, r in children:
+            with os.fdopen(r) as f:
+                text = f.read()
+            os.waitpid(pid, 0)
+            report = json.loads(text) if text else {"drawn": [], "error": "a figure's process died"}
+            for out in report["drawn"]:
+                print(out)
+            if report["error"]:
+                errors.append(report["error"])
     if errors:
         raise PlotError("; ".join(errors))
 
