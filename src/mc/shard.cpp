@@ -158,18 +158,45 @@ bool IsRunTrace(const fs::path& p) {
 
 }  // namespace
 
-MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
-  if (shard_dirs.empty()) Refuse(out_dir, "no shard directories to merge");
-  // The merged campaign is a campaign of its own: never inside a shard (whose --resume would
-  // then find files no shard writes), nor a shard itself.
+void RefuseOutInsideShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                           const std::string& what) {
   for (const auto& d : shard_dirs) {
     if (output::PathWithin(out_dir, d)) {
-      Refuse(out_dir,
-             fmt::format("is {} {}: the merged campaign goes into a directory of its "
-                         "own (use another --out)",
-                         output::PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
+      Refuse(
+          out_dir,
+          fmt::format("is {} {}: the merged {} goes into a directory of its own (use another "
+                      "--out)",
+                      output::PathWithin(d, out_dir) ? "the shard" : "inside the shard", d, what));
     }
   }
+}
+
+void RefuseIncompleteShardSet(const std::vector<std::pair<int64_t, std::string>>& shards,
+                              int64_t count, const std::string& out_dir, const std::string& what) {
+  std::map<int64_t, const std::string*> by_index;
+  for (const auto& [index, dir] : shards) {
+    const auto [it, fresh] = by_index.emplace(index, &dir);
+    if (!fresh) {
+      Refuse(dir, fmt::format("shard {}/{} given twice (also {})", index, count, *it->second));
+    }
+  }
+  for (int64_t i = 0; i < count; ++i) {
+    if (by_index.count(i) == 0) {
+      Refuse(out_dir, fmt::format("shard {}/{} of the {} is missing", i, count, what));
+    }
+  }
+}
+
+void SyncFile(const std::string& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw std::runtime_error(fmt::format("error syncing {}", file));
+}
+
+MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  if (shard_dirs.empty()) Refuse(out_dir, "no shard directories to merge");
+  RefuseOutInsideShards(shard_dirs, out_dir, "campaign");
   std::vector<ShardInfo> shards;
   for (const auto& d : shard_dirs) shards.push_back(ReadShard(d));
   // One campaign: the first shard's scenario, seed, runs and shard count for all.
@@ -211,17 +238,11 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
                                s.file.master_seed, s.file.runs, s.shard.count, first.dir.string(),
                                first.file.master_seed, first.file.runs, first.shard.count));
     }
-    const auto [it, fresh] = by_index.emplace(s.shard.index, &s);
-    if (!fresh) {
-      Refuse(s.dir, fmt::format("shard {}/{} given twice (also {})", s.shard.index, s.shard.count,
-                                it->second->dir.string()));
-    }
+    by_index.emplace(s.shard.index, &s);
   }
-  for (int64_t i = 0; i < first.shard.count; ++i) {
-    if (by_index.count(i) == 0) {
-      Refuse(out_dir, fmt::format("shard {}/{} of the campaign is missing", i, first.shard.count));
-    }
-  }
+  std::vector<std::pair<int64_t, std::string>> given;
+  for (const auto& s : shards) given.emplace_back(s.shard.index, s.dir.string());
+  RefuseIncompleteShardSet(given, first.shard.count, out_dir, "campaign");
 
   const fs::path out(out_dir);
   const fs::path runs_csv = out / "runs.csv";
@@ -291,13 +312,7 @@ MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::s
     csv.flush();
     if (!csv) throw std::runtime_error(fmt::format("error writing {}", partial.string()));
   }
-  {
-    const int fd = ::open(partial.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || ::fsync(fd) != 0) {
-      throw std::runtime_error(fmt::format("error syncing {}", partial.string()));
-    }
-    ::close(fd);
-  }
+  SyncFile(partial.string());
   fs::rename(partial, runs_csv);
   leftovers.Keep(partial);
   leftovers.Keep(out / output::kMarkerFile);

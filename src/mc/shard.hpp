@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mc/run_queue.hpp"
@@ -39,5 +40,22 @@ struct MergeResult {
   nlohmann::json statistics;
 };
 MergeResult MergeShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+
+// What a merge of shards checks and does whatever the shards hold (mc-merge's campaigns and
+// sweeps alike); `what` names the merged result in the messages ("campaign", "sweep").
+
+/// Refuses (core::InputError) an out_dir that is one of the shard directories or inside one:
+/// the merged result goes into a directory of its own (a shard's --resume would find files no
+/// shard writes there).
+void RefuseOutInsideShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                           const std::string& what);
+/// Refuses a set of shards that is not each of the `count` shards once: `shards` holds each
+/// given directory with its shard index. Throws core::InputError naming the shard given twice
+/// (with both directories), or out_dir for the first shard missing.
+void RefuseIncompleteShardSet(const std::vector<std::pair<int64_t, std::string>>& shards,
+                              int64_t count, const std::string& out_dir, const std::string& what);
+/// Flushes a written file to the disk (open, fsync, close) before it is renamed into place;
+/// throws std::runtime_error "error syncing FILE".
+void SyncFile(const std::string& file);
 
 }  // namespace rocket6::mc

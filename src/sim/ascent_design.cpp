@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <thread>
@@ -265,6 +266,64 @@ double Objective(unsigned /*n*/, const double* x, double* /*grad*/, void* data) 
   return m;
 }
 
+// A point of a search and its value.
+struct SearchPoint {
+  double x = 0.0;
+  double f = 0.0;
+};
+
+// Brent's search (R. P. Brent, Algorithms for Minimization without Derivatives, 1973, ch. 5)
+// for the least f on [a, b]: a parabola through the three best points where it falls inside
+// and moves less than half the step before last, a golden-section step otherwise; it stops
+// when the bracket about the best is within kDesignKickPitchToleranceDeg, or after
+// kDesignSearchMaxFlights evaluations. It starts from the best point so far, the second best
+// and the one the second was before (all three the best when nothing else is known; a
+// step_before_last of 0 then makes the first step golden).
+void BrentSearch(double a, double b, SearchPoint best, SearchPoint second, SearchPoint third,
+                 double step_before_last, const std::function<double(double)>& f) {
+  double x = best.x, fx = best.f, w = second.x, fw = second.f, v = third.x, fv = third.f;
+  double e = step_before_last, d = 0.0;           // the step before last, and the last
+  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
+  const double tol1 = kDesignKickPitchToleranceDeg / 4.0, tol2 = 2.0 * tol1;
+  for (int it = 0; it < kDesignSearchMaxFlights; ++it) {
+    const double xm = 0.5 * (a + b);
+    if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    bool parabolic = false;
+    if (std::abs(e) > tol1) {
+      double r1 = (x - w) * (fx - fv), q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r1;
+      q = 2.0 * (q - r1);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      const double e_before = e;
+      if (std::abs(p) < std::abs(0.5 * q * e_before) && p > q * (a - x) && p < q * (b - x)) {
+        e = d;
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = xm >= x ? tol1 : -tol1;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = x >= xm ? a - x : b - x;
+      d = kGolden * e;
+    }
+    const double u = std::abs(d) >= tol1 ? x + d : x + (d >= 0.0 ? tol1 : -tol1);
+    const double fu = f(u);
+    if (fu <= fx) {
+      (u >= x ? a : b) = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+    } else {
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 DesignPoint DesignPointOf(const AscentDesignReport& r) {
@@ -398,8 +457,8 @@ AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits)
        deg += kDesignGridStepDeg) {
     grid_deg.push_back(deg);
   }
-  // Flights beyond the limits stop there (most of the grid's ends do, in the dense air) when
-  // the grid holds a clean insertion, which only then decides; without one, they fly on to
+  // Flights beyond the limits stop there (six of the ideal ascent's nine do) when the grid
+  // holds a clean insertion, which only then decides; without one, they fly on to
   // rank by how far beyond and how far off they end, as the rest of the search needs.
   std::vector<Probe> grid = FlyAll(s, grid_deg, stop_beyond_limits);
   if (std::none_of(grid.begin(), grid.end(), Clean)) {
@@ -414,72 +473,32 @@ AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits)
   }
   std::vector<Probe> grid_probes = grid;
   for (std::size_t i = 0; i < grid.size(); ++i) rank(grid_deg[i], std::move(grid[i]));
-  // Brent's search (R. P. Brent, Algorithms for Minimization without Derivatives, 1973, ch. 5)
-  // about the grid's best, between its neighbours: a parabola through the three best points
-  // where it falls inside and moves less than half the step before last, a golden-section step
-  // otherwise. The merit is smooth about its best (docs/ascent.md), so the parabola through
-  // the grid's best and its neighbours starts it near the best. It stops when the bracket
-  // about the best is within kDesignKickPitchToleranceDeg.
+  // Brent's search about the grid's best, between its neighbours (BrentSearch, on -merit). The
+  // merit is smooth about its best (docs/ascent.md), so the parabola through the grid's best
+  // and its neighbours starts it near the best.
   const auto index_of = [&](double deg) {
     return static_cast<std::size_t>(
         std::lround((deg - kDesignKickPitchMinDeg) / kDesignGridStepDeg));
   };
-  double a = std::max(best_deg - kDesignGridStepDeg, kDesignKickPitchMinDeg);
-  double b = std::min(best_deg + kDesignGridStepDeg, kDesignKickPitchMaxDeg);
-  // The search minimises -merit. x: the best so far; w: the second best; v: w before.
-  double x = best_deg, fx = -best;
-  double w = x, fw = fx, v = x, fv = fx;
-  double e = 0.0, d = 0.0;  // the step before last, and the last
+  const double a = std::max(best_deg - kDesignGridStepDeg, kDesignKickPitchMinDeg);
+  const double b = std::min(best_deg + kDesignGridStepDeg, kDesignKickPitchMaxDeg);
+  // The search minimises -merit: the grid's best, and its neighbours second and third.
+  const SearchPoint top{best_deg, -best};
+  SearchPoint second = top, third = top;
+  double step_before_last = 0.0;  // none
   // Both neighbours inside the range: they start the parabola (flown again to the end if they
   // were stopped beyond the limits, where their merit is only a bound).
-  if (a < x && x < b) {
+  if (a < best_deg && best_deg < b) {
     Probe pa = std::move(grid_probes[index_of(a)]), pb = std::move(grid_probes[index_of(b)]);
     if (pa.truncated) pa = Fly(s, PitchOnly(a));
     if (pb.truncated) pb = Fly(s, PitchOnly(b));
-    const double fa = -Merit(pa), fb = -Merit(pb);
-    w = fa <= fb ? a : b, fw = std::min(fa, fb);
-    v = fa <= fb ? b : a, fv = std::max(fa, fb);
-    e = b - a;  // lets the first step be the parabola's
+    const SearchPoint at_a{a, -Merit(pa)}, at_b{b, -Merit(pb)};
+    second = at_a.f <= at_b.f ? at_a : at_b;
+    third = at_a.f <= at_b.f ? at_b : at_a;
+    step_before_last = b - a;  // lets the first step be the parabola's
   }
-  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
-  const double tol1 = kDesignKickPitchToleranceDeg / 4.0, tol2 = 2.0 * tol1;
-  for (int it = 0; it < kDesignSearchMaxFlights; ++it) {
-    const double xm = 0.5 * (a + b);
-    if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
-    bool parabolic = false;
-    if (std::abs(e) > tol1) {
-      double r1 = (x - w) * (fx - fv), q = (x - v) * (fx - fw);
-      double p = (x - v) * q - (x - w) * r1;
-      q = 2.0 * (q - r1);
-      if (q > 0.0) p = -p;
-      q = std::abs(q);
-      const double e_before = e;
-      if (std::abs(p) < std::abs(0.5 * q * e_before) && p > q * (a - x) && p < q * (b - x)) {
-        e = d;
-        d = p / q;
-        const double u = x + d;
-        if (u - a < tol2 || b - u < tol2) d = xm >= x ? tol1 : -tol1;
-        parabolic = true;
-      }
-    }
-    if (!parabolic) {
-      e = x >= xm ? a - x : b - x;
-      d = kGolden * e;
-    }
-    const double u = std::abs(d) >= tol1 ? x + d : x + (d >= 0.0 ? tol1 : -tol1);
-    const double fu = -rank(u, Fly(s, PitchOnly(u)));
-    if (fu <= fx) {
-      (u >= x ? a : b) = x;
-      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
-    } else {
-      (u < x ? a : b) = u;
-      if (fu <= fw || w == x) {
-        v = w, fv = fw, w = u, fw = fu;
-      } else if (fu <= fv || v == x || v == w) {
-        v = u, fv = fu;
-      }
-    }
-  }
+  BrentSearch(a, b, top, second, third, step_before_last,
+              [&](double u) { return -rank(u, Fly(s, PitchOnly(u))); });
   r.kick_pitch_rad = best_deg * kDegToRad;
   DescribeBest(best_probe, r);
   if (!r.converged) {

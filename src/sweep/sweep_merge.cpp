@@ -1,7 +1,6 @@
 // rocket6 mc-merge of a sweep's shards (rocket6 sweep --shard I/N): point k is row k / N of
 // shard k mod N's sweep.csv, so the merged table is the shards' rows taken in turn, checked
 // as they are copied, then renamed into place whole.
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <unistd.h>
@@ -16,6 +15,7 @@
 #include "core/error.hpp"
 #include "mc/commands.hpp"
 #include "mc/run_table.hpp"
+#include "mc/shard.hpp"
 #include "output/output_place.hpp"
 #include "output/plot.hpp"
 #include "sweep/sweep.hpp"
@@ -150,24 +150,14 @@ void WriteMergedTable(const std::map<int64_t, const ShardDir*>& by_index,
   out.flush();
   if (!out) throw std::runtime_error(fmt::format("error writing {}", partial.string()));
   out.close();
-  const int fd = ::open(partial.c_str(), O_RDONLY | O_CLOEXEC);
-  const bool synced = fd >= 0 && ::fsync(fd) == 0;
-  if (fd >= 0) ::close(fd);
-  if (!synced) throw std::runtime_error(fmt::format("error syncing {}", partial.string()));
+  mc::SyncFile(partial.string());
 }
 
 }  // namespace
 
 int64_t MergeSweepShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
   if (shard_dirs.empty()) Refuse(out_dir, "no shard directories to merge");
-  for (const auto& d : shard_dirs) {
-    if (output::PathWithin(out_dir, d)) {
-      Refuse(out_dir,
-             fmt::format("is {} {}: the merged sweep goes into a directory of its own "
-                         "(use another --out)",
-                         output::PathWithin(d, out_dir) ? "the shard" : "inside the shard", d));
-    }
-  }
+  mc::RefuseOutInsideShards(shard_dirs, out_dir, "sweep");
   std::vector<ShardDir> shards;
   for (const auto& d : shard_dirs) shards.push_back(ReadShardDir(d));
   const ShardDir& first = shards.front();
@@ -187,17 +177,11 @@ int64_t MergeSweepShards(const std::vector<std::string>& shard_dirs, const std::
       Refuse(file, fmt::format("shard {}/{}: {} is one of {} shards", s.shard.index, s.shard.count,
                                first.dir.string(), first.shard.count));
     }
-    const auto [it, fresh] = by_index.emplace(s.shard.index, &s);
-    if (!fresh) {
-      Refuse(s.dir, fmt::format("shard {}/{} given twice (also {})", s.shard.index, s.shard.count,
-                                it->second->dir.string()));
-    }
+    by_index.emplace(s.shard.index, &s);
   }
-  for (int64_t i = 0; i < first.shard.count; ++i) {
-    if (by_index.count(i) == 0) {
-      Refuse(out_dir, fmt::format("shard {}/{} of the sweep is missing", i, first.shard.count));
-    }
-  }
+  std::vector<std::pair<int64_t, std::string>> given;
+  for (const auto& s : shards) given.emplace_back(s.shard.index, s.dir.string());
+  mc::RefuseIncompleteShardSet(given, first.shard.count, out_dir, "sweep");
   std::vector<Axis> axes;
   for (const auto& a : first.json["axes"]) {
     axes.push_back(
