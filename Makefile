@@ -28,12 +28,13 @@ test: build
 test-quick: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L 'unit|lint'
 
-# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer: clang at -O1, the
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer: clang at -O2 (the
+# suite 793 s against 983 s at -O1 on 2 cores, the same 443 tests passing, 2026-12-25); the
 # same build also carries the libFuzzer targets (so that CI compiles the code twice, not
 # three times).
 build-sanitize: setup
 	@scripts/quiet-build.sh . $(SAN_BUILD) $(JOBS) -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DROCKET6_SANITIZE=ON -DROCKET6_FUZZ=ON \
+	  -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O2 -g1" -DROCKET6_SANITIZE=ON -DROCKET6_FUZZ=ON \
 	  -DROCKET6_BUILD_BENCH=OFF
 
 test-sanitize: build-sanitize
