@@ -35,11 +35,12 @@ import glob
 import json
 import os
 import shutil
-import statistics
-import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import whole_runs  # noqa: E402  (run_process, spread)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.environ.get("ROCKET6_SHARED_DIR", os.path.join(os.path.dirname(ROOT), "shared"))
@@ -61,17 +62,9 @@ MC_TARGET_WALL_S = 2.0
 
 
 def run(argv, cwd, ok_codes=(0,)):
-    """Runs argv to completion; returns its wall and CPU (user + system) seconds."""
-    t0 = time.perf_counter()
-    p = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, ru = os.wait4(p.pid, 0)
-    wall = time.perf_counter() - t0
-    code = os.waitstatus_to_exitcode(status)
-    err = p.stderr.read().decode(errors="replace")
-    p.stderr.close()
-    if code not in ok_codes:
-        sys.exit(f"side_by_side: {' '.join(argv)} exited {code}: {err.strip()[-400:]}")
-    return {"wall_s": wall, "cpu_s": ru.ru_utime + ru.ru_stime, "exit": code}
+    """Runs argv to completion (whole_runs.run_process); its wall and CPU (user + system)."""
+    r = whole_runs.run_process(argv, cwd, ok_codes)
+    return {"wall_s": r["wall_s"], "cpu_s": r["user_s"] + r["sys_s"]}
 
 
 def within_goal(out_dir):
@@ -106,10 +99,6 @@ class Case:
                 sys.exit(f"side_by_side: {self.name} gave different results between rounds")
             self.result = result
         return r
-
-
-def spread(xs):
-    return {"median": statistics.median(xs), "min": min(xs), "max": max(xs), "values": xs}
 
 
 def main():
@@ -181,8 +170,8 @@ def main():
                "rounds": args.repeats, "kick_pitch_deg": kick_deg, "cases": {}}
         for c in cases:
             rec["cases"][c.name] = {"argv": [os.path.basename(c.argv[0])] + c.argv[1:],
-                                    "cpu_s": spread([s["cpu_s"] for s in c.samples]),
-                                    "wall_s": spread([s["wall_s"] for s in c.samples]),
+                                    "cpu_s": whole_runs.spread([s["cpu_s"] for s in c.samples]),
+                                    "wall_s": whole_runs.spread([s["wall_s"] for s in c.samples]),
                                     "result": c.result}
         if args.cadac_bin:
             o = rec["cases"]["original"]

@@ -58,18 +58,19 @@ def spread(values):
     }
 
 
-def run_process(argv):
-    """Runs argv to completion; returns wall (s), user and system CPU (s), peak RSS (KiB)."""
+def run_process(argv, cwd=ROOT, ok_codes=(0,)):
+    """Runs argv in cwd to completion; returns wall (s), user and system CPU (s), peak RSS
+    (KiB). Exits naming the command when its status is not one of ok_codes."""
     t0 = time.perf_counter()
-    p = subprocess.Popen(argv, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    p = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     # wait4 gives this child's own rusage (RUSAGE_CHILDREN would mix all children's peaks).
     _, status, ru = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
     p.returncode = os.waitstatus_to_exitcode(status)
     err = p.stderr.read().decode(errors="replace")
     p.stderr.close()
-    if p.returncode != 0:
-        sys.exit(f"whole_runs: {' '.join(argv)} exited {p.returncode}: {err.strip()}")
+    if p.returncode not in ok_codes:
+        sys.exit(f"whole_runs: {' '.join(argv)} exited {p.returncode}: {err.strip()[-400:]}")
     return {"wall_s": wall, "user_s": ru.ru_utime, "sys_s": ru.ru_stime, "rss_kib": ru.ru_maxrss}
 
 

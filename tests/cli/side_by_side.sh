@@ -8,6 +8,12 @@
 # Usage: side_by_side.sh ROCKET6_BINARY SOURCE_DIR
 source "$(dirname "$0")/check_lib.sh"
 py=/usr/bin/python3
+shared="${ROCKET6_SHARED_DIR:-$src/../shared}"
+if [ ! -f "$shared/reference/rocket6g/input_insertion_ideal.asc" ]; then
+  # The tool flies the original's deck: without ../shared there is nothing to time beside.
+  echo "skip: side_by_side ($shared/reference/rocket6g/input_insertion_ideal.asc not found)"
+  exit 0
+fi
 
 fake="$work/original"
 cat >"$fake" <<'FAKE'
