@@ -53,12 +53,9 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   const Eigen::Vector3d v_BA_B = e.T_BI * (v_BE_I - e.T_DI.transpose() * e.v_WE_D) - u.v_gust_B_mps;
   std::visit(
       [&](const auto& model) {
-        e.air_data = vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
-                                             full || model.kAirDataAnglesInDerivatives);
-        if (u.airspeed_lag_mps != 0.0) {
-          vehicle::UseLaggingAirspeed(e.air_data, u.airspeed_lag_mps, e.air.density_kgpm3,
-                                      e.air.speed_of_sound_mps);
-        }
+        e.air_data =
+            vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
+                                    full || model.kAirDataAnglesInDerivatives, u.airspeed_lag_mps);
         model.Loads(s, u, e);
       },
       p.vehicle);

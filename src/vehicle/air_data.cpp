@@ -13,12 +13,11 @@ double CrossFlow(const Eigen::Vector3d& v) { return std::sqrt(v.y() * v.y() + v.
 }  // namespace
 
 AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
-                       double speed_of_sound_mps, bool with_angles) {
+                       double speed_of_sound_mps, bool with_angles, double airspeed_lag_mps) {
   AirData a;
   a.v_BA_B = v_BA_B;
   a.airspeed_mps = v_BA_B.norm();
   if (a.airspeed_mps > 0.0) {
-    a.alpha_total_rad = std::acos(std::clamp(v_BA_B.x() / a.airspeed_mps, -1.0, 1.0));
     const double cross = CrossFlow(v_BA_B);
     if (cross > 0.0) {
       a.sin_phi_aero = v_BA_B.y() / cross;
@@ -30,20 +29,20 @@ AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
       if (cross > 0.0) a.phi_aero_rad = kNaN;
     }
   }
+  // alpha, beta and phi' are those of the current airspeed, also where a lagging one follows.
   if (with_angles) AddAirDataAngles(a);
+  // The original's lagging airspeed (docs/deviations.md 36), where it is positive, normalises
+  // total alpha and gives Mach and q-bar; one acos either way.
+  const double v_old = a.airspeed_mps - airspeed_lag_mps;
+  if (airspeed_lag_mps != 0.0 && v_old > 0.0) {
+    a.airspeed_mps = v_old;
+    a.alpha_total_rad = std::acos(std::clamp(v_BA_B.x() / v_old, -1.0, 1.0));
+  } else if (a.airspeed_mps > 0.0) {
+    a.alpha_total_rad = std::acos(std::clamp(v_BA_B.x() / a.airspeed_mps, -1.0, 1.0));
+  }
   a.mach = speed_of_sound_mps > 0.0 ? a.airspeed_mps / speed_of_sound_mps : 0.0;
   a.qbar_pa = 0.5 * density_kgpm3 * a.airspeed_mps * a.airspeed_mps;
   return a;
-}
-
-void UseLaggingAirspeed(AirData& a, double lag_mps, double density_kgpm3,
-                        double speed_of_sound_mps) {
-  const double v_old = a.airspeed_mps - lag_mps;
-  if (!(v_old > 0.0)) return;
-  a.airspeed_mps = v_old;
-  a.alpha_total_rad = std::acos(std::clamp(a.v_BA_B.x() / v_old, -1.0, 1.0));
-  a.mach = speed_of_sound_mps > 0.0 ? v_old / speed_of_sound_mps : 0.0;
-  a.qbar_pa = 0.5 * density_kgpm3 * v_old * v_old;
 }
 
 void AddAirDataAngles(AirData& a) {

@@ -25,16 +25,15 @@ struct AirData {
 /// sound. At zero airspeed alpha = beta = 0 (the angles are undefined there).
 /// with_angles = false computes only what the SLV's aeroballistic tables use (total angle of
 /// attack, the load plane's sine and cosine) and leaves alpha, beta and phi' NaN.
+/// airspeed_lag_mps != 0 gives the original's air data with its airspeed one step old
+/// (docs/deviations.md 36): the airspeed lowered by the lag (the change over one step), where
+/// that is positive, normalises the total angle of attack, acos(min(u / V_old, 1)), so that it
+/// reads 0 below a threshold while the vehicle accelerates (about 0.9 deg at 11 s of the SLV's
+/// boost), and it gives airspeed_mps, Mach and dynamic pressure; v_BA_B, alpha, beta and phi'
+/// stay those of the current velocity.
 AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
-                       double speed_of_sound_mps, bool with_angles = true);
-
-/// The original's air data with its airspeed one step old (docs/deviations.md 36): the airspeed
-/// lowered by lag_mps (the change over one step) normalises the total angle of attack,
-/// acos(min(u / V_old, 1)), so that it reads 0 below a threshold while the vehicle accelerates
-/// (about 0.9 deg at 11 s of the SLV's boost), and it gives Mach and dynamic pressure.
-/// v_BA_B, alpha, beta and phi' stay those of the current velocity.
-void UseLaggingAirspeed(AirData& a, double lag_mps, double density_kgpm3,
-                        double speed_of_sound_mps);
+                       double speed_of_sound_mps, bool with_angles = true,
+                       double airspeed_lag_mps = 0.0);
 
 /// Fills in alpha, beta and phi' of air data computed without them: the same values as
 /// ComputeAirData with with_angles = true.

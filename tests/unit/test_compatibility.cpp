@@ -52,9 +52,8 @@ TEST(Compatibility, LaggingAirspeedHidesSmallTotalAlpha) {
   EXPECT_NEAR(threshold / kDegToRad, 0.78, 0.01);
   for (const double alpha_deg : {0.3, 0.7, 0.81, 2.0}) {
     const double a = alpha_deg * kDegToRad;
-    vehicle::AirData d =
-        vehicle::ComputeAirData(Eigen::Vector3d(v * std::cos(a), 0.0, v * std::sin(a)), 1.0, 300.0);
-    vehicle::UseLaggingAirspeed(d, lag, 1.0, 300.0);
+    const vehicle::AirData d = vehicle::ComputeAirData(
+        Eigen::Vector3d(v * std::cos(a), 0.0, v * std::sin(a)), 1.0, 300.0, true, lag);
     const double expected = a < threshold ? 0.0 : std::acos(std::cos(a) * v / (v - lag));
     EXPECT_NEAR(d.alpha_total_rad, expected, 1e-9) << alpha_deg;
     EXPECT_NEAR(d.alpha_rad, a, 1e-12);  // alpha itself is the current one
