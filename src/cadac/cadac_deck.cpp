@@ -731,6 +731,13 @@ class Translator {
     // simulation
     w.Line(0, "simulation:");
     w.Line(2, fmt::format("step_s: {}", Num(p_.step_s_)), p_.step_line_, "int_step");
+    // The compatibility profile: Heun's two evaluations a step, not RK4's four: at the deck's
+    // step the flight is the same to within its distance from the original's
+    // (docs/cadac_decks.md), and the original's own scheme takes one. rocket6's physics keeps
+    // the native scenarios' integrator.
+    if (!opt_.rocket6_physics) {
+      w.Line(2, "integrator: heun", 0, "the original: modified Euler, one evaluation a step");
+    }
     w.Line(2, fmt::format("record_period_s: {}", Num(p_.plot_s_ > 0 ? p_.plot_s_ : 0.1)),
            p_.plot_line_, "plot_step");
     w.Line(2, fmt::format("end_time_s: {}", Num(p_.end_time_)), p_.end_line_, "ENDTIME");
