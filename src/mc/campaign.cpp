@@ -423,6 +423,15 @@ std::string ResumeCommand(const CampaignOptions& opt) {
   return c + " --resume";
 }
 
+void RefuseCampaignWithoutResume(const fs::path& dir) {
+  const fs::path runs_csv = dir / "runs.csv";
+  if (fs::exists(runs_csv)) {
+    throw core::InputError({runs_csv.string(), 0, 0, ""},
+                           "a campaign is already here: pass --resume to continue it, or use "
+                           "another --out");
+  }
+}
+
 CampaignResult RunCampaign(const CampaignOptions& opt) {
   const CampaignSpec& spec = opt.spec;
   const auto t0 = std::chrono::steady_clock::now();
@@ -468,11 +477,7 @@ CampaignResult RunCampaign(const CampaignOptions& opt) {
     if (!reader.Next(row)) fs::remove(runs_csv);
   }
   if (fs::exists(runs_csv)) {
-    if (!opt.resume) {
-      throw core::InputError({runs_csv.string(), 0, 0, ""},
-                             "a campaign is already here: pass --resume to continue it, or use "
-                             "another --out");
-    }
+    if (!opt.resume) RefuseCampaignWithoutResume(dir);
     CheckCampaignJson(dir / "campaign.json", spec, fingerprint, digests);
     std::tie(done, failed) = AdoptExistingRows(runs_csv, header, spec, range);
   }

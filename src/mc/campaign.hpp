@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -138,6 +139,11 @@ struct CampaignResult {
 /// whose trace could not be written ends the campaign with core::OutputError after the rows
 /// before it; it is not recorded, and --resume flies it again.
 CampaignResult RunCampaign(const CampaignOptions& options);
+
+/// Throws core::InputError when dir holds a campaign's runs.csv: a campaign started there
+/// without --resume (RunCampaign's refusal, which mc's request makes before it loads the
+/// scenario and designs its ascent).
+void RefuseCampaignWithoutResume(const std::filesystem::path& dir);
 
 /// The campaign's counts and the mean and sigma of its insertion errors, for the console.
 void PrintCampaignSummary(std::FILE* out, const CampaignSpec& spec, const CampaignResult& result,

@@ -99,6 +99,11 @@ CampaignRequest CompleteRequest(CampaignRequest request, bool traces_given, bool
                            "a scenario is required (or --resume DIR, a campaign's directory)");
   }
   if (request.runs == 0) throw core::InputError({"mc", 0, 0, ""}, "--runs is required");
+  // Before the scenario is loaded and its ascent designed (half a second): a campaign in the
+  // way is refused at once.
+  if (!request.resume) {
+    RefuseCampaignWithoutResume(runner::DefaultOutDir(request.out_dir, request.scenario, "_mc"));
+  }
   return request;
 }
 

@@ -23,6 +23,11 @@ check "straight campaign: exit 0" test $? -eq 0
 "${mc[@]}" --runs 6 --traces 4 --shard 0/2 --out "$user/s0" 2>/dev/null
 "${mc[@]}" --runs 6 --traces 4 --shard 1/2 --out "$user/s1" 2>/dev/null
 check "shards flown" test -s "$user/s0/runs.csv" -a -s "$user/s1/runs.csv"
+# A campaign in the way is refused before the scenario is loaded (and its ascent designed):
+# the refusal, not the load's error of the unknown key.
+refused "mc into a campaign without --resume, before loading" \
+  "$user/s0/runs.csv: a campaign is already here: pass --resume" \
+  "${mc[@]}" --runs 6 --shard 0/2 --set no_such.key=1 --out "$user/s0"
 
 # --- mc-merge -------------------------------------------------------------------------------
 refused "mc-merge --out inside a shard" "$user/s0/merged: is inside the shard $user/s0: " \
