@@ -17,9 +17,10 @@ struct Geodetic {
 /// (e.g. Zipfel, Modeling and Simulation of Aerospace Vehicle Dynamics, 3rd ed., sec. 3.2.2).
 Eigen::Vector3d GeodeticToEcef(const Geodetic& g, const EarthParams& earth);
 
-/// Geodetic coordinates of an Earth-fixed position: Vermeille's exact closed form (one cube
-/// root, no iteration); deep inside the Earth, where it does not apply, a fixed-point iteration
-/// on latitude, lat = atan2(z + e^2 N(lat) sin(lat), p), to 1e-14 rad.
+/// Geodetic coordinates of an Earth-fixed position, to rounding: from half the Earth's radius
+/// outward two passes of Bowring's iteration, trigonometry-free; deeper, Vermeille's closed
+/// form (one cube root), and about the centre, where that does not apply, a fixed-point
+/// iteration on latitude, lat = atan2(z + e^2 N(lat) sin(lat), p), to 1e-14 rad.
 Geodetic EcefToGeodetic(const Eigen::Vector3d& r_E, const EarthParams& earth);
 
 /// Geodetic coordinates and the local-level frame of an Earth-fixed position together: the

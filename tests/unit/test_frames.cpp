@@ -64,6 +64,23 @@ TEST(Geodetic, RoundTripEverywhere) {
   EXPECT_NEAR(pole.alt_m, 50.0, 1e-6);
 }
 
+// Above half the Earth's radius (Bowring's two passes) the local level frame and the height
+// are those of the geodetic point to rounding: sin and cos of latitude to a few 1e-16, the
+// height to nanometres (GeodeticToEcef's own rounding of a 6e6 m position is 1e-9 m).
+TEST(Geodetic, LocalLevelToRoundingAboveHalfTheRadius) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), alt(-3e6, 3e7);
+  for (int i = 0; i < 20000; ++i) {
+    const Geodetic g{lat(rng) * kDegToRad, lon(rng) * kDegToRad, alt(rng)};
+    const Eigen::Vector3d r = GeodeticToEcef(g, kWgs84);
+    const LocalLevel ll = EcefToLocalLevel(r, kWgs84);
+    ASSERT_NEAR(-ll.T_DE(2, 2), std::sin(g.lat_rad), 2e-15) << i;
+    ASSERT_NEAR(ll.T_DE(0, 2), std::cos(g.lat_rad), 2e-15) << i;
+    ASSERT_NEAR(ll.geodetic.lat_rad, g.lat_rad, 2e-15) << i;
+    ASSERT_NEAR(ll.geodetic.alt_m, g.alt_m, 1e-8 * std::max(1.0, r.norm() / 6.4e6)) << i;
+  }
+}
+
 TEST(Geodetic, SphereReducesToSphericalCoordinates) {
   EarthParams sphere;
   sphere.shape = EarthShape::kSphere;
