@@ -33,7 +33,8 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   // position itself, and the local level frame built on the inertial longitude is T_DI
   // (= T_DE T_EI) without the Earth-fixed position or a matrix product. Only the Earth-fixed
   // longitude needs the rotation.
-  const frames::LocalLevel ll = frames::EcefToLocalLevel(r_BI_I, p.earth, full);
+  const frames::LocalLevel ll = frames::EcefToLocalLevel(
+      r_BI_I, p.earth, full ? frames::GeodeticAngles::kLatitude : frames::GeodeticAngles::kNone);
   e.geodetic = ll.geodetic;
   e.T_DI = ll.T_DE;
   if (full) {

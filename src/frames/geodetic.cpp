@@ -61,14 +61,17 @@ Eigen::Matrix3d LocalLevelDcm(double sl, double cl, double so, double co) {
 }  // namespace
 
 LocalLevel EcefToLocalLevel(const Eigen::Vector3d& r_E, const EarthParams& earth,
-                            bool with_angles) {
+                            GeodeticAngles angles) {
+  const bool with_angles = angles != GeodeticAngles::kNone;
   const double a = earth.semi_major_axis_m;
   const double e2 = earth.EccentricitySquared();
   const double x = r_E.x(), y = r_E.y(), z = r_E.z();
   const double xy = std::sqrt(x * x + y * y);  // hypot's overflow care is not needed here
   LocalLevel out;
   Geodetic& g = out.geodetic;
-  g.lon_rad = with_angles ? std::atan2(y, x) : std::numeric_limits<double>::quiet_NaN();
+  g.lon_rad = angles == GeodeticAngles::kLatitudeAndLongitude
+                  ? std::atan2(y, x)
+                  : std::numeric_limits<double>::quiet_NaN();
   const double co = xy > 0.0 ? x / xy : 1.0, so = xy > 0.0 ? y / xy : 0.0;
   double sl, cl;
   if (e2 == 0.0) {  // a sphere

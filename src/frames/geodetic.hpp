@@ -29,10 +29,11 @@ struct LocalLevel {
   Geodetic geodetic;
   Eigen::Matrix3d T_DE;
 };
-/// with_angles = false leaves lat_rad and lon_rad NaN (two atan2 calls saved where only the
-/// altitude and the frame are needed).
+/// Which angles EcefToLocalLevel computes: the others are left NaN (an atan2 call saved for
+/// each where only the altitude and the frame, or the latitude too, are needed).
+enum class GeodeticAngles { kNone, kLatitude, kLatitudeAndLongitude };
 LocalLevel EcefToLocalLevel(const Eigen::Vector3d& r_E, const EarthParams& earth,
-                            bool with_angles = true);
+                            GeodeticAngles angles = GeodeticAngles::kLatitudeAndLongitude);
 
 /// Direction cosine matrix of the geodetic local-level frame D (north, east, down) wrt the
 /// Earth-fixed frame E: v_D = T_DE * v_E.

@@ -51,21 +51,17 @@ Ins::Ins(const InsParams& params, const frames::EarthParams& earth, uint64_t run
   dr_ = Draw(initial, params_.initial_position_sigma_m);
   dv_ = Draw(initial, params_.initial_velocity_sigma_mps);
   psi_ = Draw(initial, params_.initial_tilt_sigma_rad);
+  gyro_matrix_ = inst_.gyro_scale.asDiagonal().toDenseMatrix() + Skew(inst_.gyro_misalignment_rad);
+  accel_matrix_ =
+      inst_.accel_scale.asDiagonal().toDenseMatrix() + Skew(inst_.accel_misalignment_rad);
 }
 
 Eigen::Vector3d Ins::GyroError(const InsTruth& t) const {
-  return inst_.gyro_bias_radps +
-         (inst_.gyro_scale.asDiagonal().toDenseMatrix() + Skew(inst_.gyro_misalignment_rad)) *
-             t.w_BI_B +
-         gyro_walk_;
+  return inst_.gyro_bias_radps + gyro_matrix_ * t.w_BI_B + gyro_walk_;
 }
 
 Eigen::Vector3d Ins::AccelError(const InsTruth& t) const {
-  Eigen::Vector3d e =
-      inst_.accel_bias_mps2 +
-      (inst_.accel_scale.asDiagonal().toDenseMatrix() + Skew(inst_.accel_misalignment_rad)) *
-          t.f_sp_B +
-      accel_walk_;
+  Eigen::Vector3d e = inst_.accel_bias_mps2 + accel_matrix_ * t.f_sp_B + accel_walk_;
   // The calibrated part of the x scale factor (zero unless the GPS filter estimates it).
   if (accel_scale_correction_x_ != 0.0) e.x() -= accel_scale_correction_x_ * t.f_sp_B.x();
   return e;

@@ -116,6 +116,10 @@ class Ins {
   InsParams params_;
   frames::EarthParams earth_;
   InsInstrumentErrors inst_;
+  /// diag(scale) + [misalignment x] of the gyros and the accelerometers, formed once from the
+  /// drawn errors (GyroError and AccelError apply them at every step).
+  Eigen::Matrix3d gyro_matrix_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d accel_matrix_ = Eigen::Matrix3d::Zero();
   core::RandomStream walk_stream_;
   Eigen::Vector3d gyro_walk_ = Eigen::Vector3d::Zero();  ///< held white noise, rad/s
   Eigen::Vector3d accel_walk_ = Eigen::Vector3d::Zero();
