@@ -32,12 +32,10 @@ AirData ComputeAirData(const Eigen::Vector3d& v_BA_B, double density_kgpm3,
   // alpha, beta and phi' are those of the current airspeed, also where a lagging one follows.
   if (with_angles) AddAirDataAngles(a);
   // The original's lagging airspeed (docs/deviations.md 36), where it is positive, normalises
-  // total alpha and gives Mach and q-bar; one acos either way.
+  // total alpha and gives Mach and q-bar.
   const double v_old = a.airspeed_mps - airspeed_lag_mps;
-  if (airspeed_lag_mps != 0.0 && v_old > 0.0) {
-    a.airspeed_mps = v_old;
-    a.alpha_total_rad = std::acos(std::clamp(v_BA_B.x() / v_old, -1.0, 1.0));
-  } else if (a.airspeed_mps > 0.0) {
+  if (airspeed_lag_mps != 0.0 && v_old > 0.0) a.airspeed_mps = v_old;
+  if (a.airspeed_mps > 0.0) {
     a.alpha_total_rad = std::acos(std::clamp(v_BA_B.x() / a.airspeed_mps, -1.0, 1.0));
   }
   a.mach = speed_of_sound_mps > 0.0 ? a.airspeed_mps / speed_of_sound_mps : 0.0;
