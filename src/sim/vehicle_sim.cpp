@@ -230,7 +230,12 @@ Observation VehicleSim::ObserveAt(double t_s) const {
     }
   }
   if (star_) o.star_fixes = star_->fixes();
-  o.steer_angle_deg = steer_angle_rad_ * core::kRadToDeg;
+  const Eigen::Vector3d& u = steer_u_B_;
+  const Eigen::Vector3d& v = steer_v_BA_B_;
+  const double steer_angle_rad = v.squaredNorm() > 0.0 && u.squaredNorm() > 0.0
+                                     ? std::atan2(u.cross(v).norm(), u.dot(v))
+                                     : 0.0;
+  o.steer_angle_deg = steer_angle_rad * core::kRadToDeg;
   return o;
 }
 
@@ -893,10 +898,8 @@ void VehicleSim::RunRcs(const dynamics::PlantEval& e) {
     if (law == gnc::RcsErrorLaw::kThrustDirection || law == gnc::RcsErrorLaw::kAttitudeHold) {
       if (u_B.squaredNorm() > 0.0) pointing_u_B_ = u_B.normalized();
     }
-    const Eigen::Vector3d& v = e.air_data.v_BA_B;
-    steer_angle_rad_ = v.squaredNorm() > 0.0 && u_B.squaredNorm() > 0.0
-                           ? std::atan2(u_B.cross(v).norm(), u_B.dot(v))
-                           : 0.0;
+    steer_u_B_ = u_B;
+    steer_v_BA_B_ = e.air_data.v_BA_B;
   }
   // Guidance's law forms its attitude error once, for the RCS here and the nozzle's steering.
   thrust_direction_error_B_rad_.reset();

@@ -352,7 +352,11 @@ class VehicleSim {
   std::optional<Eigen::Vector3d> u_flown_I_;
   /// RunRcs's thrust-direction attitude error without the lead (rad, body), under guidance's law.
   std::optional<Eigen::Vector3d> thrust_direction_error_B_rad_;
-  double steer_angle_rad_ = 0.0;  ///< of the last control tick (Observation::steer_angle_deg)
+  /// The thrust direction commanded and the air-relative velocity (body axes) of the last
+  /// control tick: Observation::steer_angle_deg is the angle between them, formed only when a
+  /// row is recorded (an atan2 a step otherwise).
+  Eigen::Vector3d steer_u_B_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d steer_v_BA_B_ = Eigen::Vector3d::Zero();
   // The gravity turn: the pitch the kick starts from, the launch plane's normal (Earth-fixed)
   // and when it switched to zero lift.
   double kick_theta0_rad_ = 0.0;
