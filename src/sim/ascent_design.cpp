@@ -279,8 +279,14 @@ struct SearchPoint {
 // kDesignSearchMaxFlights evaluations. It starts from the best point so far, the second best
 // and the one the second was before (all three the best when nothing else is known; a
 // step_before_last of 0 then makes the first step golden).
+// It also stops where Brent's would only confirm the bracket: when the parabola through the
+// three best, all of them values where f is smooth (`smooth`) and two of them the search's own
+// (not the grid's, 5 deg apart), puts its vertex within tol1 of the best. Brent's would fly
+// x -+ tol1 next; near the best the merit is that parabola (docs/ascent.md), whose value tol1
+// away is 0.01 kg below the best's.
 void BrentSearch(double a, double b, SearchPoint best, SearchPoint second, SearchPoint third,
-                 double step_before_last, const std::function<double(double)>& f) {
+                 double step_before_last, const std::function<double(double)>& f,
+                 const std::function<bool(double)>& smooth) {
   double x = best.x, fx = best.f, w = second.x, fw = second.f, v = third.x, fv = third.f;
   double e = step_before_last, d = 0.0;           // the step before last, and the last
   constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
@@ -297,6 +303,7 @@ void BrentSearch(double a, double b, SearchPoint best, SearchPoint second, Searc
       q = std::abs(q);
       const double e_before = e;
       if (std::abs(p) < std::abs(0.5 * q * e_before) && p > q * (a - x) && p < q * (b - x)) {
+        if (it >= 2 && std::abs(p) < tol1 * q && smooth(fx) && smooth(fw) && smooth(fv)) break;
         e = d;
         d = p / q;
         const double u = x + d;
@@ -435,7 +442,8 @@ bool NeedsGravityTurnDesign(const Scenario& s) {
   });
 }
 
-AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits) {
+AscentDesignReport DesignGravityTurn(const Scenario& s, DesignShortcuts shortcuts) {
+  const bool stop_beyond_limits = shortcuts.stop_beyond_limits;
   AscentDesignReport r;
   // The best flight so far, and its pitch.
   double best_deg = 0.0, best = -std::numeric_limits<double>::infinity();
@@ -497,8 +505,12 @@ AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits)
     third = at_a.f <= at_b.f ? at_b : at_a;
     step_before_last = b - a;  // lets the first step be the parabola's
   }
-  BrentSearch(a, b, top, second, third, step_before_last,
-              [&](double u) { return -rank(u, Fly(s, PitchOnly(u))); });
+  // -merit is smooth among clean insertions (their fuel, >= 0); the classes below are apart by
+  // 1e5 and more, where no parabola fits.
+  BrentSearch(
+      a, b, top, second, third, step_before_last,
+      [&](double u) { return -rank(u, Fly(s, PitchOnly(u))); },
+      [&](double f) { return shortcuts.stop_at_vertex && f <= 0.0; });
   r.kick_pitch_rad = best_deg * kDegToRad;
   DescribeBest(best_probe, r);
   if (!r.converged) {

@@ -24,7 +24,9 @@ inline constexpr double kDesignKickPitchMinDeg = 45.0;
 inline constexpr double kDesignKickPitchMaxDeg = 85.0;
 /// The coarse grid's spacing (deg) and the bracket at which Brent's search about its best
 /// stops (deg): near the best the fuel left falls by about 1 kg 0.7 deg either side
-/// (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg; 9 + 4 to 6 pre-flight flights.
+/// (measured, docs/ascent.md), so 0.25 deg costs under 0.1 kg. The search also stops once the
+/// parabola through its three best points (clean insertions, two of them its own) puts the
+/// vertex within a quarter of that of the best: 9 + 3 to 6 pre-flight flights.
 inline constexpr double kDesignGridStepDeg = 5.0;
 inline constexpr double kDesignKickPitchToleranceDeg = 0.25;
 /// At most this many flights of the search about the grid's best (Brent's golden steps alone
@@ -83,11 +85,19 @@ AscentDesignReport OptimiseAscent(const Scenario& s, const AscentDesignReport& s
 /// control.gravity_turn.kick_pitch_deg (s: resolved but for it). Returns the report, with
 /// converged false and a note when no pitch inside the bounds inserts the nominal vehicle (the
 /// one that misses least is then flown, and the run says so before flight).
-/// A flight that can only rank below a clean insertion it is compared with stops once it is
-/// beyond the design's limits (the grid's ends, in the dense air or lofted beyond the tables);
-/// stop_beyond_limits false flies every flight to its end, which gives the same report to the
-/// last bit (test AscentDesign.StoppingFlightsBeyondTheLimitsChangesNoDesign).
-AscentDesignReport DesignGravityTurn(const Scenario& s, bool stop_beyond_limits = true);
+/// The design's two shortcuts, both on by default (tests turn them off to compare).
+struct DesignShortcuts {
+  /// A flight that can only rank below a clean insertion it is compared with stops once it is
+  /// beyond the design's limits (the grid's ends, in the dense air or lofted beyond the
+  /// tables); off, every flight flies to its end, which gives the same report to the last bit
+  /// (test AscentDesign.StoppingFlightsBeyondTheLimitsChangesNoDesign).
+  bool stop_beyond_limits = true;
+  /// Brent's search stops at its parabola's vertex (kDesignKickPitchToleranceDeg's comment);
+  /// off, it flies on until its bracket is within the tolerance (test
+  /// AscentDesign.StoppingAtTheParabolasVertexSavesFlights).
+  bool stop_at_vertex = true;
+};
+AscentDesignReport DesignGravityTurn(const Scenario& s, DesignShortcuts shortcuts = {});
 
 /// Whether a scenario flies a gravity turn (its initial mode or an event) that needs a design.
 bool NeedsGravityTurnDesign(const Scenario& s);

@@ -138,8 +138,8 @@ TEST(AscentDesign, StoppingFlightsBeyondTheLimitsChangesNoDesign) {
     ASSERT_TRUE(l.scenario.ascent_design) << payload;
     sim::Scenario s = l.scenario;
     s.control.gravity_turn.kick_pitch_rad.reset();  // as the loader had it before its design
-    const sim::AscentDesignReport stopped = sim::DesignGravityTurn(s, true);
-    const sim::AscentDesignReport full = sim::DesignGravityTurn(s, false);
+    const sim::AscentDesignReport stopped = sim::DesignGravityTurn(s);
+    const sim::AscentDesignReport full = sim::DesignGravityTurn(s, {.stop_beyond_limits = false});
     for (const auto* d :
          {&stopped, l.scenario.ascent_design ? &*l.scenario.ascent_design : nullptr}) {
       EXPECT_EQ(d->kick_pitch_rad, full.kick_pitch_rad) << payload;
@@ -157,6 +157,29 @@ TEST(AscentDesign, StoppingFlightsBeyondTheLimitsChangesNoDesign) {
     if (payload.ends_with("=3")) {  // ranked by how far beyond: not the grid's first pitch
       EXPECT_NE(full.kick_pitch_rad, sim::kDesignKickPitchMinDeg * kDegToRad);
     }
+  }
+}
+
+// Brent's search stops where its parabola through three clean insertions puts the vertex within
+// a quarter of the tolerance of the best (issue 34): on the ideal ascent and at 100 kg of
+// payload it finds the same kick to the last bit in two flights fewer than Brent's bracket
+// rule; with a turn-rate limit the solution saturates on, where a miss lies between the
+// insertions near the best and no parabola fits, the search is Brent's, flight for flight.
+TEST(AscentDesign, StoppingAtTheParabolasVertexSavesFlights) {
+  if (testing_support::Sanitized()) GTEST_SKIP() << "six designs: the Release suite's";
+  for (const std::string set : {"vehicle.payload_mass_kg=0", "vehicle.payload_mass_kg=100",
+                                "guidance.turn_rate_limit_radps=0.002"}) {
+    std::vector<std::string> sets = kFast;
+    sets.push_back(set);
+    sets.push_back("control.gravity_turn.kick_pitch_deg=60");  // loaded without a design
+    sim::Scenario s = scenario::LoadScenario(kIdeal, sets).scenario;
+    s.control.gravity_turn.kick_pitch_rad.reset();
+    const sim::AscentDesignReport vertex = sim::DesignGravityTurn(s);
+    const sim::AscentDesignReport bracket = sim::DesignGravityTurn(s, {.stop_at_vertex = false});
+    EXPECT_TRUE(vertex.converged) << set << ": " << vertex.note;
+    EXPECT_EQ(vertex.kick_pitch_rad, bracket.kick_pitch_rad) << set;
+    EXPECT_EQ(vertex.fuel_left_kg, bracket.fuel_left_kg) << set;
+    EXPECT_EQ(vertex.flights, bracket.flights - (set.starts_with("guidance") ? 0 : 2)) << set;
   }
 }
 
