@@ -506,7 +506,8 @@ AscentDesignReport DesignGravityTurn(const Scenario& s, DesignShortcuts shortcut
     step_before_last = b - a;  // lets the first step be the parabola's
   }
   // -merit is smooth among clean insertions (their fuel, >= 0); the classes below are apart by
-  // 1e5 and more, where no parabola fits.
+  // 1e5 and more, where no parabola fits. With the vertex stop off no value counts as smooth,
+  // and the search is Brent's.
   BrentSearch(
       a, b, top, second, third, step_before_last,
       [&](double u) { return -rank(u, Fly(s, PitchOnly(u))); },
