@@ -20,6 +20,27 @@ env::AirState Atmosphere(const PlantParams& p, double alt_m) {
   return env::AirState{0.0, 0.0, 0.0, 0.0};
 }
 
+namespace {
+
+// The part of an evaluation the gust reaches: the air data of the velocity wrt the air, the
+// vehicle's loads on them, the RCS moment and the specific force.
+void VehicleLoads(const ContinuousState& s, const PlantParams& p, const PlantInputs& u, bool full,
+                  PlantEval& e) {
+  const Eigen::Vector3d v_BA_B = e.v_BA_B_mean - u.v_gust_B_mps;
+  std::visit(
+      [&](const auto& model) {
+        e.air_data =
+            vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
+                                    full || model.kAirDataAnglesInDerivatives, u.airspeed_lag_mps);
+        model.Loads(s, u, e);
+      },
+      p.vehicle);
+  SetRcsMoment(e, u.m_rcs_B_Nm);
+  e.f_sp_B = e.loads.f_B_N / e.mass.mass_kg;
+}
+
+}  // namespace
+
 PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, const PlantInputs& u,
                    EvalPurpose purpose) {
   const bool full = purpose == EvalPurpose::kFull;
@@ -51,20 +72,16 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
   e.air = Atmosphere(p, e.geodetic.alt_m);
   e.v_WE_D_raw = env::WindNed(p.wind, e.geodetic.alt_m);
   e.v_WE_D = p.wind.smoothing_time_s > 0.0 ? Eigen::Vector3d(s.v_WE_D()) : e.v_WE_D_raw;
-  const Eigen::Vector3d v_BA_B = e.T_BI * (v_BE_I - e.T_DI.transpose() * e.v_WE_D) - u.v_gust_B_mps;
-  std::visit(
-      [&](const auto& model) {
-        e.air_data =
-            vehicle::ComputeAirData(v_BA_B, e.air.density_kgpm3, e.air.speed_of_sound_mps,
-                                    full || model.kAirDataAnglesInDerivatives, u.airspeed_lag_mps);
-        model.Loads(s, u, e);
-      },
-      p.vehicle);
-  SetRcsMoment(e, u.m_rcs_B_Nm);
-  e.f_sp_B = e.loads.f_B_N / e.mass.mass_kg;
+  e.v_BA_B_mean = e.T_BI * (v_BE_I - e.T_DI.transpose() * e.v_WE_D);
   e.g_I = p.gravity_j2_north_reversed ? env::GravitationOriginalNorthSign(r_BI_I, p.earth)
                                       : env::Gravitation(r_BI_I, p.earth);
+  VehicleLoads(s, p, u, full, e);
   return e;
+}
+
+void EvaluateUnderNewGust(PlantEval& e, const ContinuousState& s, const PlantParams& p,
+                          const PlantInputs& u, EvalPurpose purpose) {
+  VehicleLoads(s, p, u, purpose == EvalPurpose::kFull, e);
 }
 
 void SetRcsMoment(PlantEval& e, const Eigen::Vector3d& m_rcs_B_Nm) {

@@ -59,6 +59,9 @@ struct PlantEval {
   Eigen::Vector3d w_BE_B;      ///< body rate wrt Earth, rad/s
   Eigen::Vector3d v_WE_D;      ///< mean wind the vehicle sees (smoothed if so chosen), NED, m/s
   Eigen::Vector3d v_WE_D_raw;  ///< wind at the vehicle's altitude before smoothing
+  /// Velocity wrt the mean air (the wind, without the gust), body axes, m/s: what
+  /// EvaluateUnderNewGust starts from.
+  Eigen::Vector3d v_BA_B_mean;
   env::AirState air;
   vehicle::AirData air_data;
   vehicle::MassProperties mass;        ///< current mass properties
@@ -84,6 +87,13 @@ PlantEval Evaluate(double t_s, const ContinuousState& s, const PlantParams& p, c
 /// Makes e what Evaluate gives under inputs with this RCS moment (the only input that
 /// changes between the discrete tasks' evaluation and the integration step's first stage).
 void SetRcsMoment(PlantEval& e, const Eigen::Vector3d& m_rcs_B_Nm);
+
+/// Makes e, which Evaluate made at state s for `purpose` under inputs that differ from u in
+/// the gust and the RCS moment alone, what Evaluate gives under u: the air data and the loads
+/// again; the geodetic frame, the air, the wind and gravity, which the gust does not touch, as
+/// they are (the gust task draws a new gust after the tasks' evaluation: docs/performance.md).
+void EvaluateUnderNewGust(PlantEval& e, const ContinuousState& s, const PlantParams& p,
+                          const PlantInputs& u, EvalPurpose purpose);
 
 /// Time derivative of the continuous state: Newton's law in the inertial frame, Euler's
 /// equations in body axes (the vehicle model's inertia; no dI/dt or jet-damping term, as the

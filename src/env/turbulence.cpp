@@ -29,12 +29,24 @@ ExpMoments ExpMomentIntegrals(double a) {
     // Power series of e^{-2x}: I_n = sum_k (-2)^k a^{n+k+1} / (k! (n+k+1)). For 2a < 1 the terms
     // fall monotonically; 25 terms leave a remainder below (2a)^25/25! < 1e-25 relative. The
     // closed forms below cancel catastrophically here (I2 ~ a^3/3).
+    // The sum stops where the terms can no longer change it: once each of the three is below a
+    // quarter of its sum's unit in the last place (|sum| 2^-54), every later one, smaller still,
+    // rounds back to the same sum (even across a power of two, where the spacing below halves),
+    // so the sums are those of all 25 terms to the last bit. The gust steps, a = V h / L of
+    // about 0.02, stop after about ten terms: their divisions were 3 % of a campaign's time.
     ExpMoments m{0.0, 0.0, 0.0};
     double c = a;  // (-2)^k a^{k+1} / k!
     for (int k = 0; k < 25; ++k) {
-      m.i0 += c / (k + 1);
-      m.i1 += c * a / (k + 2);
-      m.i2 += c * a * a / (k + 3);
+      const double t0 = c / (k + 1);
+      const double t1 = c * a / (k + 2);
+      const double t2 = c * a * a / (k + 3);
+      if (k > 0 && std::abs(t0) <= std::abs(m.i0) * 0x1p-54 &&
+          std::abs(t1) <= std::abs(m.i1) * 0x1p-54 && std::abs(t2) <= std::abs(m.i2) * 0x1p-54) {
+        break;
+      }
+      m.i0 += t0;
+      m.i1 += t1;
+      m.i2 += t2;
       c *= -2.0 * a / (k + 1);
     }
     return m;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 
 #include "env/gravity.hpp"
 
@@ -67,20 +68,32 @@ Eigen::Vector3d Ins::AccelError(const InsTruth& t) const {
   return e;
 }
 
-Ins::Rates Ins::ErrorRates(const InsTruth& t, const Eigen::Vector3d& psi, const Eigen::Vector3d& dv,
+const Eigen::Matrix3d& Ins::TiltRotation(const Eigen::Vector3d& psi) const {
+  // Bitwise, so that a -0 and a +0 are not taken for each other.
+  if (std::memcmp(psi.data(), tilt_memo_psi_.data(), sizeof(double) * 3) != 0) {
+    tilt_memo_psi_ = psi;
+    tilt_memo_ = RotationFromVector(-psi);
+  }
+  return tilt_memo_;
+}
+
+Ins::Rates Ins::ErrorRates(const InsTruth& t, const Eigen::Vector3d& g_t_I,
+                           const Eigen::Vector3d& psi, const Eigen::Vector3d& dv,
                            const Eigen::Vector3d& dr) const {
   Rates r;
   r.psi_dot = t.T_BI.transpose() * GyroError(t);
-  const Eigen::Matrix3d T_BIC = t.T_BI * RotationFromVector(-psi);
+  const Eigen::Matrix3d T_BIC = t.T_BI * TiltRotation(psi);
   r.df_I = T_BIC.transpose() * (t.f_sp_B + AccelError(t)) - t.T_BI.transpose() * t.f_sp_B;
-  const Eigen::Vector3d dg =
-      env::Gravitation(t.r_BI_I + dr, earth_) - env::Gravitation(t.r_BI_I, earth_);
+  const Eigen::Vector3d dg = env::Gravitation(t.r_BI_I + dr, earth_) - g_t_I;
   r.dv_dot = r.df_I + dg;
   r.dr_dot = dv;
   return r;
 }
 
-void Ins::Initialize(const InsTruth& truth) { last_ = truth; }
+void Ins::Initialize(const InsTruth& truth) {
+  last_ = truth;
+  if (!params_.ideal) g_last_I_ = env::Gravitation(truth.r_BI_I, earth_);
+}
 
 void Ins::Propagate(const InsTruth& truth) {
   if (params_.ideal) {
@@ -90,6 +103,7 @@ void Ins::Propagate(const InsTruth& truth) {
   const double h = truth.t_s - last_.t_s;
   if (h <= 0.0) {
     last_ = truth;
+    g_last_I_ = env::Gravitation(truth.r_BI_I, earth_);
     return;
   }
   // Heun: Euler predictor with the rates at the previous instant, trapezoid corrector with
@@ -103,31 +117,35 @@ void Ins::Propagate(const InsTruth& truth) {
     gyro_walk_ = Draw(walk_stream_, params_.gyro.random_walk) / root_h;
     accel_walk_ = Draw(walk_stream_, params_.accel.random_walk) / root_h;
   }
-  const Rates k1 = ErrorRates(last_, psi_, dv_, dr_);
+  // Gravity at the true positions: the previous instant's from the last step (the same
+  // function of the same position), the new one's kept for the next.
+  const Eigen::Vector3d g_I = env::Gravitation(truth.r_BI_I, earth_);
+  const Rates k1 = ErrorRates(last_, g_last_I_, psi_, dv_, dr_);
   const Eigen::Vector3d psi1 = psi_ + h * k1.psi_dot;
   const Eigen::Vector3d dv1 = dv_ + h * k1.dv_dot;
   const Eigen::Vector3d dr1 = dr_ + h * k1.dr_dot;
-  const Rates k2 = ErrorRates(truth, psi1, dv1, dr1);
+  const Rates k2 = ErrorRates(truth, g_I, psi1, dv1, dr1);
   psi_ += 0.5 * h * (k1.psi_dot + k2.psi_dot);
   dv_ += 0.5 * h * (k1.dv_dot + k2.dv_dot);
   dr_ += 0.5 * h * (k1.dr_dot + k2.dr_dot);
   dv_sensed_err_ += 0.5 * h * (k1.df_I + k2.df_I);
   turned_rad_ += 0.5 * h * (last_.w_BI_B.norm() + truth.w_BI_B.norm());
   last_ = truth;
+  g_last_I_ = g_I;
 }
 
 NavSolution Ins::Solution() const {
   NavSolution n;
   n.r_BI_I = last_.r_BI_I + dr_;
   n.v_BI_I = last_.v_BI_I + dv_;
-  n.T_BI = params_.ideal ? last_.T_BI : Eigen::Matrix3d(last_.T_BI * RotationFromVector(-psi_));
+  n.T_BI = params_.ideal ? last_.T_BI : Eigen::Matrix3d(last_.T_BI * TiltRotation(psi_));
   n.w_BI_B = params_.ideal ? last_.w_BI_B : Eigen::Vector3d(last_.w_BI_B + GyroError(last_));
   n.f_sp_B = params_.ideal ? last_.f_sp_B : Eigen::Vector3d(last_.f_sp_B + AccelError(last_));
   return n;
 }
 
 Eigen::Matrix3d Ins::ComputedAttitude(const Eigen::Matrix3d& T_BI) const {
-  return params_.ideal ? T_BI : Eigen::Matrix3d(T_BI * RotationFromVector(-psi_));
+  return params_.ideal ? T_BI : Eigen::Matrix3d(T_BI * TiltRotation(psi_));
 }
 
 void Ins::CorrectPositionVelocity(const Eigen::Vector3d& dr_m, const Eigen::Vector3d& dv_mps) {

@@ -108,8 +108,12 @@ class Ins {
   struct Rates {
     Eigen::Vector3d psi_dot, dv_dot, dr_dot, df_I;
   };
-  Rates ErrorRates(const InsTruth& t, const Eigen::Vector3d& psi, const Eigen::Vector3d& dv,
-                   const Eigen::Vector3d& dr) const;
+  /// The rates at truth t (g_t_I: gravity at its position) with the errors psi, dv, dr.
+  Rates ErrorRates(const InsTruth& t, const Eigen::Vector3d& g_t_I, const Eigen::Vector3d& psi,
+                   const Eigen::Vector3d& dv, const Eigen::Vector3d& dr) const;
+  /// exp(-[psi x]), remembered for the last psi asked for: each step's first rates use the
+  /// tilt the last solution used, bit for bit unless a fix has corrected it since.
+  const Eigen::Matrix3d& TiltRotation(const Eigen::Vector3d& psi) const;
   Eigen::Vector3d GyroError(const InsTruth& t) const;
   Eigen::Vector3d AccelError(const InsTruth& t) const;
 
@@ -125,6 +129,9 @@ class Ins {
   Eigen::Vector3d accel_walk_ = Eigen::Vector3d::Zero();
   core::Rate noise_rate_;
   InsTruth last_;
+  Eigen::Vector3d g_last_I_ = Eigen::Vector3d::Zero();  ///< gravity at last_.r_BI_I
+  mutable Eigen::Vector3d tilt_memo_psi_ = Eigen::Vector3d::Zero();
+  mutable Eigen::Matrix3d tilt_memo_ = Eigen::Matrix3d::Identity();  ///< exp(-[0 x])
   Eigen::Vector3d psi_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d dv_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d dr_ = Eigen::Vector3d::Zero();

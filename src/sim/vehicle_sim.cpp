@@ -1023,16 +1023,22 @@ bool VehicleSim::SteerByNozzle(const dynamics::PlantEval& e, gnc::RcsErrorLaw la
 
 const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage() {
   // Of the inputs, an evaluation reads the stage, the burning flag, the gust and the RCS moment
-  // (the nozzle commands only enter the derivatives): the first three must be those it was made
-  // under, the RCS moment the tasks have just chosen is put in by SetRcsMoment.
+  // (the nozzle commands only enter the derivatives): the stage and the motor's must be those
+  // it was made under, the RCS moment the tasks have just chosen is put in by SetRcsMoment, and
+  // a gust the gust task has just drawn by EvaluateUnderNewGust (the air data and loads again).
   const dynamics::PlantInputs u = Inputs();
   if (u.vehicle.stage != task_inputs_.vehicle.stage ||
       u.vehicle.burning != task_inputs_.vehicle.burning ||
       u.vehicle.cutoff_time_s != task_inputs_.vehicle.cutoff_time_s ||
       u.vehicle.ignition_time_s != task_inputs_.vehicle.ignition_time_s ||
-      u.vehicle.rcs_propellant_kg != task_inputs_.vehicle.rcs_propellant_kg ||
-      u.v_gust_B_mps != task_inputs_.v_gust_B_mps) {
+      u.vehicle.rcs_propellant_kg != task_inputs_.vehicle.rcs_propellant_kg) {
     return nullptr;
+  }
+  if (u.v_gust_B_mps != task_inputs_.v_gust_B_mps) {
+    dynamics::EvaluateUnderNewGust(task_eval_, state_, scenario_.plant, u,
+                                   dynamics::EvalPurpose::kDerivatives);
+    task_inputs_.v_gust_B_mps = u.v_gust_B_mps;
+    return &task_eval_;
   }
   dynamics::SetRcsMoment(task_eval_, u.m_rcs_B_Nm);
   return &task_eval_;

@@ -1,7 +1,8 @@
 // The shortcuts taken for speed (issue 8) against the long way round, to the last bit: one
 // search on an axis that several tables share (aerodynamics and the autopilot's derivatives), the
-// discrete tasks' evaluation reused as the first Runge-Kutta stage, air-data angles added on
-// demand, the nozzle on its axis without trigonometry, and the table files parsed once per text.
+// discrete tasks' evaluation reused as the first Runge-Kutta stage (under a new gust too), air-data
+// angles added on demand, the nozzle on its axis without trigonometry, and the table files parsed
+// once per text.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -147,6 +148,58 @@ TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
     dynamics::IntegrationStep(method, t, 0.005, p, u, b);
     for (int i = 0; i < a.x.size(); ++i) EXPECT_SAME(a.x[i], b.x[i]) << "state element " << i;
     EXPECT_GT((a.x - sim.state().x).norm(), 0.0);
+  }
+}
+
+TEST(Shortcuts, AnEvaluationUnderANewGustIsTheEvaluationAfresh) {
+  // A state of the full-error ascent in weather (the deck's air and wind, a lagged wind) with
+  // the nozzle deflected; evaluated under one gust and RCS moment, then under the gust task's
+  // next gust, as the tasks and the step's first stage do, against Evaluate under the new one.
+  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {"simulation.end_time_s=30"});
+  sim::VehicleSim sim(l.scenario, nullptr);
+  sim.RunToEnd();
+  const dynamics::PlantParams& p = l.scenario.plant;
+  ASSERT_EQ(p.atmosphere, dynamics::AtmosphereModel::kTable);
+  ASSERT_GT(p.wind.smoothing_time_s, 0.0);
+  dynamics::PlantInputs old;
+  old.vehicle.stage = 0;
+  old.vehicle.burning = true;
+  old.vehicle.pitch_cmd_rad = 0.01;
+  old.vehicle.yaw_cmd_rad = -0.004;
+  old.v_gust_B_mps = Eigen::Vector3d(0.1, -0.3, 0.2);
+  old.m_rcs_B_Nm = Eigen::Vector3d(100.0, 0.0, -2e5);
+  dynamics::PlantInputs u = old;
+  u.v_gust_B_mps = Eigen::Vector3d(-2.0, 1.5, 0.7);
+  u.m_rcs_B_Nm = Eigen::Vector3d(-100.0, 2e5, 0.0);
+  const double t = sim.time().Seconds();
+  for (const auto purpose : {dynamics::EvalPurpose::kDerivatives, dynamics::EvalPurpose::kFull}) {
+    dynamics::PlantEval e = dynamics::Evaluate(t, sim.state(), p, old, purpose);
+    vehicle::AddAirDataAngles(e.air_data);  // what the gust task does to the tasks' evaluation
+    dynamics::EvaluateUnderNewGust(e, sim.state(), p, u, purpose);
+    const dynamics::PlantEval fresh = dynamics::Evaluate(t, sim.state(), p, u, purpose);
+    const auto& a = e.air_data;
+    const auto& b = fresh.air_data;
+    for (const auto field :
+         {&vehicle::AirData::airspeed_mps, &vehicle::AirData::mach, &vehicle::AirData::qbar_pa,
+          &vehicle::AirData::alpha_rad, &vehicle::AirData::beta_rad,
+          &vehicle::AirData::alpha_total_rad, &vehicle::AirData::phi_aero_rad}) {
+      EXPECT_SAME(a.*field, b.*field);
+    }
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_SAME(e.loads.f_B_N[k], fresh.loads.f_B_N[k]);
+      EXPECT_SAME(e.loads.m_B_Nm[k], fresh.loads.m_B_Nm[k]);
+      EXPECT_SAME(e.f_sp_B[k], fresh.f_sp_B[k]);
+      EXPECT_SAME(e.g_I[k], fresh.g_I[k]);
+      EXPECT_SAME(e.v_WE_D[k], fresh.v_WE_D[k]);
+    }
+    EXPECT_SAME(e.mass.mass_kg, fresh.mass.mass_kg);
+    // The gust did reach the loads: the first evaluation's were different.
+    const dynamics::PlantEval before = dynamics::Evaluate(t, sim.state(), p, old, purpose);
+    EXPECT_NE(before.loads.f_B_N, fresh.loads.f_B_N);
+    // And the derivatives the step integrates from it are the fresh ones, element by element.
+    const dynamics::StateVector da = dynamics::DerivativesFrom(e, sim.state(), p, u);
+    const dynamics::StateVector db = dynamics::DerivativesFrom(fresh, sim.state(), p, u);
+    for (int i = 0; i < da.size(); ++i) EXPECT_SAME(da[i], db[i]) << "derivative " << i;
   }
 }
 

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
@@ -132,6 +134,49 @@ TEST(DrydenDiscretisation, StationaryCovarianceIsAFixedPoint) {
       EXPECT_NEAR(p_next(0, 0), p_inf(0, 0), 1e-12 * p_inf(0, 0)) << vl << " " << h;
       EXPECT_NEAR(p_next(1, 1), p_inf(1, 1), 1e-12 * p_inf(1, 1)) << vl << " " << h;
       EXPECT_NEAR(p_next(0, 1), 0.0, 1e-12 * std::sqrt(p_inf(0, 0) * p_inf(1, 1)));
+    }
+  }
+}
+
+// The power series of the noise integrals stops where its terms can no longer change its sums:
+// the same model, bit for bit, as one that sums all 25 terms (this test's long way round, the
+// formulas of env/turbulence.cpp written out), for a = vl h across the series' range (a < 0.5),
+// the gust task's a of about 0.02 most densely.
+TEST(DrydenDiscretisation, TheSeriesStoppedEarlyIsTheSeriesOfAllItsTerms) {
+  const auto long_way = [](double vl, double h) {
+    const double a = vl * h;
+    double i0 = 0.0, i1 = 0.0, i2 = 0.0, c = a;
+    for (int k = 0; k < 25; ++k) {
+      i0 += c / (k + 1);
+      i1 += c * a / (k + 2);
+      i2 += c * a * a / (k + 3);
+      c *= -2.0 * a / (k + 1);
+    }
+    const double e = std::exp(-a);
+    DrydenDiscreteModel m;
+    m.phi << e * (1.0 + a), e * h, -e * vl * vl * h, e * (1.0 - a);
+    const double q11 = kPi * vl * i2;
+    const double q12 = kPi * vl * vl * (i1 - i2);
+    const double q22 = kPi * vl * vl * vl * (i0 - 2.0 * i1 + i2);
+    const double l11 = std::sqrt(q11);
+    const double l21 = q12 / l11;
+    m.noise_chol << l11, 0.0, l21, std::sqrt(std::max(0.0, q22 - l21 * l21));
+    return m;
+  };
+  std::mt19937_64 rng(1225);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    // a from 1e-9 to 0.49, log-uniform (from 0.5 the closed forms serve), and half of them
+    // between 0.005 and 0.05.
+    const double a =
+        i % 2 == 0 ? std::pow(10.0, -9.0 + u(rng) * 8.69) : 0.005 * std::pow(10.0, u(rng));
+    const double h = i % 3 == 0 ? 0.01 : 0.001 + 0.1 * u(rng);
+    const double vl = a / h;
+    const DrydenDiscreteModel m = DiscretizeDrydenSecondOrder(vl, h);
+    const DrydenDiscreteModel r = long_way(vl, h);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(m.phi(k), r.phi(k)) << "vl " << vl << " h " << h;
+      EXPECT_EQ(m.noise_chol(k), r.noise_chol(k)) << "vl " << vl << " h " << h;
     }
   }
 }
