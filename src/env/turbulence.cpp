@@ -32,8 +32,8 @@ ExpMoments ExpMomentIntegrals(double a) {
     // The sum stops where the terms can no longer change it: once each of the three is below a
     // quarter of its sum's unit in the last place (|sum| 2^-54), every later one, smaller still,
     // rounds back to the same sum (even across a power of two, where the spacing below halves),
-    // so the sums are those of all 25 terms to the last bit. The gust steps, a = V h / L of
-    // about 0.02, stop after about ten terms: their divisions were 3 % of a campaign's time.
+    // so the sums are those of all 25 terms to the last bit. The shipped gust's a = V h / L of
+    // 0.01 to 0.3 stops after 8 to 16 terms: the 75 divisions were 3 % of a campaign's time.
     ExpMoments m{0.0, 0.0, 0.0};
     double c = a;  // (-2)^k a^{k+1} / k!
     for (int k = 0; k < 25; ++k) {
