@@ -143,8 +143,8 @@ TEST_F(CampaignPromise, DigestsSeeAnEditOfTheWeatherTable) {
   fs::copy(fs::path(ROCKET6_SOURCE_DIR) / "data/slv", dir / "slv", fs::copy_options::recursive);
   const auto load = [&] {
     // The files read, not a flight: no ascent design.
-    return scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {},
-                                                {.tables = {}, .design_ascent = false});
+    return scenario::ScenarioTemplate::FromFile(
+        (dir / "mc.yaml").string(), {}, {.tables = {}, .design_ascent = false, .data_dir = {}});
   };
   const std::vector<mc::DataFileDigest> before = mc::DataFileDigests(load());
   const std::string weather = (dir / "slv/weather_wallops.yaml").string();

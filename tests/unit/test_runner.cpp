@@ -58,8 +58,8 @@ TEST(ScenarioTemplate, SamplesWithoutReadingItsFilesAgain) {
   const testing_support::ScratchDir scratch;
   const fs::path dir = CopyMcScenario(scratch);
   // Samples, not flights: no ascent design.
-  const auto t = scenario::ScenarioTemplate::FromFile((dir / "mc.yaml").string(), {},
-                                                      {.tables = {}, .design_ascent = false});
+  const auto t = scenario::ScenarioTemplate::FromFile(
+      (dir / "mc.yaml").string(), {}, {.tables = {}, .design_ascent = false, .data_dir = {}});
   const std::string before = Describe(t.Sample(RunSeed(1234, 7)));
   ASSERT_FALSE(t.dispersions().empty());
   // The scenario and every data file it names are gone: a sample needs none of them...
@@ -75,9 +75,9 @@ TEST(ScenarioTemplate, SamplesWithoutReadingItsFilesAgain) {
 }
 
 TEST(ScenarioTemplate, SamplesFromTwoThreadsEqualSerialOnes) {
-  const auto t = scenario::ScenarioTemplate::FromFile(kSource + "/scenarios/slv_insertion_mc.yaml",
-                                                      {"simulation.end_time_s=1"},
-                                                      {.tables = {}, .design_ascent = false});
+  const auto t = scenario::ScenarioTemplate::FromFile(
+      kSource + "/scenarios/slv_insertion_mc.yaml", {"simulation.end_time_s=1"},
+      {.tables = {}, .design_ascent = false, .data_dir = {}});
   constexpr int kRuns = 12;
   std::vector<std::string> serial(kRuns), threaded(kRuns);
   for (int k = 0; k < kRuns; ++k) serial[k] = Describe(t.Sample(RunSeed(99, k)));
@@ -92,9 +92,9 @@ TEST(ScenarioTemplate, SamplesFromTwoThreadsEqualSerialOnes) {
 }
 
 TEST(ScenarioTemplate, NominalIsTheMeansAndTheSimulationSeed) {
-  const auto t = scenario::ScenarioTemplate::FromFile(kSource + "/scenarios/slv_insertion_mc.yaml",
-                                                      {"simulation.seed=77"},
-                                                      {.tables = {}, .design_ascent = false});
+  const auto t = scenario::ScenarioTemplate::FromFile(
+      kSource + "/scenarios/slv_insertion_mc.yaml", {"simulation.seed=77"},
+      {.tables = {}, .design_ascent = false, .data_dir = {}});
   const scenario::LoadedScenario nominal = t.Sample(std::nullopt);
   EXPECT_EQ(nominal.scenario.run.seed, 77u);
   ASSERT_EQ(nominal.dispersed.size(), t.dispersions().size());

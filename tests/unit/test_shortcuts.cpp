@@ -123,18 +123,25 @@ TEST(Shortcuts, NozzleOnItsAxisWithoutTrigonometry) {
   }
 }
 
-TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
-  // A state of the full-error ascent in the pitch program (nozzle deflected, wind, gust).
-  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {"simulation.end_time_s=20"});
-  sim::VehicleSim sim(l.scenario, nullptr);
-  sim.RunToEnd();
-  const dynamics::PlantParams& p = l.scenario.plant;
+// Stage 1 burning, its nozzle commanded off the axis, a gust: the inputs of a step in the
+// pitch program.
+dynamics::PlantInputs Stage1Inputs() {
   dynamics::PlantInputs u;
   u.vehicle.stage = 0;
   u.vehicle.burning = true;
   u.vehicle.pitch_cmd_rad = 0.01;
   u.vehicle.yaw_cmd_rad = -0.004;
   u.v_gust_B_mps = Eigen::Vector3d(0.1, -0.3, 0.2);
+  return u;
+}
+
+TEST(Shortcuts, ReusedFirstStageIsTheStepEvaluatedAfresh) {
+  // A state of the full-error ascent in the pitch program (nozzle deflected, wind, gust).
+  const scenario::LoadedScenario l = scenario::LoadScenario(kFull, {"simulation.end_time_s=20"});
+  sim::VehicleSim sim(l.scenario, nullptr);
+  sim.RunToEnd();
+  const dynamics::PlantParams& p = l.scenario.plant;
+  dynamics::PlantInputs u = Stage1Inputs();
   const double t = sim.time().Seconds();
   // Evaluated under an old RCS moment, then given the new one, as the tasks and the step do.
   dynamics::PlantInputs old = u;
@@ -161,12 +168,7 @@ TEST(Shortcuts, AnEvaluationUnderANewGustIsTheEvaluationAfresh) {
   const dynamics::PlantParams& p = l.scenario.plant;
   ASSERT_EQ(p.atmosphere, dynamics::AtmosphereModel::kTable);
   ASSERT_GT(p.wind.smoothing_time_s, 0.0);
-  dynamics::PlantInputs old;
-  old.vehicle.stage = 0;
-  old.vehicle.burning = true;
-  old.vehicle.pitch_cmd_rad = 0.01;
-  old.vehicle.yaw_cmd_rad = -0.004;
-  old.v_gust_B_mps = Eigen::Vector3d(0.1, -0.3, 0.2);
+  dynamics::PlantInputs old = Stage1Inputs();
   old.m_rcs_B_Nm = Eigen::Vector3d(100.0, 0.0, -2e5);
   dynamics::PlantInputs u = old;
   u.v_gust_B_mps = Eigen::Vector3d(-2.0, 1.5, 0.7);
