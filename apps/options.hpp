@@ -23,9 +23,9 @@ struct StepOptions {
                     "simulation.step_s=S; 0.005 with heun is docs/performance.md's fast setting")
         ->check(CLI::Range(1e-6, 1.0));
     cmd->add_option("--integrator", integrator,
-                    "rk4 (the default) or heun (second order, half the evaluations): --set "
-                    "simulation.integrator=M")
-        ->check(CLI::IsMember({"rk4", "heun"}));
+                    "rk4 (the default), heun (second order, half the evaluations) or ab2 "
+                    "(two-step, second order, one evaluation): --set simulation.integrator=M")
+        ->check(CLI::IsMember({"rk4", "heun", "ab2"}));
   }
   std::vector<std::string> Apply(const std::vector<std::string>& sets) const {
     return runner::WithStep(sets, step, integrator);

@@ -731,12 +731,12 @@ class Translator {
     // simulation
     w.Line(0, "simulation:");
     w.Line(2, fmt::format("step_s: {}", Num(p_.step_s_)), p_.step_line_, "int_step");
-    // The compatibility profile: Heun's two evaluations a step, not RK4's four: at the deck's
-    // step the flight is the same to within its distance from the original's
-    // (docs/cadac_decks.md), and the original's own scheme takes one. rocket6's physics keeps
-    // the native scenarios' integrator.
+    // The compatibility profile: the two-step Adams-Bashforth method, one evaluation a step
+    // as the original's own scheme, and second order: at the deck's step its flight is as close
+    // to the original's as RK4's and Heun's (docs/cadac_decks.md). rocket6's physics keeps the
+    // native scenarios' integrator.
     if (!opt_.rocket6_physics) {
-      w.Line(2, "integrator: heun", 0, "the original: modified Euler, one evaluation a step");
+      w.Line(2, "integrator: ab2", 0, "the original: modified Euler, one evaluation a step");
     }
     w.Line(2, fmt::format("record_period_s: {}", Num(p_.plot_s_ > 0 ? p_.plot_s_ : 0.1)),
            p_.plot_line_, "plot_step");

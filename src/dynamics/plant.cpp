@@ -147,24 +147,58 @@ void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
   FinishStep(p, s);
 }
 
-void HeunStep(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
-              ContinuousState& s, const PlantEval* at_start) {
+namespace {
+
+// Heun's step from its first slope k1 = f(t_s, s), before FinishStep.
+void HeunFrom(const StateVector& k1, double t_s, double h_s, const PlantParams& p,
+              const PlantInputs& u, ContinuousState& s) {
   ContinuousState k;
-  const StateVector k1 = FirstStage(t_s, p, u, s, at_start);
   k.x = s.x + h_s * k1;
   const StateVector k2 = Derivatives(t_s + h_s, k, p, u);
   s.x += (0.5 * h_s) * (k1 + k2);
+}
+
+}  // namespace
+
+void HeunStep(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
+              ContinuousState& s, const PlantEval* at_start) {
+  HeunFrom(FirstStage(t_s, p, u, s, at_start), t_s, h_s, p, u, s);
   FinishStep(p, s);
 }
 
+void Ab2Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
+             StepHistory& history, const PlantEval* at_start) {
+  const StateVector f = FirstStage(t_s, p, u, s, at_start);
+  if (history.valid && h_s <= 2.0 * history.h_prev_s) {
+    if (history.f_under_last_inputs) history.dx_prev += f - *history.f_under_last_inputs;
+    const double half_r = 0.5 * h_s / history.h_prev_s;
+    s.x += h_s * ((1.0 + half_r) * f - half_r * history.dx_prev);
+  } else {
+    HeunFrom(f, t_s, h_s, p, u, s);
+  }
+  FinishStep(p, s);
+  history.dx_prev = f;
+  history.h_prev_s = h_s;
+  history.valid = true;
+  history.f_under_last_inputs.reset();
+}
+
 void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParams& p,
-                     const PlantInputs& u, ContinuousState& s, const PlantEval* at_start) {
+                     const PlantInputs& u, ContinuousState& s, const PlantEval* at_start,
+                     StepHistory* history) {
   switch (method) {
     case Integrator::kRk4:
       Rk4Step(t_s, h_s, p, u, s, at_start);
       return;
     case Integrator::kHeun:
       HeunStep(t_s, h_s, p, u, s, at_start);
+      return;
+    case Integrator::kAb2:
+      if (history != nullptr) {
+        Ab2Step(t_s, h_s, p, u, s, *history, at_start);
+      } else {
+        HeunStep(t_s, h_s, p, u, s, at_start);
+      }
       return;
   }
 }

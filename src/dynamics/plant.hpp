@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "dynamics/state.hpp"
 #include "dynamics/vehicle_model.hpp"
@@ -121,12 +122,38 @@ void Rk4Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
 void HeunStep(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
               ContinuousState& s, const PlantEval* at_start = nullptr);
 
-/// The plant's integration methods (simulation.integrator).
-enum class Integrator { kRk4, kHeun };
+/// What the two-step method keeps from one step to the next: the slope at the last step's
+/// start and that step's size. Not valid: the first step, or the step after a discontinuity
+/// (a split at burn-out or cut-off, a state or a stage set by the flight's events).
+struct StepHistory {
+  StateVector dx_prev = StateVector::Zero();
+  double h_prev_s = 0.0;
+  bool valid = false;
+  /// Where the inputs have changed since the last step (a thruster switched, a new nozzle
+  /// command): this step's first slope under the last step's inputs. The step moves dx_prev
+  /// by the difference of the slopes under the new inputs and these, so that its extrapolation
+  /// carries the motion's change of slope and the inputs are held over the step as in the
+  /// one-step methods (with their jump in it, a thruster would switch half a step early).
+  std::optional<StateVector> f_under_last_inputs;
+};
 
-/// One step of the chosen method.
+/// One step of the two-step Adams-Bashforth method, with its variable-step form
+///   x(t + h) = x + h [(1 + r/2) f(t) - r/2 f(t - h_prev)],  r = h / h_prev,
+/// inputs held; renormalised and projected as Rk4Step, at_start likewise. Second order, like
+/// Heun's, from one evaluation a step, f(t), which with at_start is the discrete tasks'
+/// own: no evaluation of its own. Where the history is not valid, or the step is more than
+/// twice the last (the slopes' difference over a short interval would be amplified), it takes
+/// Heun's step instead. It leaves f(t) and h in the history for the next step.
+void Ab2Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u, ContinuousState& s,
+             StepHistory& history, const PlantEval* at_start = nullptr);
+
+/// The plant's integration methods (simulation.integrator).
+enum class Integrator { kRk4, kHeun, kAb2 };
+
+/// One step of the chosen method. kAb2 without a history is Heun's step.
 void IntegrationStep(Integrator method, double t_s, double h_s, const PlantParams& p,
-                     const PlantInputs& u, ContinuousState& s, const PlantEval* at_start = nullptr);
+                     const PlantInputs& u, ContinuousState& s, const PlantEval* at_start = nullptr,
+                     StepHistory* history = nullptr);
 
 /// The autopilot's airframe derivatives at the evaluated flight condition (e = Evaluate(..., u));
 /// `held` are the previous ones (nullptr at the first), for a model whose schedule keeps them

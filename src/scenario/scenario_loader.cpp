@@ -330,9 +330,10 @@ void ReadTurbulence(MapReader r, sim::TurbulenceParams& t, const sim::RunParams&
 void ReadRun(MapReader r, sim::RunParams& run) {
   run.step =
       ReadDuration(r, "step_s", run.step.Seconds(), Range{0.0, 1.0, true, false, "s"}, false);
-  run.integrator = r.Choice("integrator", "rk4", {"rk4", "heun"}) == "heun"
-                       ? dynamics::Integrator::kHeun
-                       : dynamics::Integrator::kRk4;
+  const std::string integrator = r.Choice("integrator", "rk4", {"rk4", "heun", "ab2"});
+  run.integrator = integrator == "heun"  ? dynamics::Integrator::kHeun
+                   : integrator == "ab2" ? dynamics::Integrator::kAb2
+                                         : dynamics::Integrator::kRk4;
   run.record_period = ReadDuration(r, "record_period_s", sim::RunParams::kDefaultRecordPeriodS,
                                    Range{0.0, 1e6, true, false, "s"}, false);
   if (run.record_period.us % run.step.us != 0) {

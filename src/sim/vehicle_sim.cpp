@@ -1050,6 +1050,29 @@ void VehicleSim::Integrate() {
   double t = time_.Seconds();
   // The tasks' evaluation serves as the first stage of the first (sub-)step, where it can.
   const dynamics::PlantEval* at_start = TaskEvalAsFirstStage();
+  // The two-step method's last slope holds while nothing but the step has moved the state and
+  // the stage and motor are those it was taken under.
+  dynamics::StepHistory* history = nullptr;
+  if (scenario_.run.integrator == dynamics::Integrator::kAb2) {
+    history = &step_history_;
+    const dynamics::PlantInputs now = Inputs();
+    const dynamics::VehicleCommands& was = inputs_after_step_.vehicle;
+    if (at_start == nullptr || state_.x != x_after_step_ || now.vehicle.stage != was.stage ||
+        now.vehicle.burning != was.burning || now.vehicle.cutoff_time_s != was.cutoff_time_s ||
+        now.vehicle.ignition_time_s != was.ignition_time_s) {
+      step_history_.valid = false;
+    } else if (step_history_.valid && (now.m_rcs_B_Nm != inputs_after_step_.m_rcs_B_Nm ||
+                                       now.vehicle.pitch_cmd_rad != was.pitch_cmd_rad ||
+                                       now.vehicle.yaw_cmd_rad != was.yaw_cmd_rad ||
+                                       now.vehicle.rcs_propellant_kg != was.rcs_propellant_kg)) {
+      // The flight software's commands have changed since the last step: the slope here under
+      // the last step's (StepHistory::f_under_last_inputs).
+      dynamics::SetRcsMoment(task_eval_, inputs_after_step_.m_rcs_B_Nm);
+      step_history_.f_under_last_inputs =
+          dynamics::DerivativesFrom(task_eval_, state_, plant, inputs_after_step_);
+      dynamics::SetRcsMoment(task_eval_, now.m_rcs_B_Nm);
+    }
+  }
   // Discontinuities inside the step (burn-out, cut-off) split it at their exact instants, so
   // burn and cut-off times are not rounded to the step.
   while (true) {
@@ -1060,14 +1083,20 @@ void VehicleSim::Integrate() {
     const double t_tail = tail_off_end_s_.value_or(t_end + 1.0);
     const double t_next = std::min({t_burnout, t_cut, t_tail});
     if (t_next >= t_end) {
-      dynamics::IntegrationStep(scenario_.run.integrator, t, t_end - t, plant, u, state_, at_start);
+      dynamics::IntegrationStep(scenario_.run.integrator, t, t_end - t, plant, u, state_, at_start,
+                                history);
+      if (history != nullptr) {
+        x_after_step_ = state_.x;
+        inputs_after_step_ = u;
+      }
       return;
     }
     if (t_next > t) {
-      dynamics::IntegrationStep(scenario_.run.integrator, t, t_next - t, plant, u, state_,
-                                at_start);
+      dynamics::IntegrationStep(scenario_.run.integrator, t, t_next - t, plant, u, state_, at_start,
+                                history);
     }
     at_start = nullptr;  // the inputs change at the split: the next sub-step evaluates afresh
+    step_history_.valid = false;  // and the slopes before it are not the ones after
     t = std::max(t, t_next);
     if (t_tail <= std::min(t_cut, t_burnout)) {
       EndTailOff(t);

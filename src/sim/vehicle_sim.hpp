@@ -342,6 +342,12 @@ class VehicleSim {
   // integration step's first stage reuses it unless the gust task has changed the air.
   dynamics::PlantEval task_eval_;
   dynamics::PlantInputs task_inputs_;
+  // simulation.integrator ab2: the last step's slope and size, and the state and inputs it
+  // left: an event that has changed the state or the motor since ends the history; the flight
+  // software's new commands move its slope (VehicleSim::Integrate).
+  dynamics::StepHistory step_history_;
+  dynamics::StateVector x_after_step_ = dynamics::StateVector::Zero();
+  dynamics::PlantInputs inputs_after_step_;
   core::Rate guidance_rate_;
   core::SimTime guidance_start_;
   gnc::LtgState ltg_state_;

@@ -13,7 +13,7 @@ check "keys: hundreds of keys" test "$(wc -l <"$work/all.txt")" -gt 300
 check "keys: a required number with its unit and range" \
   grep -qE '^simulation\.end_time_s +s +required +in \(0, 1e\+07\] +end of the run$' "$work/all.txt"
 check "keys: a default and a choice" \
-  grep -qE '^simulation\.integrator +- +rk4 +rk4, heun +' "$work/all.txt"
+  grep -qE '^simulation\.integrator +- +rk4 +rk4, heun, ab2 +' "$work/all.txt"
 check "keys: a list entry's key, its indices dropped" \
   grep -qE '^vehicle\.stages\[\]\.isp_s +s ' "$work/all.txt"
 check "keys: a DAVE-ML vehicle's key" grep -qE '^vehicle\.aero_file ' "$work/all.txt"

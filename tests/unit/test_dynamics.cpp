@@ -32,7 +32,10 @@ double OrbitPositionError(double h_s, double duration_s, Integrator method = Int
   const double r0 = 6.9e6;
   ContinuousState s = CircularOrbit(p, r0);
   const int n = static_cast<int>(std::lround(duration_s / h_s));
-  for (int i = 0; i < n; ++i) IntegrationStep(method, i * h_s, h_s, p, PlantInputs{}, s);
+  StepHistory history;  // the two-step method's; the one-step methods do not read it
+  for (int i = 0; i < n; ++i) {
+    IntegrationStep(method, i * h_s, h_s, p, PlantInputs{}, s, nullptr, &history);
+  }
   // Analytic circular motion: angle n t with mean motion sqrt(GM / r^3).
   const double w = std::sqrt(p.earth.gm_m3ps2 / (r0 * r0 * r0));
   const double ang = w * n * h_s;
@@ -61,6 +64,59 @@ TEST(Heun, GlobalErrorFallsFourfoldPerHalvedStep) {
   EXPECT_GT(e3, 100.0 * OrbitPositionError(1.0, 1000.0, Integrator::kRk4));
 }
 
+TEST(Ab2, GlobalErrorFallsFourfoldPerHalvedStep) {
+  // The same orbit, the two-step Adams-Bashforth method (second order, one evaluation a step;
+  // Heun's step starts it).
+  const double e1 = OrbitPositionError(4.0, 1000.0, Integrator::kAb2);
+  const double e2 = OrbitPositionError(2.0, 1000.0, Integrator::kAb2);
+  const double e3 = OrbitPositionError(1.0, 1000.0, Integrator::kAb2);
+  EXPECT_NEAR(e1 / e2, 4.0, 0.4);
+  EXPECT_NEAR(e2 / e3, 4.0, 0.4);
+  // Not the one-step method by mistake: measured 3.83 m against Heun's 3.61 m at 1 s, far
+  // apart against the micrometres of rounding.
+  const double heun = OrbitPositionError(1.0, 1000.0, Integrator::kHeun);
+  EXPECT_GT(std::abs(e3 - heun), 0.05);
+  // Without a history to keep it is Heun's step, bit for bit.
+  const PlantParams p = VacuumPlant();
+  ContinuousState a = CircularOrbit(p, 6.9e6), b = a;
+  for (int i = 0; i < 10; ++i) {
+    IntegrationStep(Integrator::kAb2, i * 1.0, 1.0, p, PlantInputs{}, a);
+    IntegrationStep(Integrator::kHeun, i * 1.0, 1.0, p, PlantInputs{}, b);
+  }
+  EXPECT_EQ(a.x, b.x);
+}
+
+TEST(Ab2, HeldInputsAreHeldOverTheStep) {
+  // A body at rest, a constant moment switched on after two steps: its rate is then exactly
+  // M / J (t - t_on), as a method that holds the input over each step gives. The two-step
+  // method told of the switch (the slope under the last step's inputs) gives it; not told, it
+  // extrapolates the jump and flies the switch half a step early (M / J h / 2 more).
+  PlantParams p = VacuumPlant();
+  p.earth.gm_m3ps2 = 1e-30;  // no gravity to speak of
+  RigidBodyModel body;
+  body.mass.J_B_kgm2 = Eigen::Vector3d(2.0, 4.0, 4.0).asDiagonal();
+  body.mass.J_B_inv = body.mass.J_B_kgm2.inverse();
+  p.vehicle = body;
+  const double h = 0.01, m_nm = 3.0, j = 4.0;
+  const auto fly = [&](bool told) {
+    ContinuousState s = CircularOrbit(VacuumPlant(), 6.9e6);
+    s.v_BI_I().setZero();
+    StepHistory history;
+    PlantInputs u;
+    for (int i = 0; i < 10; ++i) {
+      PlantInputs now = u;
+      if (i == 2) now.m_rcs_B_Nm = Eigen::Vector3d(0, m_nm, 0);
+      if (told && i == 2) history.f_under_last_inputs = Derivatives(i * h, s, p, u);
+      Ab2Step(i * h, h, p, now, s, history);
+      u = now;
+    }
+    return s.w_BI_B().y();
+  };
+  const double exact = m_nm / j * (8 * h);
+  EXPECT_NEAR(fly(true), exact, 1e-12 * exact);
+  EXPECT_NEAR(fly(false), exact + m_nm / j * 0.5 * h, 1e-9 * exact);
+}
+
 // The stiffest state of the SLV, its nozzle (second order, 100 rad/s, damping 0.7), at the
 // 5 ms step of --step 0.005 (w h = 0.5), against the analytic step response from rest
 // (test_actuator.cpp gives it): through the plant's own steps, a 1 deg pitch command.
@@ -76,8 +132,9 @@ double NozzleStepResponseError(Integrator method, double h_s) {
   u.vehicle.pitch_cmd_rad = xc;  // through the deck's TVC gain 1
   double worst = 0.0;
   const int n = static_cast<int>(std::lround(0.2 / h_s));
+  StepHistory history;
   for (int k = 1; k <= n; ++k) {
-    IntegrationStep(method, (k - 1) * h_s, h_s, l.scenario.plant, u, s);
+    IntegrationStep(method, (k - 1) * h_s, h_s, l.scenario.plant, u, s, nullptr, &history);
     const double t = k * h_s, e = std::exp(-z * wn * t);
     const double x =
         xc * (1 - e * (std::cos(wd * t) + z / std::sqrt(1 - z * z) * std::sin(wd * t)));
@@ -98,6 +155,18 @@ TEST(Heun, NozzleResponseAtTheFastStep) {
   EXPECT_GT(heun / heun_1ms, 15.0);
   EXPECT_LT(heun / heun_1ms, 45.0);
   EXPECT_LT(rk4, 1e-3);
+}
+
+TEST(Ab2, NozzleResponseAtTheDecksStep) {
+  const double at_1ms = NozzleStepResponseError(Integrator::kAb2, 0.001);
+  const double at_5ms = NozzleStepResponseError(Integrator::kAb2, 0.005);
+  // Measured: 0.23 % of the command at the decks' 1 ms (Heun 0.10 %), 6.3 % at 5 ms (Heun
+  // 3.4 %): second order (27x for 5x the step), stable at both, and why the native scenarios'
+  // fast setting stays Heun's (docs/performance.md).
+  EXPECT_LT(at_1ms, 0.004);
+  EXPECT_LT(at_5ms, 0.08);
+  EXPECT_GT(at_5ms / at_1ms, 15.0);
+  EXPECT_LT(at_5ms / at_1ms, 45.0);
 }
 
 TEST(Dynamics, PointMassOrbitConservesEnergyAndAngularMomentumOverOnePeriod) {
