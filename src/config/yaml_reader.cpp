@@ -239,8 +239,7 @@ void MapReader::Ask(const std::string& key) {
   ctx_.known_keys.insert(Child(key));
 }
 
-void MapReader::Record(const std::string& key, const KeySpec& given) {
-  Ask(key);
+void MapReader::RecordSpec(const std::string& key, const KeySpec& given) {
   KeySpec spec = given;
   // Read after Has() said it is there: the default passed is a placeholder, never flown.
   const bool tested = std::find(tested_.begin(), tested_.end(), key) != tested_.end();
@@ -312,8 +311,10 @@ double MapReader::Number(const std::string& key, double default_value, const Ran
 
 double MapReader::ReadNumber(const std::string& key, double default_value, const Range& range,
                              bool required) {
-  Record(key, {"number", range.unit, required ? "required" : NumberNode(default_value).Scalar(),
-               range.Bounds()});
+  Record(key, [&] {
+    return KeySpec{"number", range.unit, required ? "required" : NumberNode(default_value).Scalar(),
+                   range.Bounds()};
+  });
   double v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -373,7 +374,7 @@ std::string MapReader::String(const std::string& key, const std::string& default
 
 std::string MapReader::ReadString(const std::string& key, const std::string& default_value,
                                   KeySpec spec) {
-  Record(key, spec);
+  Record(key, [&] { return spec; });
   std::string v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;
@@ -386,7 +387,10 @@ std::string MapReader::ReadString(const std::string& key, const std::string& def
 
 std::vector<std::pair<std::string, core::InputLocation>> MapReader::StringList(
     const std::string& key, const std::vector<std::string>& default_value) {
-  Record(key, {"texts", "", fmt::format("[{}]", fmt::join(default_value, ", ")), "list of texts"});
+  Record(key, [&] {
+    return KeySpec{"texts", "", fmt::format("[{}]", fmt::join(default_value, ", ")),
+                   "list of texts"};
+  });
   std::vector<std::pair<std::string, core::InputLocation>> out;
   YAML::Node eff(YAML::NodeType::Sequence);
   if (Entry* e = Find(key)) {
@@ -433,10 +437,12 @@ std::string MapReader::Choice(const std::string& key, const std::string& default
 std::vector<double> MapReader::Numbers(const std::string& key,
                                        const std::vector<double>& default_value, const Range& range,
                                        const char* shape) {
-  std::vector<std::string> defaults;
-  for (const double x : default_value) defaults.push_back(NumberNode(x).Scalar());
-  Record(key, {"numbers", range.unit, fmt::format("[{}]", fmt::join(defaults, ", ")),
-               fmt::format("{} numbers, each {}", default_value.size(), range.Bounds())});
+  Record(key, [&] {
+    std::vector<std::string> defaults;
+    for (const double x : default_value) defaults.push_back(NumberNode(x).Scalar());
+    return KeySpec{"numbers", range.unit, fmt::format("[{}]", fmt::join(defaults, ", ")),
+                   fmt::format("{} numbers, each {}", default_value.size(), range.Bounds())};
+  });
   std::vector<double> v = default_value;
   const std::size_t n = default_value.size();
   if (Entry* e = Find(key)) {
@@ -518,7 +524,9 @@ std::string MapReader::ExistingFile(const std::string& key) {
 }
 
 int64_t MapReader::Integer(const std::string& key, int64_t default_value, int64_t lo, int64_t hi) {
-  Record(key, {"integer", "", std::to_string(default_value), fmt::format("[{}, {}]", lo, hi)});
+  Record(key, [&] {
+    return KeySpec{"integer", "", std::to_string(default_value), fmt::format("[{}, {}]", lo, hi)};
+  });
   int64_t v = default_value;
   if (Entry* e = Find(key)) {
     e->used = true;

@@ -84,6 +84,9 @@ struct ReaderContext {
   std::set<std::string> known_keys;              ///< every dotted key the schema asked about
   /// Each key read, by SchemaPath: what the reader was asked (declared keys have none).
   std::map<std::string, KeySpec> key_specs;
+  /// Whether key_specs is filled: not for a campaign's drawn runs, whose template's reading
+  /// has recorded them (formatting each default and range is most of a number's reading).
+  bool record_key_specs = true;
   /// The data files this document names were checked (and read) by an earlier reading of the
   /// same tree: MapReader::ExistingFile only resolves their paths.
   bool files_checked = false;
@@ -158,8 +161,17 @@ class MapReader {
                     bool required);
   std::string ReadString(const std::string& key, const std::string& default_value, KeySpec spec);
   MapReader ReadMap(const std::string& key, bool required);
-  /// Records key's spec (SchemaPath of its dotted path), merged with what it had.
-  void Record(const std::string& key, const KeySpec& spec);
+  /// Records key as known and, where the context records them, its spec (SchemaPath of its
+  /// dotted path), merged with what it had; make_spec() forms the spec only then.
+  template <class MakeSpec>
+  void Record(const std::string& key, MakeSpec&& make_spec) {
+    Ask(key);
+    if (ctx_.record_key_specs) RecordSpec(key, make_spec());
+  }
+  void Record(const std::string& key, const KeySpec& spec) {
+    Record(key, [&] { return spec; });
+  }
+  void RecordSpec(const std::string& key, const KeySpec& spec);
   struct Entry {
     std::string key;
     YAML::Node key_node;

@@ -1733,7 +1733,8 @@ LoadedScenario ScenarioTemplate::Draw(uint64_t run_seed_value, const LatinHyperc
   DrawnValues values(dispersions_, draws, *run_seed);
   ReaderContext ctx = Context();
   ctx.numbers = &values;
-  ctx.files_checked = true;  // the template's load checked and read them: no file is opened
+  ctx.files_checked = true;      // the template's load checked and read them: no file is opened
+  ctx.record_key_specs = false;  // the template's reading recorded them (rocket6 keys reads those)
   DataFiles files = files_;
   LoadedScenario out;
   {

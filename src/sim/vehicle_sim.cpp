@@ -451,13 +451,17 @@ void VehicleSim::CheckEvents() {
     status_ = RunStatus::kCompleted;
     return;
   }
-  // Outside the sphere of the equatorial radius the vehicle is above the ellipsoid: the
-  // geodetic altitude is needed only below it.
+  // Outside the ellipsoid, (x^2 + y^2) / a^2 + z^2 / b^2 > 1 (the Earth turns about z, which
+  // leaves both terms as they are in inertial axes), the vehicle is above it: the geodetic
+  // altitude is needed only within a margin of it (1e-6: some 3 m, far beyond rounding, so the
+  // altitude decides every case it decided before).
+  const auto& earth = scenario_.plant.earth;
+  const Eigen::Vector3d& r_I = state_.r_BI_I();
+  const double a = earth.semi_major_axis_m, b = a * (1.0 - earth.flattening);
   if (scenario_.run.stop_at_ground && time_.us > 0 &&
-      state_.r_BI_I().norm() < scenario_.plant.earth.semi_major_axis_m) {
-    const auto g = frames::EcefToGeodetic(
-        frames::T_EI(time_.Seconds(), scenario_.plant.earth) * state_.r_BI_I(),
-        scenario_.plant.earth);
+      (r_I.x() * r_I.x() + r_I.y() * r_I.y()) / (a * a) + r_I.z() * r_I.z() / (b * b) <
+          1.0 + 1e-6) {
+    const auto g = frames::EcefToGeodetic(frames::T_EI(time_.Seconds(), earth) * r_I, earth);
     if (g.alt_m < 0.0) {
       AddEvent("ground_impact", time_.Seconds());
       status_ = RunStatus::kCompleted;
