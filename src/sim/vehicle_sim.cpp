@@ -1025,12 +1025,11 @@ bool VehicleSim::SteerByNozzle(const dynamics::PlantEval& e, gnc::RcsErrorLaw la
   return true;
 }
 
-const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage() {
+const dynamics::PlantEval* VehicleSim::TaskEvalAsFirstStage(const dynamics::PlantInputs& u) {
   // Of the inputs, an evaluation reads the stage, the burning flag, the gust and the RCS moment
   // (the nozzle commands only enter the derivatives): the stage and the motor's must be those
   // it was made under, the RCS moment the tasks have just chosen is put in by SetRcsMoment, and
   // a gust the gust task has just drawn by EvaluateUnderNewGust (the air data and loads again).
-  const dynamics::PlantInputs u = Inputs();
   if (u.vehicle.stage != task_inputs_.vehicle.stage ||
       u.vehicle.burning != task_inputs_.vehicle.burning ||
       u.vehicle.cutoff_time_s != task_inputs_.vehicle.cutoff_time_s ||
@@ -1052,14 +1051,16 @@ void VehicleSim::Integrate() {
   const auto& plant = scenario_.plant;
   const double t_end = time_.Seconds() + scenario_.run.step.Seconds();
   double t = time_.Seconds();
+  // The step's inputs (the tasks have just set them); a split below forms them again.
+  dynamics::PlantInputs u = Inputs();
   // The tasks' evaluation serves as the first stage of the first (sub-)step, where it can.
-  const dynamics::PlantEval* at_start = TaskEvalAsFirstStage();
+  const dynamics::PlantEval* at_start = TaskEvalAsFirstStage(u);
   // The two-step method's last slope holds while nothing but the step has moved the state and
   // the stage and motor are those it was taken under.
   dynamics::StepHistory* history = nullptr;
   if (scenario_.run.integrator == dynamics::Integrator::kAb2) {
     history = &step_history_;
-    const dynamics::PlantInputs now = Inputs();
+    const dynamics::PlantInputs& now = u;
     const dynamics::VehicleCommands& was = inputs_after_step_.vehicle;
     if (at_start == nullptr || state_.x != x_after_step_ || now.vehicle.stage != was.stage ||
         now.vehicle.burning != was.burning || now.vehicle.cutoff_time_s != was.cutoff_time_s ||
@@ -1080,7 +1081,6 @@ void VehicleSim::Integrate() {
   // Discontinuities inside the step (burn-out, cut-off) split it at their exact instants, so
   // burn and cut-off times are not rounded to the step.
   while (true) {
-    dynamics::PlantInputs u = Inputs();
     const double t_burnout =
         dynamics::BurnoutTime(plant.vehicle, t, state_, u.vehicle).value_or(t_end + 1.0);
     const double t_cut = u.vehicle.burning && cutoff_time_s_ ? *cutoff_time_s_ : t_end + 1.0;
@@ -1109,6 +1109,7 @@ void VehicleSim::Integrate() {
     } else {
       Burnout(t);
     }
+    u = Inputs();
   }
 }
 

@@ -271,7 +271,7 @@ class VehicleSim {
   Eigen::Vector3d SensedDv() const;
   /// The tasks' evaluation made ready as the first stage of the integration step, or null when
   /// the inputs it was made under have changed since.
-  const dynamics::PlantEval* TaskEvalAsFirstStage();
+  const dynamics::PlantEval* TaskEvalAsFirstStage(const dynamics::PlantInputs& u);
   void Integrate();
   void Burnout(double t_s);
   void Cutoff(double t_s);
