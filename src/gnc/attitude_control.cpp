@@ -8,7 +8,12 @@
 
 namespace rocket6::gnc {
 
-double WrapAngle(double a_rad) { return std::remainder(a_rad, 2.0 * core::kPi); }
+double WrapAngle(double a_rad) {
+  // Within [-pi, pi] remainder's quotient a / 2 pi rounds to 0 (a tie, at +-pi, to the even 0):
+  // it returns a itself, which is returned here without the division.
+  if (std::abs(a_rad) <= core::kPi) return a_rad;
+  return std::remainder(a_rad, 2.0 * core::kPi);
+}
 
 Eigen::Vector3d AttitudeError(const Eigen::Matrix3d& T_CD, const Eigen::Matrix3d& T_BD) {
   const Eigen::Matrix3d T_CB = T_CD * T_BD.transpose();
@@ -54,9 +59,10 @@ Eigen::Vector3d ThrustDirectionError(const RcsErrorInputs& in) {
   // the commanded roll angle.
   const Eigen::Vector3d& u_B = in.u_B;
   const Eigen::Vector3d axis = Eigen::Vector3d::UnitX().cross(u_B);
-  const double angle = std::atan2(axis.norm(), u_B.x());
+  const double sin_angle = axis.norm();  // (normalized() divides by this same square root)
+  const double angle = std::atan2(sin_angle, u_B.x());
   const Eigen::Vector3d rot =
-      axis.norm() > 0.0 ? Eigen::Vector3d(axis.normalized() * angle) : Eigen::Vector3d::Zero();
+      sin_angle > 0.0 ? Eigen::Vector3d(axis / sin_angle * angle) : Eigen::Vector3d::Zero();
   return {WrapAngle(in.attitude_cmd.phi_rad - frames::RollFromDcm(in.T_BD)), rot.y(), rot.z()};
 }
 

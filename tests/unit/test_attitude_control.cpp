@@ -36,6 +36,25 @@ TEST(AttitudeControl, WrapAngleIntoMinusPiPi) {
   EXPECT_NEAR(WrapAngle(0.3), 0.3, kTol);
 }
 
+TEST(AttitudeControl, WrapAngleIsRemainderBitForBit) {
+  // Inside [-pi, pi] WrapAngle returns its argument without remainder's division: the same
+  // bits as std::remainder(a, 2 pi) everywhere, the ties at +-pi, the signed zeros and the
+  // neighbours of pi included.
+  const auto same = [](double a) {
+    const double want = std::remainder(a, 2.0 * kPi);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(WrapAngle(a)), std::bit_cast<std::uint64_t>(want)) << a;
+  };
+  for (const double a : {0.0, -0.0, kPi, -kPi, std::nextafter(kPi, 4.0), std::nextafter(kPi, 0.0),
+                         -std::nextafter(kPi, 4.0), 3 * kPi, -3 * kPi, 2 * kPi, 1e300}) {
+    same(a);
+  }
+  std::uint64_t x = 88172645463325252ull;  // xorshift64: angles from -20 to 20 rad
+  for (int i = 0; i < 200000; ++i) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    same(-20.0 + 40.0 * static_cast<double>(x >> 11) * 0x1p-53);
+  }
+}
+
 TEST(AttitudeControl, AttitudeErrorIsTheRotationVectorFromBodyToCommand) {
   // Commanded yaw 0.01 rad from a body aligned with NED: +0.01 rad about body z.
   const Eigen::Matrix3d T_CD = frames::DcmFromEuler321({0.01, 0.0, 0.0});
