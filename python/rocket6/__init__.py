@@ -163,8 +163,8 @@ def load(source, overrides=None, step=None, integrator=None, lenient=False, dire
     one-line text with its newline: "{name: x, ...}\n").
     overrides: {"dotted.key": value} or ["dotted.key=value", ...], as --set (validated like
     the file; a value may be a distribution, {"gauss": {"mean": 1, "sigma": 0.1}}).
-    step: the integration step and control period (s), as --step; integrator: "rk4" or
-    "heun", as --integrator. lenient: a deck's unknown variables are warnings.
+    step: the integration step and control period (s), as --step; integrator: "rk4",
+    "heun" or "ab2", as --integrator. lenient: a deck's unknown variables are warnings.
     directory: where a YAML text's relative data files are found (default: the current one).
     Raises ScenarioError for a bad scenario, with the command line's message.
     """
