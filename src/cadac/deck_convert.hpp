@@ -26,16 +26,23 @@ enum class DeckKind {
 std::string ConvertDeckToYaml(const CadacTableDeck& deck, DeckKind kind,
                               std::string_view source_name);
 
+/// A table file of either format: a file named *.asc is a CADAC table deck (an AERO_DECK of
+/// the SLV's tables or a WEATHER_DECK, told apart by their table names), read into the tables
+/// ConvertDeckToYaml's file holds (DeckTableSet); any other is a rocket6 table file
+/// (scenario::LoadTableFile).
+/// What a scenario or a deck names as its aero deck or weather table may be either.
+scenario::TableSet ReadTablesOrCadacDeck(const std::string& file);
+
+/// The deck's tables as ReadTablesOrCadacDeck gives them for a deck of this kind: what
+/// scenario::ParseTableFile(ConvertDeckToYaml(deck, kind, name), file) gives, with name the
+/// file name of file, but built from the numbers themselves and with each table's line the
+/// deck's. Throws as ConvertDeckToYaml.
+scenario::TableSet DeckTableSet(const CadacTableDeck& deck, DeckKind kind, const std::string& file);
+
 /// Reads the CADAC deck deck_file, converts it and writes out_file atomically (a temporary
 /// file beside it, renamed into place; nothing is written when anything fails).
 /// Returns the number of tables written. Bad input throws core::InputError; failure to write
 /// throws std::runtime_error.
-/// A table file of either format: a file named *.asc is a CADAC table deck (an AERO_DECK of
-/// the SLV's tables or a WEATHER_DECK, told apart by their table names), converted in memory
-/// as ConvertDeckToYaml does; any other is a rocket6 table file (scenario::LoadTableFile).
-/// What a scenario or a deck names as its aero deck or weather table may be either.
-scenario::TableSet ReadTablesOrCadacDeck(const std::string& file);
-
 std::size_t ConvertDeckFile(DeckKind kind, const std::string& deck_file,
                             const std::string& out_file);
 

@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -577,6 +579,69 @@ TEST(ShippedTables, AeroDeckFileIsAFreshConversionOfTheReferenceDeck) {
 TEST(ShippedTables, WeatherFileIsAFreshConversionOfTheReferenceDeck) {
   REQUIRE_SHARED_DECK(deck, "weather_deck_Wallops.asc");
   ExpectShippedFileIsTheConversion(deck, cadac::DeckKind::kWallopsWeather, "weather_wallops.yaml");
+}
+
+// A deck read directly into its tables (DeckTableSet, what a deck's run and a scenario naming
+// an .asc deck use) holds what the converted file's reading holds: names, descriptions, units,
+// header, and every breakpoint and value bit for bit; only the tables' lines are the deck's.
+void ExpectDeckTableSetIsTheConvertedFile(const std::string& deck_file, cadac::DeckKind kind) {
+  const cadac::CadacTableDeck deck = cadac::ReadCadacTableDeck(deck_file);
+  const scenario::TableSet direct = cadac::DeckTableSet(deck, kind, deck_file);
+  const scenario::TableSet parsed = scenario::ParseTableFile(
+      cadac::ConvertDeckToYaml(deck, kind, fs::path(deck_file).filename().string()), deck_file);
+  EXPECT_EQ(direct.file(), parsed.file());
+  EXPECT_EQ(direct.source_file(), parsed.source_file());
+  EXPECT_EQ(direct.title(), parsed.title());
+  EXPECT_EQ(direct.note(), parsed.note());
+  ASSERT_EQ(direct.tables().size(), parsed.tables().size());
+  const auto bits = [](const std::vector<double>& v) {
+    std::vector<std::uint64_t> b(v.size());
+    std::memcpy(b.data(), v.data(), v.size() * sizeof(double));
+    return b;
+  };
+  for (std::size_t i = 0; i < parsed.tables().size(); ++i) {
+    const scenario::TableRecord& d = direct.tables()[i];
+    const scenario::TableRecord& p = parsed.tables()[i];
+    EXPECT_EQ(d.name, p.name);
+    EXPECT_EQ(d.description, p.description) << p.name;
+    EXPECT_EQ(d.value_unit, p.value_unit) << p.name;
+    ASSERT_EQ(d.axes.size(), p.axes.size()) << p.name;
+    for (std::size_t a = 0; a < p.axes.size(); ++a) {
+      EXPECT_EQ(d.axes[a].name, p.axes[a].name) << p.name;
+      EXPECT_EQ(d.axes[a].unit, p.axes[a].unit) << p.name;
+    }
+    EXPECT_EQ(d.line, deck.tables[i].line) << p.name;
+    ASSERT_EQ(d.table.index(), p.table.index()) << p.name;
+    if (const auto* t = std::get_if<Table1D>(&p.table)) {
+      const auto& u = std::get<Table1D>(d.table);
+      EXPECT_EQ(bits(u.x()), bits(t->x())) << p.name;
+      EXPECT_EQ(bits(u.y()), bits(t->y())) << p.name;
+    } else {
+      const auto& t2 = std::get<Table2D>(p.table);
+      const auto& u = std::get<Table2D>(d.table);
+      EXPECT_EQ(bits(u.x1()), bits(t2.x1())) << p.name;
+      EXPECT_EQ(bits(u.x2()), bits(t2.x2())) << p.name;
+      EXPECT_EQ(bits(u.values()), bits(t2.values())) << p.name;
+    }
+  }
+}
+
+TEST(DeckTables, AeroDeckReadDirectlyIsTheConvertedFile) {
+  REQUIRE_SHARED_DECK(deck, "aero_deck_SLV.asc");
+  ExpectDeckTableSetIsTheConvertedFile(deck, cadac::DeckKind::kSlvAero);
+}
+
+TEST(DeckTables, WeatherDeckReadDirectlyIsTheConvertedFile) {
+  REQUIRE_SHARED_DECK(deck, "weather_deck_Wallops.asc");
+  ExpectDeckTableSetIsTheConvertedFile(deck, cadac::DeckKind::kWallopsWeather);
+}
+
+TEST(DeckTables, DirectReadingRejectsWhatTheConversionRejects) {
+  const cadac::CadacTableDeck wrong_dim =
+      cadac::ParseCadacTableDeck("TITLE x\n\n2DIM speed\nNX1 1 NX2 2\n0 0 1 2\n  1\n", "w.asc");
+  EXPECT_EQ(InputErrorOf(
+                [&] { cadac::DeckTableSet(wrong_dim, cadac::DeckKind::kWallopsWeather, "w.asc"); }),
+            "w.asc:3: speed: is a 2DIM table, expected 1DIM in the weather deck");
 }
 
 // ---------------------------------------------------------------------------------------------
