@@ -143,7 +143,8 @@ add_library(rocket6_cadac src/cadac/cadac_deck.cpp src/cadac/cadac_tables.cpp
                           src/cadac/deck_convert.cpp)
 target_link_libraries(rocket6_cadac PUBLIC rocket6_scenario)
 
-add_library(rocket6_output src/output/run_output.cpp src/output/output_place.cpp
+add_library(rocket6_output src/output/run_output.cpp src/output/number_text.cpp
+                           src/output/output_place.cpp
                            src/output/run_record.cpp
                            src/output/fields.cpp src/output/plot.cpp src/output/export.cpp)
 target_link_libraries(rocket6_output PUBLIC rocket6_scenario nlohmann_json::nlohmann_json

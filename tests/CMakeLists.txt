@@ -30,6 +30,7 @@ add_executable(rocket6_unit_tests
   unit/test_attitude_control.cpp
   unit/test_sequencer.cpp
   unit/test_tables.cpp
+  unit/test_number_text.cpp
   unit/test_dispersion.cpp
   unit/test_mc_statistics.cpp
   unit/test_mc_distributed.cpp
