@@ -93,6 +93,13 @@ StateVector Derivatives(double t_s, const ContinuousState& s, const PlantParams&
   return DerivativesFrom(Evaluate(t_s, s, p, u, EvalPurpose::kDerivatives), s, p, u);
 }
 
+StateVector InputDerivativesFrom(const PlantEval& e, const ContinuousState& s, const PlantParams& p,
+                                 const PlantInputs& u) {
+  StateVector dx = StateVector::Zero();
+  std::visit([&](const auto& model) { model.Derivatives(e, s, u, dx); }, p.vehicle);
+  return dx;
+}
+
 StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const PlantParams& p,
                             const PlantInputs& u) {
   StateVector dx = StateVector::Zero();
@@ -170,7 +177,18 @@ void Ab2Step(double t_s, double h_s, const PlantParams& p, const PlantInputs& u,
              StepHistory& history, const PlantEval* at_start) {
   const StateVector f = FirstStage(t_s, p, u, s, at_start);
   if (history.valid && h_s <= 2.0 * history.h_prev_s) {
-    if (history.f_under_last_inputs) history.dx_prev += f - *history.f_under_last_inputs;
+    if (history.f_under_last_inputs) {
+      // The slopes' difference where the inputs reach (InputDerivativesFrom), +0 elsewhere:
+      // what f - DerivativesFrom(under the last inputs) is, bit for bit, without the rest of
+      // that evaluation.
+      constexpr int kW = ContinuousState::kW, kM = ContinuousState::kModel;
+      constexpr int kMn = ContinuousState::kModelSize;
+      const StateVector& g = *history.f_under_last_inputs;
+      StateVector diff = StateVector::Zero();
+      diff.segment<3>(kW) = f.segment<3>(kW) - g.segment<3>(kW);
+      diff.segment<kMn>(kM) = f.segment<kMn>(kM) - g.segment<kMn>(kM);
+      history.dx_prev += diff;
+    }
     const double half_r = 0.5 * h_s / history.h_prev_s;
     s.x += h_s * ((1.0 + half_r) * f - half_r * history.dx_prev);
   } else {

@@ -106,6 +106,11 @@ StateVector Derivatives(double t_s, const ContinuousState& s, const PlantParams&
 /// The same from an evaluation e = Evaluate(t_s, s, p, u) already at hand.
 StateVector DerivativesFrom(const PlantEval& e, const ContinuousState& s, const PlantParams& p,
                             const PlantInputs& u);
+/// The part of DerivativesFrom(e, s, p, u) the inputs reach: the angular acceleration and the
+/// vehicle model's states (the model's Derivatives; its contract in dynamics/vehicle_model.hpp),
+/// zero elsewhere. Everything else DerivativesFrom forms reads only e and s.
+StateVector InputDerivativesFrom(const PlantEval& e, const ContinuousState& s, const PlantParams& p,
+                                 const PlantInputs& u);
 
 /// One classical fourth-order Runge-Kutta step of size h_s from t_s, inputs held; the
 /// quaternion is renormalised afterwards and the vehicle model's states projected (SLV: the
@@ -130,10 +135,12 @@ struct StepHistory {
   double h_prev_s = 0.0;
   bool valid = false;
   /// Where the inputs have changed since the last step (a thruster switched, a new nozzle
-  /// command): this step's first slope under the last step's inputs. The step moves dx_prev
-  /// by the difference of the slopes under the new inputs and these, so that its extrapolation
-  /// carries the motion's change of slope and the inputs are held over the step as in the
-  /// one-step methods (with their jump in it, a thruster would switch half a step early).
+  /// command): the part of this step's first slope that the inputs reach, under the last
+  /// step's inputs (InputDerivativesFrom). The step moves dx_prev by the difference of the
+  /// slopes under the new inputs and these, so that its extrapolation carries the motion's
+  /// change of slope and the inputs are held over the step as in the one-step methods (with
+  /// their jump in it, a thruster would switch half a step early). Elsewhere the two slopes
+  /// are the same and their difference +0.
   std::optional<StateVector> f_under_last_inputs;
 };
 

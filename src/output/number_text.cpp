@@ -9,10 +9,10 @@
 namespace rocket6::output {
 namespace {
 
-// The scaling below needs the x87 format's 64-bit significand: 10^27 exact, and a rounding
-// error far below the half unit of the 12-digit integer.
-static_assert(std::numeric_limits<long double>::digits == 64,
-              "WriteG12 needs 64-bit extended precision (x86-64)");
+// The scaling below needs at least the x87 format's 64-bit significand (10^27 exact, and a
+// rounding error far below the half unit of the 12-digit integer); where long double is
+// shorter, std::to_chars writes every number.
+constexpr bool kExtendedPrecision = std::numeric_limits<long double>::digits >= 64;
 
 constexpr int kMaxPow = 27;  // 5^27 < 2^64: 10^0 ... 10^27 are exact
 
@@ -49,6 +49,7 @@ char* WriteG12(char* out, double v) {
     *out++ = '0';
     return out;
   }
+  if constexpr (!kExtendedPrecision) return Fallback(out, v);
   const double a = std::fabs(v);
   // Zero, NaN, the infinities, and the magnitudes outside the exact powers' reach.
   if (!(a >= 1e-15 && a < 1e38)) return Fallback(out, v);

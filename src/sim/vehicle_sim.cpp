@@ -1074,7 +1074,7 @@ void VehicleSim::Integrate() {
       // the last step's (StepHistory::f_under_last_inputs).
       dynamics::SetRcsMoment(task_eval_, inputs_after_step_.m_rcs_B_Nm);
       step_history_.f_under_last_inputs =
-          dynamics::DerivativesFrom(task_eval_, state_, plant, inputs_after_step_);
+          dynamics::InputDerivativesFrom(task_eval_, state_, plant, inputs_after_step_);
       dynamics::SetRcsMoment(task_eval_, now.m_rcs_B_Nm);
     }
   }
