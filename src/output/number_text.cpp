@@ -9,10 +9,11 @@
 namespace rocket6::output {
 namespace {
 
-// The scaling below needs at least the x87 format's 64-bit significand (10^27 exact, and a
-// rounding error far below the half unit of the 12-digit integer); where long double is
-// shorter, std::to_chars writes every number.
-constexpr bool kExtendedPrecision = std::numeric_limits<long double>::digits >= 64;
+// The scaling below needs the x87 format's 64-bit significand (10^27 exact, and a rounding
+// error far below the half unit of the 12-digit integer) and reads its bytes; where long
+// double is another format, std::to_chars writes every number.
+constexpr bool kExtendedPrecision =
+    std::numeric_limits<long double>::digits == 64 && sizeof(long double) >= 10;
 
 constexpr int kMaxPow = 27;  // 5^27 < 2^64: 10^0 ... 10^27 are exact
 
@@ -63,10 +64,15 @@ char* WriteG12(char* out, double v) {
   if (p >= static_cast<long double>(kHigh)) p = Scaled(a, 11 - ++k);
   // p < 10^12 < 2^40: its rounding error is at most 2^-25. Only within that of a tie can the
   // exact value's rounding differ from p's; std::to_chars decides those (and exact ties).
-  std::uint64_t n = static_cast<std::uint64_t>(p);
-  const long double frac = p - static_cast<long double>(n);  // exact
-  if (std::fabs(static_cast<double>(frac - 0.5L)) <= 0x1p-23) return Fallback(out, v);
-  if (frac > 0.5L) ++n;
+  // p rounded to the nearest integer by adding 2^63: the sum's 64-bit significand (the x87
+  // format's first 8 bytes, its integer bit explicit) is that integer plus 2^63. A conversion
+  // to an integer would switch the x87 rounding mode there and back.
+  const long double r = p + 0x1p63L;
+  std::uint64_t significand;
+  std::memcpy(&significand, &r, sizeof significand);
+  std::uint64_t n = significand - (std::uint64_t{1} << 63);
+  const long double frac = p - static_cast<long double>(static_cast<std::int64_t>(n));  // exact
+  if (0.5L - std::fabs(frac) <= 0x1p-23L) return Fallback(out, v);
   if (n == kHigh) {  // 999999999999.5 and up: one more digit before the point
     n = kLow;
     ++k;
