@@ -22,7 +22,11 @@ struct WindParams {
   WindModel model = WindModel::kNone;
   Eigen::Vector3d v_WE_D_mps = Eigen::Vector3d::Zero();  ///< constant wind (kConstant)
   core::Table1D north_mps, east_mps, down_mps;           ///< vs alt_m (kTable)
-  TableWindParams weather;                               ///< kWeatherDeck
+  /// The three kTable components have one altitude axis (equal breakpoints), as the scenario
+  /// builds them: WindNed locates the altitude on it once, not three times. False where not
+  /// known, e.g. tables set by hand.
+  bool table_axis_shared = false;
+  TableWindParams weather;  ///< kWeatherDeck
   double smoothing_time_s = 0.0;
 };
 

@@ -35,6 +35,16 @@ constexpr char kTwoDigits[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
+// Whether long double arithmetic has its 64 bits where this runs: valgrind, for one, computes
+// it in double precision, and there every number goes to std::to_chars.
+bool ExtendedArithmetic() {
+  static const bool kOk = [] {
+    volatile long double one = 1.0L, tiny = 0x1p-60L;
+    return (one + tiny) - one == tiny;
+  }();
+  return kOk;
+}
+
 char* Fallback(char* out, double v) {
   return std::to_chars(out, out + 24, v, std::chars_format::general, 12).ptr;
 }
@@ -51,6 +61,7 @@ char* WriteG12(char* out, double v) {
     return out;
   }
   if constexpr (!kExtendedPrecision) return Fallback(out, v);
+  if (!ExtendedArithmetic()) return Fallback(out, v);
   const double a = std::fabs(v);
   // Zero, NaN, the infinities, and the magnitudes outside the exact powers' reach.
   if (!(a >= 1e-15 && a < 1e38)) return Fallback(out, v);

@@ -11,7 +11,9 @@ namespace rocket6::output {
 /// for the numbers a trajectory holds: those from 1e-16 to 1e38 are scaled by an exact power of
 /// ten in 64-bit extended precision, whose one rounding (at most 2^-24 of the 12-digit integer)
 /// cannot change the digit rounding unless the scaled value lies within 2^-23 of a rounding
-/// tie; there, and for every other number, std::to_chars writes it.
+/// tie; there, and for every other number, std::to_chars writes it. Where long double is not
+/// the x87 format, or its arithmetic is not carried out in it (under valgrind), std::to_chars
+/// writes every number.
 char* WriteG12(char* out, double v);
 
 }  // namespace rocket6::output

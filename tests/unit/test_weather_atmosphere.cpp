@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "env/weather_atmosphere.hpp"
+#include "env/wind.hpp"
 
 namespace rocket6::env {
 namespace {
@@ -99,6 +103,32 @@ TEST(TableWind, SmoothingLagFollowsTheFirstOrderStepResponse) {
     vs += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
     const double t = k * h;
     ASSERT_NEAR((vs - raw * (1 - std::exp(-t / twind))).norm(), 0.0, 1e-9) << t;
+  }
+}
+
+// A kTable wind on one altitude axis, located once (table_axis_shared), is each component's
+// own Eval bit for bit: at the breakpoints, between them, outside the axis and at NaN.
+TEST(TableWind, SharedAxisIsLocatedOnceAndGivesEachTablesOwnValue) {
+  const std::vector<double> alt{0, 500, 1000, 1000, 3000, 12000, 30000};  // 1000 m repeated
+  WindParams w;
+  w.model = WindModel::kTable;
+  w.north_mps = core::Table1D(alt, {1.5, -2.25, 3.125, 7.0, -4.5, 20.75, 0.0});
+  w.east_mps = core::Table1D(alt, {0.1, 0.2, 0.3, -0.4, 5.5, 33.3, 12.0});
+  w.down_mps = core::Table1D(alt, {0.0, 0.01, -0.02, 0.0, 0.5, -1.0, 0.0});
+  std::vector<double> at{-10.0,    0.0,    250.0,   999.999, 1000.0,
+                         1000.001, 2999.0, 30000.0, 1e6,     std::nan("")};
+  for (int k = 0; k < 2000; ++k) at.push_back(15.37 * k - 100.0);
+  WindParams shared = w;
+  shared.table_axis_shared = true;
+  for (const double h : at) {
+    const Eigen::Vector3d a = WindNed(w, h), b = WindNed(shared, h);
+    for (int i = 0; i < 3; ++i) {
+      if (std::isnan(a[i])) {
+        EXPECT_TRUE(std::isnan(b[i])) << h;
+      } else {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(a[i]), std::bit_cast<std::uint64_t>(b[i])) << h;
+      }
+    }
   }
 }
 
