@@ -254,9 +254,9 @@ scenario::TableSet ReadTablesOrCadacDeck(const std::string& file) {
 
 scenario::TableSet DeckTableSet(const CadacTableDeck& deck, DeckKind kind,
                                 const std::string& file) {
-  // What ParseTableFile(ConvertDeckToYaml(...)) gives (test Tables.DeckTableSetIsTheConverted
-  // FilesTables), without writing the numbers as text and reading them back through YAML, two
-  // passes of yaml-cpp over the aero deck's 60 KiB: a deck's own run starts 2-3 ms sooner.
+  // What ParseTableFile(ConvertDeckToYaml(...)) gives (tests DeckTables.*), without writing
+  // the numbers as text and reading them back in two passes of yaml-cpp: a deck's own run,
+  // which reads its aero deck and its weather deck, starts 3.8 ms (CPU) sooner.
   // ReadCadacTableDeck has checked what the table file's reader checks (finite numbers of at
   // most kMaxTableMagnitude, valid breakpoints, unique names, the values' shape), and a
   // table's line is the deck's.
