@@ -1,5 +1,7 @@
 #include "env/wind.hpp"
 
+#include <vector>
+
 namespace rocket6::env {
 
 Eigen::Vector3d WindNed(const WindParams& wind, double alt_m) {
@@ -19,6 +21,11 @@ Eigen::Vector3d WindNed(const WindParams& wind, double alt_m) {
       return TableWindNed(wind.weather, alt_m);
   }
   return Eigen::Vector3d::Zero();
+}
+
+void FindSharedWindAxis(WindParams& wind) {
+  const std::vector<double>& alt = wind.north_mps.x();
+  wind.table_axis_shared = wind.east_mps.x() == alt && wind.down_mps.x() == alt;
 }
 
 }  // namespace rocket6::env

@@ -180,7 +180,7 @@ void PerturbWind(env::WindParams& w, const ProfilePerturbation& p, uint64_t seed
   w.north_mps = core::Table1D(alt, north);
   w.east_mps = core::Table1D(alt, east);
   w.down_mps = core::Table1D(alt, down);
-  w.table_axis_shared = true;
+  env::FindSharedWindAxis(w);
   w.model = env::WindModel::kTable;
 }
 
@@ -228,7 +228,7 @@ void ReadWind(MapReader r, env::WindParams& w, DataFiles& files,
     w.north_mps = core::Table1D(alt, csv.Values("north_mps"));
     w.east_mps = core::Table1D(alt, csv.Values("east_mps"));
     w.down_mps = core::Table1D(alt, csv.Values("down_mps"));
-    w.table_axis_shared = true;
+    env::FindSharedWindAxis(w);
   } else if (model == "weather_deck") {
     // Speed and direction-from vs altitude, the original's tabular wind (mwind 2).
     w.model = env::WindModel::kWeatherDeck;

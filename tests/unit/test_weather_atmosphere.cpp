@@ -118,8 +118,10 @@ TEST(TableWind, SharedAxisIsLocatedOnceAndGivesEachTablesOwnValue) {
   std::vector<double> at{-10.0,    0.0,    250.0,   999.999, 1000.0,
                          1000.001, 2999.0, 30000.0, 1e6,     std::nan("")};
   for (int k = 0; k < 2000; ++k) at.push_back(15.37 * k - 100.0);
+  FindSharedWindAxis(w);
+  ASSERT_TRUE(w.table_axis_shared);
   WindParams shared = w;
-  shared.table_axis_shared = true;
+  w.table_axis_shared = false;
   for (const double h : at) {
     const Eigen::Vector3d a = WindNed(w, h), b = WindNed(shared, h);
     for (int i = 0; i < 3; ++i) {
@@ -130,6 +132,10 @@ TEST(TableWind, SharedAxisIsLocatedOnceAndGivesEachTablesOwnValue) {
       }
     }
   }
+  // Another axis for one component: not shared.
+  w.down_mps = core::Table1D({0, 30000}, {0.0, 1.0});
+  FindSharedWindAxis(w);
+  EXPECT_FALSE(w.table_axis_shared);
 }
 
 }  // namespace
