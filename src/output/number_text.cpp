@@ -63,7 +63,7 @@ char* WriteG12(char* out, double v) {
   if constexpr (!kExtendedPrecision) return Fallback(out, v);
   if (!ExtendedArithmetic()) return Fallback(out, v);
   const double a = std::fabs(v);
-  // Zero, NaN, the infinities, and the magnitudes outside the exact powers' reach.
+  // NaN, the infinities, and the magnitudes outside the exact powers' reach.
   if (!(a >= 1e-15 && a < 1e38)) return Fallback(out, v);
   std::uint64_t bits;
   std::memcpy(&bits, &a, sizeof bits);
