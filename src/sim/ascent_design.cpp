@@ -21,9 +21,12 @@ namespace {
 
 using core::kDegToRad;
 
-// The pre-flight flights' setting: 5 ms Heun, the fast setting of docs/performance.md, whose
-// ideal insertion agrees with 1 ms RK4 to 0.04 m (docs/deviations.md 33).
-constexpr int64_t kDesignStepUs = 5000;
+// The pre-flight flights' setting: 10 ms Heun, the guidance cycle. On nine missions its designs
+// are within 0.05 deg of the kick a design at 1 ms RK4 finds (the search's own bracket is
+// 0.25 deg) and within 0.03 kg of its fuel left, flown at 1 ms RK4; the 5 ms design was within
+// 0.02 deg and 0.007 kg, at 1.5 times the cost (docs/performance.md, "The design's flights at
+// 10 ms").
+constexpr int64_t kDesignStepUs = 10000;
 // A design flight that has not reached stage-2 ignition by then never will.
 constexpr double kDesignFlightLimitS = 1000.0;
 
@@ -65,8 +68,8 @@ double ExcessOf(const EnvelopeReport& env) {
 bool Clean(const Probe& p) { return p.inserted && p.excess == 0.0; }
 
 // The nominal scenario as the design flies it: the kick pitch given, the navigation ideal, no
-// turbulence (its draws are not known before flight), at the fast setting when the scenario's
-// periods allow it.
+// turbulence (its draws are not known before flight), at 10 ms Heun (kDesignStepUs) when the
+// scenario's periods allow it.
 Scenario DesignScenario(const Scenario& base, const DesignPoint& x) {
   Scenario s = base;
   ApplyDesignPoint(x, s);
@@ -99,9 +102,9 @@ double MissRatio(const Insertion& in, const GuidanceParams::Tolerance& tol) {
                    std::abs(in.flight_path_angle_error_deg) / tol.flight_path_angle_deg});
 }
 
-// How often (steps) a flight that may stop beyond the limits looks at its envelope (its report
-// allocates): every 1 s at the design's 5 ms.
-constexpr std::int64_t kExcessCheckSteps = 200;
+// How often a flight that may stop beyond the limits looks at its envelope (its report
+// allocates): once a simulated second.
+constexpr int64_t kExcessCheckUs = 1'000'000;
 
 // One design flight at x. With stop_beyond_limits, the flight stops as soon as it is beyond the
 // design's limits (truncated): it can then only rank below a clean insertion, which is all a
@@ -110,12 +113,15 @@ Probe Fly(const Scenario& base, const DesignPoint& x, bool stop_beyond_limits = 
   const Scenario s = DesignScenario(base, x);
   VehicleSim sim(s, nullptr);
   Probe p;
-  for (std::int64_t step = 1; !sim.Done(); ++step) {
+  int64_t next_check_us = kExcessCheckUs;
+  while (!sim.Done()) {
     sim.Step();
-    if (stop_beyond_limits && step % kExcessCheckSteps == 0 &&
-        ExcessOf(sim.envelope().Report()) > 0.0) {
-      p.truncated = true;
-      break;
+    if (stop_beyond_limits && sim.time().us >= next_check_us) {
+      next_check_us += kExcessCheckUs;
+      if (ExcessOf(sim.envelope().Report()) > 0.0) {
+        p.truncated = true;
+        break;
+      }
     }
     if (p.staged) continue;
     if (sim.time().Seconds() > kDesignFlightLimitS) break;
